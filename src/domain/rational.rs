@@ -1,0 +1,164 @@
+//! Exact rationals ℚ (`num-rational`'s `BigRational`, always reduced) and
+//! their exact parsing from decimal text: `0.4` is 2/5 and `1e-3` is 1/1000,
+//! never a binary float.
+
+use num_bigint::BigInt;
+use num_traits::{One, Zero};
+use thiserror::Error;
+
+/// Exact rational numbers. `BigRational` keeps them reduced with a positive
+/// denominator, which is the canonical form the rest of the crate relies on.
+pub type Q = num_rational::BigRational;
+
+/// The rational `n/d` (panics if `d == 0`; for literals in code and tests).
+///
+/// ```
+/// assert_eq!(aeropoly::domain::rat(2, 4).to_string(), "1/2");
+/// ```
+pub fn rat(n: i64, d: i64) -> Q {
+    Q::new(BigInt::from(n), BigInt::from(d))
+}
+
+/// The integer `n` as a rational.
+pub fn int(n: i64) -> Q {
+    Q::from_integer(BigInt::from(n))
+}
+
+/// Why a number could not be read.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum RationalError {
+    /// Not a number at all.
+    #[error("`{0}` is not a number")]
+    Malformed(String),
+    /// A decimal exponent too large to expand exactly.
+    #[error("the exponent of `{text}` is out of range (|exponent| ≤ {limit})")]
+    ExponentTooLarge {
+        /// The number as written.
+        text: String,
+        /// The largest accepted |exponent|.
+        limit: u32,
+    },
+    /// `n/0`.
+    #[error("`{0}` divides by zero")]
+    DivisionByZero(String),
+}
+
+/// Largest decimal exponent accepted when parsing (`1e99999` is refused rather
+/// than expanded into a 100 000-digit integer).
+pub const MAX_DECIMAL_EXPONENT: u32 = 1000;
+
+/// Parses an exact rational from text: an optional sign, then an integer,
+/// a decimal with optional exponent (`-1.25e-2`), or a fraction `p/q` of such.
+///
+/// ```
+/// use aeropoly::domain::{parse_rational, rat};
+/// assert_eq!(parse_rational("0.4").unwrap(), rat(2, 5));
+/// assert_eq!(parse_rational("1e-3").unwrap(), rat(1, 1000));
+/// assert_eq!(parse_rational("-3/6").unwrap(), rat(-1, 2));
+/// assert!(parse_rational("NaN").is_err());
+/// ```
+pub fn parse_rational(text: &str) -> Result<Q, RationalError> {
+    let t = text.trim();
+    if let Some((num, den)) = t.split_once('/') {
+        let n = parse_decimal(num.trim(), text)?;
+        let d = parse_decimal(den.trim(), text)?;
+        if d.is_zero() {
+            return Err(RationalError::DivisionByZero(text.to_string()));
+        }
+        return Ok(n / d);
+    }
+    parse_decimal(t, text)
+}
+
+fn parse_decimal(t: &str, whole: &str) -> Result<Q, RationalError> {
+    let malformed = || RationalError::Malformed(whole.to_string());
+    let (negative, body) = match t.as_bytes().first() {
+        Some(b'-') => (true, &t[1..]),
+        Some(b'+') => (false, &t[1..]),
+        _ => (false, t),
+    };
+    let body = body.replace('_', "");
+    let (mantissa, exponent) = match body.find(['e', 'E']) {
+        Some(i) => (&body[..i], Some(&body[i + 1..])),
+        None => (&body[..], None),
+    };
+    let (int_part, frac_part) = match mantissa.split_once('.') {
+        Some((a, b)) => (a, b),
+        None => (mantissa, ""),
+    };
+    if (int_part.is_empty() && frac_part.is_empty())
+        || !int_part.bytes().all(|b| b.is_ascii_digit())
+        || !frac_part.bytes().all(|b| b.is_ascii_digit())
+    {
+        return Err(malformed());
+    }
+    let digits = format!("{int_part}{frac_part}");
+    let mut value = Q::from_integer(digits.parse::<BigInt>().map_err(|_| malformed())?);
+    let mut exp: i64 = -(frac_part.len() as i64);
+    if let Some(e) = exponent {
+        let e: i64 = e.parse().map_err(|_| malformed())?;
+        if e.unsigned_abs() > MAX_DECIMAL_EXPONENT as u64 {
+            return Err(RationalError::ExponentTooLarge {
+                text: whole.to_string(),
+                limit: MAX_DECIMAL_EXPONENT,
+            });
+        }
+        exp += e;
+    }
+    if exp.unsigned_abs() > 2 * MAX_DECIMAL_EXPONENT as u64 {
+        return Err(RationalError::ExponentTooLarge {
+            text: whole.to_string(),
+            limit: MAX_DECIMAL_EXPONENT,
+        });
+    }
+    let ten = Q::from_integer(BigInt::from(10));
+    let scale = num_traits::pow(ten, exp.unsigned_abs() as usize);
+    if exp >= 0 {
+        value *= scale;
+    } else {
+        value /= scale;
+    }
+    Ok(if negative { -value } else { value })
+}
+
+/// Formats a rational as `"-7"` or `"9/10"` (the JSON and text form).
+pub fn format_rational(q: &Q) -> String {
+    if q.denom().is_one() {
+        q.numer().to_string()
+    } else {
+        format!("{}/{}", q.numer(), q.denom())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimals_are_exact() {
+        assert_eq!(parse_rational("0.1").unwrap(), rat(1, 10));
+        assert_eq!(parse_rational("2.5E+1").unwrap(), int(25));
+        assert_eq!(parse_rational(".5").unwrap(), rat(1, 2));
+        assert_eq!(parse_rational("5.").unwrap(), int(5));
+        assert_eq!(parse_rational("1_000").unwrap(), int(1000));
+        assert_eq!(parse_rational("-0.25/0.5").unwrap(), rat(-1, 2));
+    }
+
+    #[test]
+    fn rejects_non_numbers() {
+        for bad in ["", "-", ".", "1e", "e5", "inf", "nan", "1.2.3", "0x10", "1/0"] {
+            assert!(parse_rational(bad).is_err(), "{bad}");
+        }
+        assert!(matches!(
+            parse_rational("1e99999"),
+            Err(RationalError::ExponentTooLarge { .. })
+        ));
+    }
+
+    #[test]
+    fn formats_canonically() {
+        assert_eq!(format_rational(&rat(-14, 2)), "-7");
+        assert_eq!(format_rational(&rat(18, 20)), "9/10");
+        assert!(rat(-1, 3) < int(0));
+    }
+}
