@@ -1,2 +1,18 @@
 //! Polynomial algorithms over ℚ: square-free decomposition, root bounds,
 //! real-root isolation and refinement. Exact; no I/O, no `f64`.
+
+pub mod bounds;
+pub mod descartes;
+pub mod rational_roots;
+pub mod real_roots;
+pub mod refine;
+pub mod squarefree;
+pub mod sturm;
+
+pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
+pub use descartes::{Isolated, isolate_real_roots};
+pub use rational_roots::simplest_rational_between;
+pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
+pub use refine::{DEFAULT_BITS, refine_root, sign_at};
+pub use squarefree::{SquareFreeFactor, square_free_decomposition, square_free_part};
+pub use sturm::{sturm_count, sturm_count_all};

@@ -1,3 +1,9 @@
 //! Floating-point companions of the exact algorithms: conversion of exact
 //! rationals to `f64` for display, and complex roots. Every float here is
 //! either a display of an exact quantity or checked by a residual.
+
+pub mod complex_roots;
+pub mod float;
+
+pub use complex_roots::{ComplexRoot, complex_roots};
+pub use float::{f64_to_q, q_to_f64};

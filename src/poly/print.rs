@@ -37,7 +37,10 @@ impl Symbols {
 
     /// The name of variable `i` (`x{i}` if the table has none).
     pub fn name(&self, i: usize) -> String {
-        self.names.get(i).cloned().unwrap_or_else(|| format!("x{i}"))
+        self.names
+            .get(i)
+            .cloned()
+            .unwrap_or_else(|| format!("x{i}"))
     }
 
     /// All names in variable order.

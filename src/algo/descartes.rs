@@ -1,0 +1,338 @@
+//! Real-root isolation by Descartes' rule of signs with bisection
+//! (Vincent–Collins–Akritas).
+//!
+//! **Descartes' rule**: the number `V` of sign variations of the coefficients
+//! of `f` exceeds the number of positive roots by an even number. For the
+//! interval `(0, 1)` one counts the variations of
+//! `T(f)(y) = (1 + y)ⁿ f(1/(1 + y))`, whose positive roots are the images of the
+//! roots of `f` in `(0, 1)`: `V = 0` means no root there, `V = 1` exactly one.
+//! Otherwise `(0, 1)` is bisected: `2ⁿ f(y/2)` carries the left half to
+//! `(0, 1)` and its Taylor shift by 1 the right half. For square-free `f` the
+//! recursion terminates (Collins & Akritas, SYMSAC 1976; the two-circle and
+//! one-circle theorems of Obreschkoff / Ostrowski). This is the method of
+//! SymPy's `dup_isolate_real_roots` and FLINT's `fmpz_poly` real-root code
+//! (Rouillier & Zimmermann, *Efficient isolation of polynomial's real roots*,
+//! J. Comput. Appl. Math. 162, 2004).
+//!
+//! Practicalities: positive roots are isolated in `(0, 2^k)` with `k` from
+//! [`root_bound_log2`](super::root_bound_log2), negative ones as positive roots
+//! of `f(−x)`, the root 0 is read off the low coefficients. All arithmetic is
+//! on integers: the homothety multiplies coefficient `i` by `2^{n−i}` (with
+//! the common power of two removed), the Taylor shift is the classical
+//! in-place `O(n²)` addition scheme, and the variation count of `T(f)` stops as
+//! soon as two variations are certain (coefficient `i` of the shift is final
+//! after pass `i`). A root at a bisection midpoint shows up as a zero constant
+//! term of the right half; it is reported exactly and divided out of both
+//! halves.
+
+use num_bigint::{BigInt, Sign};
+use num_traits::{One, Zero};
+
+use super::bounds::root_bound_log2_ints;
+use super::squarefree::square_free_part;
+use crate::domain::Q;
+use crate::poly::UPoly;
+
+/// An isolated real root.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Isolated {
+    /// The root itself, found exactly.
+    Exact(Q),
+    /// An open interval `(lo, hi)`, `lo < hi`, holding exactly one root.
+    Open(Q, Q),
+}
+
+impl Isolated {
+    /// The lower end (the root itself if exact).
+    pub fn lo(&self) -> &Q {
+        match self {
+            Isolated::Exact(x) | Isolated::Open(x, _) => x,
+        }
+    }
+
+    /// The upper end (the root itself if exact).
+    pub fn hi(&self) -> &Q {
+        match self {
+            Isolated::Exact(x) | Isolated::Open(_, x) => x,
+        }
+    }
+}
+
+/// Isolates the distinct real roots of the integer polynomial with these
+/// ascending coefficients (its square-free part is taken first, so any input
+/// is accepted; zero and constants give no roots).
+///
+/// The result is ascending; open intervals are pairwise disjoint and contain
+/// no exact root. An interval end may be a root reported as
+/// [`Isolated::Exact`] (a bisection midpoint) but is never a root otherwise.
+///
+/// ```
+/// use aeropoly::algo::{Isolated, isolate_real_roots};
+/// use aeropoly::domain::int;
+/// // x³ − x = (x + 1)x(x − 1)
+/// let r = isolate_real_roots(&[0.into(), (-1).into(), 0.into(), 1.into()]);
+/// assert_eq!(r.len(), 3);
+/// assert_eq!(r[1], Isolated::Exact(int(0)));
+/// ```
+pub fn isolate_real_roots(coeffs: &[BigInt]) -> Vec<Isolated> {
+    let f = square_free_part(&UPoly::from_bigints(coeffs));
+    if f.is_constant() {
+        return Vec::new();
+    }
+    let mut a = f.primitive_ints();
+    let mut out = Vec::new();
+    let zeros = a.iter().take_while(|c| c.is_zero()).count();
+    if zeros > 0 {
+        out.push(Isolated::Exact(Q::zero()));
+        a.drain(..zeros);
+    }
+    if a.len() >= 2 {
+        let reflected: Vec<BigInt> = a
+            .iter()
+            .enumerate()
+            .map(|(i, c)| if i % 2 == 1 { -c } else { c.clone() })
+            .collect();
+        out.extend(positive_roots(&reflected).into_iter().map(|r| match r {
+            Isolated::Exact(x) => Isolated::Exact(-x),
+            Isolated::Open(l, h) => Isolated::Open(-h, -l),
+        }));
+        out.extend(positive_roots(&a));
+    }
+    // An exact midpoint root precedes the interval that starts at it.
+    out.sort_by(|x, y| x.lo().cmp(y.lo()).then_with(|| x.hi().cmp(y.hi())));
+    out
+}
+
+/// A node of the bisection tree: `poly(y) ∝ f(2^k (c + y) / 2^j)` on y ∈ (0, 1).
+struct Node {
+    poly: Vec<BigInt>,
+    c: BigInt,
+    j: u64,
+}
+
+/// The roots in `(0, ∞)` of a square-free integer polynomial with `a₀ ≠ 0`.
+fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
+    let n = a.len() - 1;
+    let k = root_bound_log2_ints(a);
+    // q(y) = f(2^k y), scaled to integers: every positive root has y ∈ (0, 1).
+    let q: Vec<BigInt> = a
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            if k >= 0 {
+                c << (k as usize * i)
+            } else {
+                c << ((-k) as usize * (n - i))
+            }
+        })
+        .collect();
+    let to_x = |c: &BigInt, j: u64| -> Q {
+        if k >= 0 {
+            Q::new(c << k as usize, BigInt::one() << j as usize)
+        } else {
+            Q::new(c.clone(), BigInt::one() << (j as usize + (-k) as usize))
+        }
+    };
+    let mut out = Vec::new();
+    let mut stack = vec![Node {
+        poly: remove_two_content(q),
+        c: BigInt::zero(),
+        j: 0,
+    }];
+    while let Some(Node { poly, c, j }) = stack.pop() {
+        match variations_in_unit_interval(&poly) {
+            0 => {}
+            1 => out.push(Isolated::Open(to_x(&c, j), to_x(&(&c + 1u32), j))),
+            _ => {
+                let d = poly.len() - 1;
+                let mut left: Vec<BigInt> = poly
+                    .into_iter()
+                    .enumerate()
+                    .map(|(i, c)| c << (d - i))
+                    .collect();
+                left = remove_two_content(left);
+                let mut right = left.clone();
+                taylor_shift_1(&mut right);
+                let c2 = &c << 1u32;
+                if right[0].is_zero() {
+                    // f vanishes at the midpoint: report it, divide it out.
+                    out.push(Isolated::Exact(to_x(&(&c2 + 1u32), j + 1)));
+                    right.remove(0);
+                    left = divide_by_y_minus_1(&left);
+                }
+                stack.push(Node {
+                    poly: right,
+                    c: &c2 + 1u32,
+                    j: j + 1,
+                });
+                stack.push(Node {
+                    poly: left,
+                    c: c2,
+                    j: j + 1,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// The number of sign variations of `(1 + y)ⁿ q(1/(1 + y))`, capped at 2.
+fn variations_in_unit_interval(q: &[BigInt]) -> u32 {
+    let Some(n) = q.len().checked_sub(1) else {
+        return 0;
+    };
+    if n == 0 {
+        return 0;
+    }
+    let mut r: Vec<BigInt> = q.iter().rev().cloned().collect();
+    let mut count = 0;
+    let mut last = Sign::NoSign;
+    let mut see = |s: Sign, count: &mut u32| {
+        if s != Sign::NoSign {
+            if last != Sign::NoSign && s != last {
+                *count += 1;
+            }
+            last = s;
+        }
+    };
+    for i in 0..n {
+        for j in (i..n).rev() {
+            let (x, y) = r.split_at_mut(j + 1);
+            x[j] += &y[0];
+        }
+        // Coefficient i of the shift is final now.
+        see(r[i].sign(), &mut count);
+        if count >= 2 {
+            return 2;
+        }
+    }
+    see(r[n].sign(), &mut count);
+    count
+}
+
+/// `q(y) ← q(y + 1)`, in place, by the classical addition scheme.
+pub(crate) fn taylor_shift_1(q: &mut [BigInt]) {
+    let Some(n) = q.len().checked_sub(1) else {
+        return;
+    };
+    for i in 0..n {
+        for j in (i..n).rev() {
+            let (x, y) = q.split_at_mut(j + 1);
+            x[j] += &y[0];
+        }
+    }
+}
+
+/// Divides out the largest power of two dividing every coefficient.
+fn remove_two_content(mut q: Vec<BigInt>) -> Vec<BigInt> {
+    let t = q
+        .iter()
+        .filter_map(BigInt::trailing_zeros)
+        .min()
+        .unwrap_or(0);
+    if t > 0 {
+        for c in q.iter_mut() {
+            *c >>= t as usize;
+        }
+    }
+    q
+}
+
+/// `q(y) / (y − 1)` for `q(1) = 0`, by synthetic division.
+fn divide_by_y_minus_1(q: &[BigInt]) -> Vec<BigInt> {
+    let n = q.len() - 1;
+    let mut b = vec![BigInt::zero(); n];
+    let mut acc = BigInt::zero();
+    for i in (1..=n).rev() {
+        acc += &q[i];
+        b[i - 1] = acc.clone();
+    }
+    b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algo::refine::sign_at_ints;
+    use crate::domain::{int, rat};
+    use std::cmp::Ordering;
+
+    fn ints(c: &[i64]) -> Vec<BigInt> {
+        c.iter().map(|&x| BigInt::from(x)).collect()
+    }
+
+    fn check(a: &[BigInt], expect: usize) -> Vec<Isolated> {
+        let r = isolate_real_roots(a);
+        assert_eq!(r.len(), expect);
+        for w in r.windows(2) {
+            assert!(w[0].hi() <= w[1].lo());
+        }
+        for x in &r {
+            match x {
+                Isolated::Exact(x) => assert_eq!(sign_at_ints(a, x), Ordering::Equal),
+                Isolated::Open(l, h) => {
+                    assert!(l < h);
+                    let (sl, sh) = (sign_at_ints(a, l), sign_at_ints(a, h));
+                    assert!(sl != sh || sl == Ordering::Equal);
+                }
+            }
+        }
+        r
+    }
+
+    #[test]
+    fn trivial_inputs() {
+        assert!(isolate_real_roots(&[]).is_empty());
+        assert!(isolate_real_roots(&ints(&[7])).is_empty());
+        assert!(isolate_real_roots(&ints(&[1, 0, 1])).is_empty());
+        assert_eq!(
+            isolate_real_roots(&ints(&[0, 0, 5])),
+            vec![Isolated::Exact(int(0))]
+        );
+    }
+
+    #[test]
+    fn dyadic_midpoints_are_exact() {
+        // (x − 1/2)(x − 1)(x + 3/4)(x − 2)
+        let p = UPoly::from_ints(&[-1, 2])
+            .mul(&UPoly::from_ints(&[-1, 1]))
+            .mul(&UPoly::from_ints(&[3, 4]))
+            .mul(&UPoly::from_ints(&[-2, 1]));
+        let r = check(&p.primitive_ints(), 4);
+        // Bound 2³: 4, 2, 1 are bisection midpoints; 2 is reached exactly.
+        assert!(r.iter().any(|x| *x == Isolated::Exact(int(2))));
+        assert!(
+            r.iter()
+                .any(|x| matches!(x, Isolated::Open(l, h) if *l < rat(1, 2) && rat(1, 2) < *h))
+        );
+    }
+
+    #[test]
+    fn repeated_and_clustered_roots() {
+        let a = UPoly::from_ints(&[-1, 1])
+            .pow(3)
+            .mul(&UPoly::from_ints(&[-2, 0, 1]));
+        check(&a.primitive_ints(), 3);
+        // (x − 1)(x − 1 − 2⁻³⁰)
+        let e = Q::new(BigInt::one(), BigInt::one() << 30);
+        let p = UPoly::new(vec![int(-1), int(1)]).mul(&UPoly::new(vec![-(int(1) + e), int(1)]));
+        check(&p.primitive_ints(), 2);
+    }
+
+    #[test]
+    fn wilkinson_20() {
+        let p = (1..=20).fold(UPoly::from_ints(&[1]), |acc, i| {
+            acc.mul(&UPoly::from_ints(&[-i, 1]))
+        });
+        let r = check(&p.primitive_ints(), 20);
+        assert!(r.iter().filter(|x| matches!(x, Isolated::Exact(_))).count() >= 1);
+    }
+
+    #[test]
+    fn shift_and_division() {
+        let mut q = ints(&[1, 2, 1]);
+        taylor_shift_1(&mut q);
+        assert_eq!(q, ints(&[4, 4, 1]));
+        assert_eq!(divide_by_y_minus_1(&ints(&[-1, 0, 1])), ints(&[1, 1]));
+    }
+}

@@ -1,0 +1,156 @@
+//! Exact rational roots from isolating intervals.
+//!
+//! If `u/v` (lowest terms) is a root of the primitive integer polynomial
+//! `aₙxⁿ + … + a₀`, then `v | aₙ` (and `u | a₀`) — the rational root theorem.
+//! Two distinct rationals with denominators at most `|aₙ|` differ by at least
+//! `1/aₙ²`, so once an isolating interval is narrower than `1/aₙ²` it contains
+//! at most one candidate, and that candidate is the *simplest* rational in the
+//! interval (the one of least denominator): it is found from the continued
+//! fraction expansions of the ends, i.e. by descending the Stern–Brocot tree
+//! (Graham, Knuth & Patashnik, *Concrete Mathematics*, §4.5), and tested
+//! exactly.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+use super::descartes::Isolated;
+use super::refine::{Stop, refine_ints, sign_at_ints};
+use crate::domain::Q;
+
+/// The simplest rational in the closed interval between `lo` and `hi` (in
+/// either order): least denominator, and among those least absolute value.
+///
+/// ```
+/// use aeropoly::algo::simplest_rational_between;
+/// use aeropoly::domain::{int, rat};
+/// assert_eq!(simplest_rational_between(&rat(3, 10), &rat(7, 20)), rat(1, 3));
+/// assert_eq!(simplest_rational_between(&rat(-7, 2), &rat(-13, 4)), rat(-7, 2));
+/// assert_eq!(simplest_rational_between(&rat(-1, 2), &rat(5, 3)), int(0));
+/// assert_eq!(simplest_rational_between(&rat(11, 2), &rat(61, 10)), int(6));
+/// ```
+pub fn simplest_rational_between(lo: &Q, hi: &Q) -> Q {
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+    if !lo.is_positive() && !hi.is_negative() {
+        return Q::zero();
+    }
+    if hi.is_negative() {
+        return -simplest_positive(&-hi, &-lo);
+    }
+    simplest_positive(lo, hi)
+}
+
+/// The simplest rational in `[lo, hi]`, `0 < lo ≤ hi`, by continued fractions.
+fn simplest_positive(lo: &Q, hi: &Q) -> Q {
+    // Partial quotients shared by the two ends, then the last one chosen.
+    let mut terms: Vec<BigInt> = Vec::new();
+    let (mut lo, mut hi) = (lo.clone(), hi.clone());
+    let last = loop {
+        let fl = lo.floor();
+        if fl == lo {
+            break lo.to_integer();
+        }
+        let next = fl.to_integer() + 1u32;
+        if Q::from_integer(next.clone()) <= hi {
+            break next;
+        }
+        // fl < lo ≤ hi < fl + 1: recurse on the reciprocals of the fractional
+        // parts, which swaps the ends.
+        terms.push(fl.to_integer());
+        let (l2, h2) = (Q::one() / (&hi - &fl), Q::one() / (&lo - &fl));
+        lo = l2;
+        hi = h2;
+    };
+    terms
+        .into_iter()
+        .rev()
+        .fold(Q::from_integer(last), |acc, t| {
+            Q::from_integer(t) + acc.recip()
+        })
+}
+
+/// Whether `x` is a root of the integer polynomial `a`, with the cheap
+/// divisibility filters of the rational root theorem first.
+pub(crate) fn is_rational_root(a: &[BigInt], x: &Q) -> bool {
+    let (Some(lead), Some(c0)) = (a.last(), a.first()) else {
+        return false;
+    };
+    if x.is_zero() {
+        return c0.is_zero();
+    }
+    if !lead.is_multiple_of(x.denom()) || (!c0.is_zero() && !c0.is_multiple_of(x.numer())) {
+        return false;
+    }
+    sign_at_ints(a, x).is_eq()
+}
+
+/// Decides whether the one root of the square-free primitive integer
+/// polynomial `a` in the bracket `(lo, hi)` is rational: narrows the bracket
+/// below `1/aₙ²` and tests the simplest rational in it. Returns the exact root
+/// or the narrowed bracket.
+pub(crate) fn exact_if_rational(a: &[BigInt], lo: &Q, hi: &Q) -> Isolated {
+    let Some(lead) = a.last() else {
+        return Isolated::Open(lo.clone(), hi.clone());
+    };
+    // |aₙ| < 2^ℓ, so a width ≤ 2^{−2ℓ−1} is below 1/aₙ².
+    let t = 2 * lead.bits() as i64 + 1;
+    let narrowed = refine_ints(a, lo, hi, Stop::Absolute(t))
+        .unwrap_or_else(|| Isolated::Open(lo.clone(), hi.clone()));
+    match narrowed {
+        Isolated::Open(l, h) => {
+            let r = simplest_rational_between(&l, &h);
+            if r > l && r < h && is_rational_root(a, &r) {
+                Isolated::Exact(r)
+            } else {
+                Isolated::Open(l, h)
+            }
+        }
+        exact => exact,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{int, rat};
+    use crate::poly::UPoly;
+
+    #[test]
+    fn simplest_rationals() {
+        assert_eq!(simplest_rational_between(&rat(1, 3), &rat(1, 3)), rat(1, 3));
+        assert_eq!(simplest_rational_between(&rat(2, 5), &rat(3, 5)), rat(1, 2));
+        assert_eq!(simplest_rational_between(&int(3), &int(5)), int(3));
+        assert_eq!(simplest_rational_between(&rat(5, 2), &rat(7, 3)), rat(5, 2));
+        assert_eq!(simplest_rational_between(&rat(0, 1), &rat(1, 1000)), int(0));
+        assert_eq!(
+            simplest_rational_between(&rat(1, 1000), &rat(1, 999)),
+            rat(1, 999)
+        );
+        // 355/113 is the simplest rational within 3e-7 of π.
+        let (lo, hi) = (rat(3_141_592, 1_000_000), rat(3_141_593, 1_000_000));
+        assert_eq!(simplest_rational_between(&lo, &hi), rat(355, 113));
+    }
+
+    #[test]
+    fn detects_rational_roots() {
+        // (3x − 1)(x − 6)(x² − 2)
+        let p = UPoly::from_ints(&[-1, 3])
+            .mul(&UPoly::from_ints(&[-6, 1]))
+            .mul(&UPoly::from_ints(&[-2, 0, 1]));
+        let a = p.primitive_ints();
+        assert_eq!(
+            exact_if_rational(&a, &rat(1, 4), &rat(1, 2)),
+            Isolated::Exact(rat(1, 3))
+        );
+        assert_eq!(
+            exact_if_rational(&a, &int(5), &int(7)),
+            Isolated::Exact(int(6))
+        );
+        assert!(matches!(
+            exact_if_rational(&a, &int(1), &int(2)),
+            Isolated::Open(..)
+        ));
+        assert!(!is_rational_root(&a, &rat(1, 2)));
+        assert!(is_rational_root(&a, &int(6)));
+    }
+}

@@ -1,0 +1,81 @@
+//! The built-in example models: the primer's reference table as model files
+//! (the same files as `examples/*.toml`, compiled in).
+
+/// A built-in model.
+#[derive(Clone, Copy, Debug)]
+pub struct Example {
+    /// Its name, for `aeropoly analyze --example NAME`.
+    pub name: &'static str,
+    /// One line on what it models and what to expect.
+    pub summary: &'static str,
+    /// The model file.
+    pub source: &'static str,
+}
+
+/// The model `aeropoly` analyses when run without arguments.
+pub const DEFAULT_EXAMPLE: &str = "two_segment_aileron";
+
+macro_rules! example {
+    ($name:literal, $summary:literal) => {
+        Example {
+            name: $name,
+            summary: $summary,
+            source: include_str!(concat!("../examples/", $name, ".toml")),
+        }
+    };
+}
+
+/// All built-in models, in the order of the primer's table.
+pub const EXAMPLES: &[Example] = &[
+    example!(
+        "two_segment",
+        "two segments, springs 3K and 2K: Δ = q̄² − 7q̄ + 6, divergence 1"
+    ),
+    example!(
+        "tandem_pair",
+        "tandem pair on springs k and 2k: Δ = q̄² − 4q̄ + 2, divergence 0.5858"
+    ),
+    example!(
+        "three_segment",
+        "three segments, springs 3K, 2K, K: divergence 0.2079"
+    ),
+    example!(
+        "staggered_equilibrium",
+        "swept staggered pair (t = tan Λ free), equilibrium derivation"
+    ),
+    example!(
+        "staggered_coordinates",
+        "swept staggered pair, second set of coordinates"
+    ),
+    example!(
+        "staggered_virtual_work",
+        "swept staggered pair, virtual-work derivation"
+    ),
+    example!(
+        "two_segment_aileron",
+        "two segments with an aileron: lift and roll reversal (the default)"
+    ),
+    example!(
+        "twist_feedback",
+        "two segments with twist feedback gain k (free)"
+    ),
+    example!(
+        "bar_three_springs",
+        "bar on three springs, all symbols free: q_D S C = 2K(a²+ab+b²)/(a−b+3d)"
+    ),
+    example!("typical_section", "typical section, torsion only: q̄_D = 1"),
+    example!(
+        "typical_section_plunge",
+        "typical section with plunge and pitch: singular K_A, q_D = K_T/(S e C_Lα)"
+    ),
+];
+
+/// The built-in model called `name`.
+///
+/// ```
+/// assert!(aeropoly::builtin::example("two_segment").is_some());
+/// assert!(aeropoly::builtin::example("nope").is_none());
+/// ```
+pub fn example(name: &str) -> Option<&'static Example> {
+    EXAMPLES.iter().find(|e| e.name == name)
+}

@@ -1,0 +1,567 @@
+//! The expression language of matrix entries, load vectors and outputs.
+//!
+//! A recursive-descent parser (precedence climbing) over the grammar
+//!
+//! ```text
+//! expr   := term (("+" | "-") term)*
+//! term   := unary (("*" | "/") unary)*
+//! unary  := ("+" | "-") unary | power
+//! power  := atom ("^" integer)?
+//! atom   := number | symbol | "(" expr ")"
+//! ```
+//!
+//! so `-x^2` is `-(x^2)` and `9/10*q` is `(9/10)·q`. Numbers are exact
+//! (`0.4` = 2/5, `1e-3` = 1/1000); powers are non-negative integer literals;
+//! division is only by non-zero constants, keeping every value a polynomial.
+//! Errors carry the byte span inside the expression.
+
+use std::ops::Range;
+
+use num_traits::{ToPrimitive, Zero};
+use thiserror::Error;
+
+use crate::domain::{Q, RationalError, parse_rational};
+use crate::poly::MPoly;
+
+/// Largest exponent accepted after `^`.
+pub const MAX_EXPONENT: u32 = 1000;
+/// Longest expression accepted, in bytes.
+pub const MAX_EXPRESSION_LEN: usize = 100_000;
+
+/// What a name stands for while parsing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Binding {
+    /// A polynomial variable with this index.
+    Var(usize),
+    /// A fixed exact value (a bound parameter).
+    Value(Q),
+    /// A known name that may not appear here (with the reason shown to the user).
+    Forbidden(String),
+}
+
+/// Resolves symbol names; the model builds one per context (matrix entry,
+/// load vector, output).
+pub trait Scope {
+    /// What `name` means here, or `None` if it is unknown.
+    fn resolve(&self, name: &str) -> Option<Binding>;
+    /// All names that would resolve, for "did you mean" hints.
+    fn known_names(&self) -> Vec<String>;
+}
+
+/// Why an expression was rejected.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ExprErrorKind {
+    /// Nothing to parse.
+    #[error("the expression is empty")]
+    Empty,
+    /// The expression exceeds [`MAX_EXPRESSION_LEN`].
+    #[error("the expression is longer than {MAX_EXPRESSION_LEN} bytes")]
+    TooLong,
+    /// A character outside the language.
+    #[error("unexpected character `{0}`")]
+    UnexpectedChar(char),
+    /// The text ended where more was needed.
+    #[error("unexpected end of expression: expected {0}")]
+    UnexpectedEnd(&'static str),
+    /// A token in the wrong place.
+    #[error("unexpected `{found}`: expected {expected}")]
+    UnexpectedToken {
+        /// The token found.
+        found: String,
+        /// What would have been valid.
+        expected: &'static str,
+    },
+    /// Two operands side by side, e.g. `2qbar`.
+    #[error("missing operator before `{0}` (write `*` for a product)")]
+    MissingOperator(String),
+    /// An unclosed or stray parenthesis.
+    #[error("unbalanced parenthesis")]
+    Unbalanced,
+    /// A number that could not be read.
+    #[error("{0}")]
+    Number(RationalError),
+    /// A name that is not a dof, parameter, free symbol or the variable.
+    #[error("unknown symbol `{name}`{}", .suggestion.as_ref().map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default())]
+    UnknownSymbol {
+        /// The name as written.
+        name: String,
+        /// The closest known name, if any is close.
+        suggestion: Option<String>,
+    },
+    /// A known name used where it is not allowed.
+    #[error("`{name}` cannot appear here: {reason}")]
+    Forbidden {
+        /// The name.
+        name: String,
+        /// Why.
+        reason: String,
+    },
+    /// A function call; the language has none (yet).
+    #[error("unknown function `{0}`")]
+    UnknownFunction(String),
+    /// `x^-1`.
+    #[error("negative powers are not allowed (the entries must be polynomials)")]
+    NegativePower,
+    /// `x^0.5` or `x^k`.
+    #[error("a power must be a non-negative integer literal")]
+    NonIntegerPower,
+    /// `x^100000`.
+    #[error("the power {0} exceeds the limit {MAX_EXPONENT}")]
+    PowerTooLarge(String),
+    /// Division by something that is not a constant.
+    #[error(
+        "division by `{0}`, which is not a constant (only division by numbers keeps entries polynomial)"
+    )]
+    DivisionBySymbol(String),
+    /// Division by zero.
+    #[error("division by zero")]
+    DivisionByZero,
+}
+
+/// An expression error and where it is (byte range within the expression).
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{kind} (at column {})", .span.start + 1)]
+pub struct ExprError {
+    /// What is wrong.
+    pub kind: ExprErrorKind,
+    /// Where, as a byte range of the expression text.
+    pub span: Range<usize>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Num(String),
+    Ident(String),
+    Op(char),
+    LParen,
+    RParen,
+}
+
+fn tokenize(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
+    let bytes = src.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        let start = i;
+        if c.is_ascii_whitespace() {
+            i += 1;
+            continue;
+        }
+        if c.is_ascii_digit() || (c == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
+            while i < bytes.len()
+                && (bytes[i].is_ascii_digit() || bytes[i] == b'.' || bytes[i] == b'_')
+            {
+                i += 1;
+            }
+            if i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
+                let mut j = i + 1;
+                if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
+                    j += 1;
+                }
+                if j < bytes.len() && bytes[j].is_ascii_digit() {
+                    i = j;
+                    while i < bytes.len() && bytes[i].is_ascii_digit() {
+                        i += 1;
+                    }
+                }
+            }
+            out.push((Tok::Num(src[start..i].to_string()), start..i));
+            continue;
+        }
+        if c.is_ascii_alphabetic() || c == b'_' {
+            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                i += 1;
+            }
+            out.push((Tok::Ident(src[start..i].to_string()), start..i));
+            continue;
+        }
+        let tok = match c {
+            b'+' | b'-' | b'*' | b'/' | b'^' => Tok::Op(c as char),
+            b'(' => Tok::LParen,
+            b')' => Tok::RParen,
+            _ => {
+                let ch = src[start..].chars().next().unwrap_or('?');
+                return Err(ExprError {
+                    kind: ExprErrorKind::UnexpectedChar(ch),
+                    span: start..start + ch.len_utf8(),
+                });
+            }
+        };
+        i += 1;
+        out.push((tok, start..i));
+    }
+    Ok(out)
+}
+
+struct Parser<'a> {
+    src: &'a str,
+    toks: Vec<(Tok, Range<usize>)>,
+    pos: usize,
+    scope: &'a dyn Scope,
+}
+
+impl Parser<'_> {
+    fn peek(&self) -> Option<&Tok> {
+        self.toks.get(self.pos).map(|t| &t.0)
+    }
+
+    fn span(&self) -> Range<usize> {
+        self.toks
+            .get(self.pos)
+            .map(|t| t.1.clone())
+            .unwrap_or(self.src.len()..self.src.len())
+    }
+
+    fn err<T>(&self, kind: ExprErrorKind, span: Range<usize>) -> Result<T, ExprError> {
+        Err(ExprError { kind, span })
+    }
+
+    fn expr(&mut self) -> Result<MPoly, ExprError> {
+        let mut acc = self.term()?;
+        while let Some(Tok::Op(op @ ('+' | '-'))) = self.peek() {
+            let op = *op;
+            self.pos += 1;
+            let rhs = self.term()?;
+            acc = if op == '+' {
+                acc.add(&rhs)
+            } else {
+                acc.sub(&rhs)
+            };
+        }
+        Ok(acc)
+    }
+
+    fn term(&mut self) -> Result<MPoly, ExprError> {
+        let mut acc = self.unary()?;
+        while let Some(Tok::Op(op @ ('*' | '/'))) = self.peek() {
+            let op = *op;
+            self.pos += 1;
+            let start = self.span().start;
+            let rhs = self.unary()?;
+            let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
+            if op == '*' {
+                acc = acc.mul(&rhs);
+            } else {
+                match rhs.as_constant() {
+                    Some(c) if c.is_zero() => {
+                        return self.err(ExprErrorKind::DivisionByZero, start..end);
+                    }
+                    Some(c) => acc = acc.scale(&(Q::from_integer(1.into()) / c)),
+                    None => {
+                        return self.err(
+                            ExprErrorKind::DivisionBySymbol(self.src[start..end].to_string()),
+                            start..end,
+                        );
+                    }
+                }
+            }
+        }
+        Ok(acc)
+    }
+
+    fn unary(&mut self) -> Result<MPoly, ExprError> {
+        match self.peek() {
+            Some(Tok::Op('-')) => {
+                self.pos += 1;
+                Ok(self.unary()?.neg())
+            }
+            Some(Tok::Op('+')) => {
+                self.pos += 1;
+                self.unary()
+            }
+            _ => self.power(),
+        }
+    }
+
+    fn power(&mut self) -> Result<MPoly, ExprError> {
+        let base = self.atom()?;
+        if let Some(Tok::Op('^')) = self.peek() {
+            self.pos += 1;
+            let e = self.exponent()?;
+            return Ok(base.pow(e));
+        }
+        Ok(base)
+    }
+
+    fn exponent(&mut self) -> Result<u32, ExprError> {
+        let span = self.span();
+        let parens = matches!(self.peek(), Some(Tok::LParen));
+        if parens {
+            self.pos += 1;
+        }
+        let (tok, tspan) = match self.toks.get(self.pos) {
+            Some(t) => t.clone(),
+            None => return self.err(ExprErrorKind::UnexpectedEnd("an exponent"), span),
+        };
+        let e = match tok {
+            Tok::Op('-') => return self.err(ExprErrorKind::NegativePower, tspan),
+            Tok::Num(text) => {
+                if !text.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
+                    return self.err(ExprErrorKind::NonIntegerPower, tspan);
+                }
+                let value: num_bigint::BigUint =
+                    text.replace('_', "").parse().map_err(|_| ExprError {
+                        kind: ExprErrorKind::NonIntegerPower,
+                        span: tspan.clone(),
+                    })?;
+                match value.to_u32().filter(|&e| e <= MAX_EXPONENT) {
+                    Some(e) => e,
+                    None => return self.err(ExprErrorKind::PowerTooLarge(text), tspan),
+                }
+            }
+            _ => return self.err(ExprErrorKind::NonIntegerPower, tspan),
+        };
+        self.pos += 1;
+        if parens {
+            match self.peek() {
+                Some(Tok::RParen) => self.pos += 1,
+                _ => return self.err(ExprErrorKind::NonIntegerPower, self.span()),
+            }
+        }
+        if let Some(Tok::Op('^')) = self.peek() {
+            // x^2^3 is ambiguous to most readers; ask for parentheses.
+            return self.err(
+                ExprErrorKind::UnexpectedToken {
+                    found: "^".into(),
+                    expected: "parentheses around a repeated power",
+                },
+                self.span(),
+            );
+        }
+        Ok(e)
+    }
+
+    fn atom(&mut self) -> Result<MPoly, ExprError> {
+        let (tok, span) = match self.toks.get(self.pos) {
+            Some(t) => t.clone(),
+            None => {
+                return self.err(
+                    ExprErrorKind::UnexpectedEnd("a number, a symbol or `(`"),
+                    self.span(),
+                );
+            }
+        };
+        self.pos += 1;
+        let value = match tok {
+            Tok::Num(text) => {
+                let q = parse_rational(&text).map_err(|e| ExprError {
+                    kind: ExprErrorKind::Number(e),
+                    span: span.clone(),
+                })?;
+                MPoly::constant(q)
+            }
+            Tok::Ident(name) => {
+                if let Some(Tok::LParen) = self.peek() {
+                    return self.err(ExprErrorKind::UnknownFunction(name), span);
+                }
+                match self.scope.resolve(&name) {
+                    Some(Binding::Var(v)) => MPoly::var(v),
+                    Some(Binding::Value(q)) => MPoly::constant(q),
+                    Some(Binding::Forbidden(reason)) => {
+                        return self.err(ExprErrorKind::Forbidden { name, reason }, span);
+                    }
+                    None => {
+                        let suggestion = closest(&name, &self.scope.known_names());
+                        return self.err(ExprErrorKind::UnknownSymbol { name, suggestion }, span);
+                    }
+                }
+            }
+            Tok::LParen => {
+                let inner = self.expr()?;
+                match self.peek() {
+                    Some(Tok::RParen) => self.pos += 1,
+                    _ => return self.err(ExprErrorKind::Unbalanced, span),
+                }
+                inner
+            }
+            Tok::RParen => return self.err(ExprErrorKind::Unbalanced, span),
+            Tok::Op(c) => {
+                return self.err(
+                    ExprErrorKind::UnexpectedToken {
+                        found: c.to_string(),
+                        expected: "a number, a symbol or `(`",
+                    },
+                    span,
+                );
+            }
+        };
+        // Two operands side by side (`2qbar`, `2 (x)`) is a missing operator.
+        if let Some((Tok::Num(t) | Tok::Ident(t), s)) = self.toks.get(self.pos) {
+            return self.err(ExprErrorKind::MissingOperator(t.clone()), s.clone());
+        }
+        if let Some((Tok::LParen, s)) = self.toks.get(self.pos) {
+            return self.err(ExprErrorKind::MissingOperator("(".into()), s.clone());
+        }
+        Ok(value)
+    }
+}
+
+/// Parses `src` into an exact polynomial, resolving names through `scope`.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::model::expr::{parse_expression, Binding, Scope};
+/// use aeropoly::poly::MPoly;
+/// struct OnlyQbar;
+/// impl Scope for OnlyQbar {
+///     fn resolve(&self, n: &str) -> Option<Binding> { (n == "qbar").then_some(Binding::Var(0)) }
+///     fn known_names(&self) -> Vec<String> { vec!["qbar".into()] }
+/// }
+/// let p = parse_expression("-0.5*qbar", &OnlyQbar).unwrap();
+/// assert_eq!(p, MPoly::var(0).scale(&rat(-1, 2)));
+/// assert!(parse_expression("1/qbar", &OnlyQbar).is_err());
+/// ```
+pub fn parse_expression(src: &str, scope: &dyn Scope) -> Result<MPoly, ExprError> {
+    if src.len() > MAX_EXPRESSION_LEN {
+        return Err(ExprError {
+            kind: ExprErrorKind::TooLong,
+            span: 0..0,
+        });
+    }
+    let toks = tokenize(src)?;
+    if toks.is_empty() {
+        return Err(ExprError {
+            kind: ExprErrorKind::Empty,
+            span: 0..src.len(),
+        });
+    }
+    let mut p = Parser {
+        src,
+        toks,
+        pos: 0,
+        scope,
+    };
+    let value = p.expr()?;
+    if let Some((tok, span)) = p.toks.get(p.pos) {
+        let kind = match tok {
+            Tok::RParen => ExprErrorKind::Unbalanced,
+            _ => ExprErrorKind::UnexpectedToken {
+                found: p.src[span.clone()].to_string(),
+                expected: "an operator",
+            },
+        };
+        return Err(ExprError {
+            kind,
+            span: span.clone(),
+        });
+    }
+    Ok(value)
+}
+
+/// The known name closest to `name` by edit distance, if it is close enough
+/// to be a likely typo.
+pub fn closest(name: &str, known: &[String]) -> Option<String> {
+    let limit = (name.chars().count() / 3).max(1);
+    known
+        .iter()
+        .map(|k| (edit_distance(name, k), k))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k.clone())
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{int, rat};
+
+    struct S;
+    impl Scope for S {
+        fn resolve(&self, n: &str) -> Option<Binding> {
+            match n {
+                "qbar" => Some(Binding::Var(0)),
+                "k" => Some(Binding::Var(1)),
+                "G" => Some(Binding::Value(rat(3, 2))),
+                "theta1" => Some(Binding::Forbidden(
+                    "a dof may not appear in a matrix entry".into(),
+                )),
+                _ => None,
+            }
+        }
+        fn known_names(&self) -> Vec<String> {
+            vec!["qbar".into(), "k".into(), "G".into(), "theta1".into()]
+        }
+    }
+
+    fn parse(s: &str) -> Result<MPoly, ExprError> {
+        parse_expression(s, &S)
+    }
+
+    fn kind(s: &str) -> ExprErrorKind {
+        parse(s).unwrap_err().kind
+    }
+
+    #[test]
+    fn precedence_and_exact_numbers() {
+        let q = MPoly::var(0);
+        assert_eq!(parse("-qbar^2").unwrap(), q.mul(&q).neg());
+        assert_eq!(parse("9/10*qbar").unwrap(), q.scale(&rat(9, 10)));
+        assert_eq!(
+            parse("2 - qbar/2").unwrap(),
+            MPoly::constant(int(2)).sub(&q.scale(&rat(1, 2)))
+        );
+        assert_eq!(
+            parse("(1 + qbar)^2").unwrap(),
+            MPoly::constant(int(1)).add(&q).pow(2)
+        );
+        assert_eq!(parse("1e-3").unwrap(), MPoly::constant(rat(1, 1000)));
+        assert_eq!(parse("G*2").unwrap(), MPoly::constant(int(3)));
+        assert_eq!(
+            parse("-2 - k*qbar").unwrap(),
+            MPoly::constant(int(-2)).sub(&MPoly::var(1).mul(&q))
+        );
+        assert_eq!(parse("2^(3)").unwrap(), MPoly::constant(int(8)));
+        assert_eq!(parse("1/(2/3)").unwrap(), MPoly::constant(rat(3, 2)));
+    }
+
+    #[test]
+    fn errors_name_the_problem_and_place() {
+        assert!(matches!(kind("1/qbar"), ExprErrorKind::DivisionBySymbol(s) if s == "qbar"));
+        assert_eq!(kind("1/(qbar-qbar)"), ExprErrorKind::DivisionByZero);
+        assert_eq!(kind("qbar^-1"), ExprErrorKind::NegativePower);
+        assert_eq!(kind("qbar^0.5"), ExprErrorKind::NonIntegerPower);
+        assert_eq!(kind("qbar^k"), ExprErrorKind::NonIntegerPower);
+        assert!(matches!(kind("qbar^5000"), ExprErrorKind::PowerTooLarge(_)));
+        assert!(matches!(kind("2qbar"), ExprErrorKind::MissingOperator(_)));
+        assert_eq!(kind("(1 + qbar"), ExprErrorKind::Unbalanced);
+        assert_eq!(kind("1 + qbar)"), ExprErrorKind::Unbalanced);
+        assert_eq!(kind("  "), ExprErrorKind::Empty);
+        assert!(matches!(kind("1 +"), ExprErrorKind::UnexpectedEnd(_)));
+        assert!(matches!(kind("1 $ 2"), ExprErrorKind::UnexpectedChar('$')));
+        assert!(matches!(
+            kind("theta1 + 1"),
+            ExprErrorKind::Forbidden { .. }
+        ));
+        assert!(matches!(
+            kind("sin(qbar)"),
+            ExprErrorKind::UnknownFunction(_)
+        ));
+        match kind("qbr + 1") {
+            ExprErrorKind::UnknownSymbol { name, suggestion } => {
+                assert_eq!(name, "qbr");
+                assert_eq!(suggestion.as_deref(), Some("qbar"));
+            }
+            k => panic!("{k:?}"),
+        }
+        let e = parse("1 + 2*qbr").unwrap_err();
+        assert_eq!(e.span, 6..9);
+        assert!(e.to_string().contains("column 7"), "{e}");
+        assert!(matches!(kind("1e99999"), ExprErrorKind::Number(_)));
+    }
+}

@@ -1,0 +1,10 @@
+//! Aeroelastic models: the expression language, the TOML model file and the
+//! assembled [`Model`] with K(q̄) as a matrix of exact polynomials.
+
+pub mod expr;
+mod file;
+#[allow(clippy::module_inception)]
+mod model;
+
+pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
+pub use model::{Crossover, Expected, Input, Model, Output, PrintedNumber};

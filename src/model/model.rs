@@ -1,0 +1,144 @@
+//! The assembled model: K(q̄) as a matrix of exact polynomials plus load
+//! cases, outputs and crossovers, independent of how it was written down.
+
+use crate::domain::Q;
+use crate::matrix::Matrix;
+use crate::poly::{MPoly, Symbols};
+
+/// A load case `K(q̄) θ = rhs` per unit input (α₀, δ₀, …).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Input {
+    /// Its name (`[inputs.NAME]`).
+    pub name: String,
+    /// The right-hand side, one polynomial per dof.
+    pub rhs: Vec<MPoly>,
+}
+
+/// An output `y = Σ wᵢ θᵢ + rigid`, linear in the dofs, per unit input.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Output {
+    /// Its name (`[outputs.NAME]`).
+    pub name: String,
+    /// Index into [`Model::inputs`].
+    pub input: usize,
+    /// The weight of each dof (polynomials in q̄ and the free symbols).
+    pub weights: Vec<MPoly>,
+    /// The rigid contribution: the expression with every dof set to zero.
+    pub rigid: MPoly,
+    /// The expression as written.
+    pub expr: String,
+}
+
+/// A comparison of two outputs on the same structure: the crossover
+/// polynomial is N₁ − N₂.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Crossover {
+    /// Indices into [`Model::outputs`].
+    pub outputs: [usize; 2],
+}
+
+/// A number as printed in a reference (e.g. a textbook): its exact value and
+/// the number of decimals it was printed with, which sets the tolerance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PrintedNumber {
+    /// The number as written.
+    pub text: String,
+    /// Its exact value.
+    pub value: Q,
+    /// Decimal places printed (0 for an integer).
+    pub decimals: u32,
+}
+
+/// Printed reference results the analysis is checked against (`[expected]`);
+/// where they disagree with exact algebra, the report says so.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Expected {
+    /// The characteristic polynomial as printed.
+    pub characteristic: Option<(String, MPoly)>,
+    /// The real roots as printed, ascending.
+    pub real_roots: Option<Vec<PrintedNumber>>,
+    /// The divergence value as printed.
+    pub divergence: Option<PrintedNumber>,
+    /// Per output: the numerator and the reversal value as printed.
+    pub outputs: Vec<(String, Option<(String, MPoly)>, Option<PrintedNumber>)>,
+}
+
+/// An aeroelastic model with its aeroelastic stiffness matrix assembled.
+///
+/// Polynomials are [`MPoly`]s whose variable 0 is the model variable (q̄) and
+/// variables 1.. are the free symbols, named by [`Model::symbols`]; bound
+/// parameters have already been substituted exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// A one-line title.
+    pub title: String,
+    /// A longer description, if given.
+    pub description: Option<String>,
+    /// The name of the variable (default `qbar`).
+    pub variable: String,
+    /// Names of the deformation coordinates.
+    pub dofs: Vec<String>,
+    /// Variable names: `[variable, free symbols…]`.
+    pub symbols: Symbols,
+    /// Bound parameters and their exact values, in file order.
+    pub parameters: Vec<(String, Q)>,
+    /// K(q̄), the aeroelastic stiffness matrix.
+    pub stiffness: Matrix<MPoly>,
+    /// K_S and K_A, when the whole of K was given as `structural` and
+    /// `aerodynamic` parts (top level or elements), so that K = K_S − q̄ K_A.
+    pub parts: Option<(Matrix<MPoly>, Matrix<MPoly>)>,
+    /// Load cases.
+    pub inputs: Vec<Input>,
+    /// Outputs.
+    pub outputs: Vec<Output>,
+    /// Crossovers.
+    pub crossovers: Vec<Crossover>,
+    /// Printed reference results to check, if any.
+    pub expected: Option<Expected>,
+}
+
+impl Model {
+    /// A model `K = K_S − q̄ K_A` from rational matrices, with no inputs.
+    ///
+    /// ```
+    /// use aeropoly::{domain::int, matrix::Matrix, model::Model};
+    /// let ks = Matrix::from_rows(vec![vec![int(5), int(-2)], vec![int(-2), int(2)]]).unwrap();
+    /// let ka = Matrix::identity(2);
+    /// let m = Model::from_parts("two segments", &["theta1", "theta2"], &ks, &ka);
+    /// assert_eq!(m.stiffness.get(0, 0).to_text(&m.symbols), "-qbar + 5");
+    /// ```
+    pub fn from_parts(
+        title: &str,
+        dofs: &[&str],
+        structural: &Matrix<Q>,
+        aerodynamic: &Matrix<Q>,
+    ) -> Model {
+        let ks = structural.map(|q| MPoly::constant(q.clone()));
+        let ka = aerodynamic.map(|q| MPoly::constant(q.clone()));
+        let k = ks.add(&ka.scale(&MPoly::var(0).neg()));
+        Model {
+            title: title.to_string(),
+            description: None,
+            variable: "qbar".into(),
+            dofs: dofs.iter().map(|s| s.to_string()).collect(),
+            symbols: Symbols::new(vec!["qbar".into()]),
+            parameters: Vec::new(),
+            stiffness: k,
+            parts: Some((ks, ka)),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+            crossovers: Vec::new(),
+            expected: None,
+        }
+    }
+
+    /// Number of degrees of freedom.
+    pub fn size(&self) -> usize {
+        self.dofs.len()
+    }
+
+    /// Names of the free symbols (unbound parameters).
+    pub fn free_symbols(&self) -> &[String] {
+        &self.symbols.names()[1..]
+    }
+}

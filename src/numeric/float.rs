@@ -1,0 +1,187 @@
+//! Exact conversions between ℚ and `f64`.
+//!
+//! [`q_to_f64`] rounds correctly (to nearest, ties to even): with `n/d` the
+//! magnitude, it forms the integer quotient `⌊n·2^s/d⌋` carrying at least two
+//! bits beyond the 53-bit significand (or beyond the subnormal grid), keeps a
+//! sticky bit for a non-zero remainder, and rounds once. Only integer bit
+//! operations are used, so numerators and denominators of any size work
+//! (dividing two separately converted `f64`s would overflow or round twice).
+
+use num_bigint::{BigInt, Sign};
+use num_integer::Integer;
+use num_traits::{ToPrimitive, Zero};
+
+use crate::domain::Q;
+
+/// The `f64` nearest to `q` (ties to even). Values beyond the `f64` range
+/// give `±∞`; values below half the smallest subnormal give `±0`.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::numeric::q_to_f64;
+/// assert_eq!(q_to_f64(&rat(1, 3)), 1.0 / 3.0);
+/// assert_eq!(q_to_f64(&rat(-7, 2)), -3.5);
+/// ```
+pub fn q_to_f64(q: &Q) -> f64 {
+    let negative = q.numer().sign() == Sign::Minus;
+    let n = q.numer().magnitude();
+    let d = q.denom().magnitude();
+    if n.is_zero() {
+        return 0.0;
+    }
+    // 2^{e−1} ≤ n/d < 2^{e+1} with e = ℓ(n) − ℓ(d).
+    let e = n.bits() as i64 - d.bits() as i64;
+    let magnitude = if e > 1025 {
+        f64::INFINITY
+    } else if e < -1077 {
+        0.0
+    } else {
+        // Quotient with 55–56 bits: n·2^s/d ∈ [2^{54}, 2^{56}).
+        let s = 55 - e;
+        let (num, den) = if s >= 0 {
+            (n << s as usize, d.clone())
+        } else {
+            (n.clone(), d << (-s) as usize)
+        };
+        let (quot, rem) = num.div_rem(&den);
+        round_to_f64(&quot, !rem.is_zero(), -s)
+    };
+    if negative { -magnitude } else { magnitude }
+}
+
+/// Rounds `(quot + δ)·2^{exp}` to the nearest `f64`, `0 ≤ δ < 1` with
+/// `sticky = (δ > 0)`, for `quot ≥ 2^{54}`.
+fn round_to_f64(quot: &num_bigint::BigUint, sticky: bool, exp: i64) -> f64 {
+    let bits = quot.bits() as i64;
+    // Exponent of the leading bit, then of the last kept bit (normal or
+    // subnormal grid).
+    let lead = bits - 1 + exp;
+    let lsb = (lead - 52).max(-1074);
+    let drop = (lsb - exp) as u64; // ≥ 2 here
+    let kept = quot >> drop as usize;
+    let rest = quot - (&kept << drop as usize);
+    let half = num_bigint::BigUint::from(1u32) << (drop - 1) as usize;
+    let mut m = kept.to_u64().unwrap_or(u64::MAX);
+    let round_up = match rest.cmp(&half) {
+        std::cmp::Ordering::Greater => true,
+        std::cmp::Ordering::Equal => sticky || m & 1 == 1,
+        std::cmp::Ordering::Less => false,
+    };
+    if round_up {
+        m += 1;
+    }
+    let mut lsb = lsb;
+    if m == 1 << 53 {
+        m >>= 1;
+        lsb += 1;
+    }
+    if m == 0 {
+        return 0.0;
+    }
+    if m >= 1 << 52 {
+        let biased = lsb + 52 + 1023;
+        if biased >= 2047 {
+            return f64::INFINITY;
+        }
+        f64::from_bits(((biased as u64) << 52) | (m - (1 << 52)))
+    } else {
+        // Subnormal (lsb = −1074): the significand is the bit pattern.
+        f64::from_bits(m)
+    }
+}
+
+/// The exact rational value of a finite `f64` (`None` for NaN and ±∞).
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::numeric::f64_to_q;
+/// assert_eq!(f64_to_q(0.375), Some(rat(3, 8)));
+/// assert_eq!(f64_to_q(f64::NAN), None);
+/// ```
+pub fn f64_to_q(x: f64) -> Option<Q> {
+    if !x.is_finite() {
+        return None;
+    }
+    let bits = x.to_bits();
+    let negative = bits >> 63 == 1;
+    let biased = ((bits >> 52) & 0x7ff) as i64;
+    let frac = bits & ((1 << 52) - 1);
+    let (m, e) = if biased == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1 << 52), biased - 1075)
+    };
+    let m = BigInt::from(m);
+    let v = if e >= 0 {
+        Q::from_integer(m << e as usize)
+    } else {
+        Q::new(m, BigInt::from(1) << (-e) as usize)
+    };
+    Some(if negative { -v } else { v })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{int, rat};
+
+    #[test]
+    fn round_trips_and_rounding() {
+        for x in [
+            0.1,
+            -2.5,
+            1e300,
+            -1e-300,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1.0 / 3.0,
+            123456789.123,
+            2.225073858507201e-308,
+        ] {
+            assert_eq!(q_to_f64(&f64_to_q(x).unwrap()), x, "{x}");
+        }
+        assert_eq!(q_to_f64(&rat(1, 10)), 0.1);
+        assert_eq!(q_to_f64(&rat(2, 3)), 2.0 / 3.0);
+        assert_eq!(q_to_f64(&int(0)), 0.0);
+        assert_eq!(f64_to_q(-0.0), Some(int(0)));
+        assert_eq!(f64_to_q(f64::INFINITY), None);
+    }
+
+    #[test]
+    fn ties_go_to_even() {
+        let one = BigInt::from(1);
+        // 1 + 2⁻⁵³ is halfway between 1 and 1 + 2⁻⁵²: rounds to 1.
+        let q = Q::new((&one << 53usize) + 1, &one << 53usize);
+        assert_eq!(q_to_f64(&q), 1.0);
+        // 1 + 3·2⁻⁵³ is halfway between 1 + 2⁻⁵² and 1 + 2⁻⁵¹: rounds up.
+        let q = Q::new((&one << 53usize) + 3, &one << 53usize);
+        assert_eq!(q_to_f64(&q), 1.0 + 2.0 * f64::EPSILON);
+        // Just above a tie rounds up.
+        let q = Q::new((&one << 80usize) + (&one << 27usize) + 1, &one << 80usize);
+        assert_eq!(q_to_f64(&q), 1.0 + f64::EPSILON);
+    }
+
+    #[test]
+    fn extremes() {
+        let huge = Q::from_integer(BigInt::from(10).pow(400u32));
+        assert_eq!(q_to_f64(&huge), f64::INFINITY);
+        assert_eq!(q_to_f64(&-huge.clone()), f64::NEG_INFINITY);
+        assert_eq!(q_to_f64(&huge.recip()), 0.0);
+        // Huge numerator and denominator with a moderate ratio.
+        let big = BigInt::from(7).pow(2000u32);
+        assert_eq!(q_to_f64(&Q::new(&big * 3, &big * 4)), 0.75);
+        // Subnormal: 3·2⁻¹⁰⁷⁴.
+        let sub = Q::new(BigInt::from(3), BigInt::from(1) << 1074usize);
+        assert_eq!(q_to_f64(&sub), 3.0 * 5e-324);
+        // Half the smallest subnormal ties to 0; slightly more rounds up.
+        let half = Q::new(BigInt::from(1), BigInt::from(1) << 1075usize);
+        assert_eq!(q_to_f64(&half), 0.0);
+        let more = Q::new(BigInt::from(3), BigInt::from(1) << 1076usize);
+        assert_eq!(q_to_f64(&more), 5e-324);
+        // Largest finite and the overflow threshold.
+        assert_eq!(q_to_f64(&f64_to_q(f64::MAX).unwrap()), f64::MAX);
+        let two1024 = Q::from_integer(BigInt::from(1) << 1024usize);
+        assert_eq!(q_to_f64(&two1024), f64::INFINITY);
+    }
+}

@@ -1,0 +1,63 @@
+//! Reports: the analysis written for people (text) and for programs (JSON).
+//! Reports build strings; only the CLI writes them anywhere.
+
+pub mod json;
+pub mod text;
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+use crate::analysis::ParamPoly;
+use crate::domain::{Q, format_rational};
+use crate::poly::{MPoly, Symbols, UPoly};
+
+/// Each coefficient of a polynomial in q̄ as an exact string, ascending:
+/// `"-7"`, `"9/10"`, or with free symbols `"10*t - 3"`.
+pub fn coefficient_strings(p: &ParamPoly, symbols: &Symbols) -> Vec<String> {
+    p.coeffs()
+        .iter()
+        .map(|c| match c.as_constant() {
+            Some(q) => format_rational(&q),
+            None => c.to_text(symbols),
+        })
+        .collect()
+}
+
+/// The rational content `c` and primitive part `P` with `p = c·P`: `P` has
+/// coprime integer coefficients (over every term of every coefficient) and a
+/// positive leading numeric coefficient.
+pub fn primitive(p: &ParamPoly) -> (Q, ParamPoly) {
+    let mut num = BigInt::zero();
+    let mut den = BigInt::one();
+    for c in p.coeffs() {
+        for (_, q) in c.terms() {
+            num = num.gcd(q.numer());
+            den = den.lcm(q.denom());
+        }
+    }
+    if num.is_zero() {
+        return (Q::zero(), ParamPoly::zero());
+    }
+    let mut content = Q::new(num, den);
+    let lead_sign_negative = p
+        .lead()
+        .terms()
+        .next_back()
+        .is_some_and(|(_, q)| q.is_negative());
+    if lead_sign_negative {
+        content = -content;
+    }
+    let inv = Q::one() / &content;
+    (content, p.map(|c| c.scale(&inv)))
+}
+
+/// Plain text of a polynomial in the variable.
+pub fn poly_text(p: &ParamPoly, var: &str, symbols: &Symbols) -> String {
+    p.to_text(var, symbols)
+}
+
+/// A polynomial with rational coefficients as a [`ParamPoly`].
+pub fn param(p: &UPoly<Q>) -> ParamPoly {
+    p.map(|c| MPoly::constant(c.clone()))
+}

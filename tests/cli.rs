@@ -1,0 +1,207 @@
+//! The command line as a user runs it: the default report, the examples,
+//! JSON output, and bad input (every file in `tests/broken/` names its
+//! expected message on its first line) giving exit status 2 and a message
+//! that names the file, line, column and entry.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn aeropoly(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn no_arguments_prints_the_default_report() {
+    let o = aeropoly(&[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s = stdout(&o);
+    assert!(s.contains("Two-segment wing, outboard aileron"), "{s}");
+    assert!(s.contains("Δ = qbar^2 - 3*qbar + 1"), "{s}");
+    assert!(s.contains("reversal: qbar_R = 0.1562"), "{s}");
+    assert!(s.contains("Divergence: qbar_D = 0.381966"), "{s}");
+}
+
+#[test]
+fn examples_are_listed_and_runnable() {
+    let o = aeropoly(&["examples"]);
+    assert!(o.status.success());
+    let list = stdout(&o);
+    for ex in aeropoly::builtin::EXAMPLES {
+        assert!(list.contains(ex.name));
+        let run = aeropoly(&["analyze", "--example", ex.name]);
+        assert!(run.status.success(), "{}: {}", ex.name, stderr(&run));
+        assert!(!stdout(&run).contains("DISAGREES"), "{}", ex.name);
+    }
+    let missing = aeropoly(&["analyze", "--example", "nope"]);
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(stderr(&missing).contains("there is no built-in example `nope`"));
+}
+
+#[test]
+fn json_report_follows_the_contract() {
+    let o = aeropoly(&[
+        "analyze",
+        "--example",
+        "two_segment_aileron",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
+    assert_eq!(v["variable"], "qbar");
+    assert_eq!(v["dofs"], serde_json::json!(["theta1", "theta2"]));
+    assert_eq!(
+        v["characteristic"]["coefficients"],
+        serde_json::json!(["1", "-3", "1"])
+    );
+    assert_eq!(
+        v["characteristic"]["primitive"],
+        serde_json::json!(["1", "-3", "1"])
+    );
+    assert_eq!(
+        v["outputs"]["lift"]["numerator"],
+        serde_json::json!(["2/5", "-27/10", "9/10"])
+    );
+    assert_eq!(v["outputs"]["lift"]["rigid"], serde_json::json!(["2/5"]));
+    assert!((v["outputs"]["lift"]["reversal"].as_f64().unwrap() - 0.1563).abs() < 1e-4);
+    assert_eq!(
+        v["responses"]["outboard"]["theta1"],
+        serde_json::json!(["0", "-1/2"])
+    );
+    let roots = v["real_roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    assert_eq!(roots[0]["class"], "entry");
+    assert_eq!(roots[0]["index_below"], 0);
+    assert_eq!(roots[0]["index_above"], 1);
+    let bracket = roots[0]["bracket"].as_array().unwrap();
+    let lo = aeropoly::domain::parse_rational(bracket[0].as_str().unwrap()).unwrap();
+    let hi = aeropoly::domain::parse_rational(bracket[1].as_str().unwrap()).unwrap();
+    assert!(lo < hi);
+    assert_eq!(
+        v["crossovers"][0]["outputs"],
+        serde_json::json!(["roll_outboard", "roll_inboard"])
+    );
+    assert!(v["divergence"]["qbar"].as_f64().is_some());
+    assert_eq!(v["divergence"]["mode"].as_array().unwrap().len(), 2);
+    for key in ["parse", "determinant", "roots", "total"] {
+        assert!(v["timings_ms"][key].as_f64().is_some(), "{key}");
+    }
+    assert!(v["warnings"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn free_symbols_print_as_expressions_and_set_binds_them() {
+    let o = aeropoly(&[
+        "analyze",
+        "--example",
+        "staggered_equilibrium",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(
+        v["characteristic"]["coefficients"],
+        serde_json::json!(["1", "10*t - 3", "1"])
+    );
+    assert!(v["real_roots"].is_null());
+    let o = aeropoly(&[
+        "analyze",
+        "--example",
+        "twist_feedback",
+        "--set",
+        "k=-2",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(
+        v["characteristic"]["coefficients"],
+        serde_json::json!(["6", "-3", "1"])
+    );
+    assert_eq!(v["real_roots"], serde_json::json!([]));
+    assert!((v["complex_roots"][0]["re"].as_f64().unwrap() - 1.5).abs() < 1e-12);
+    assert!((v["complex_roots"][0]["im"].as_f64().unwrap() - 1.9365).abs() < 1e-4);
+    assert!(v["divergence"].is_null());
+    let bad = aeropoly(&["analyze", "--example", "twist_feedback", "--set", "kk=1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(
+        stderr(&bad).contains("did you mean `k`?"),
+        "{}",
+        stderr(&bad)
+    );
+    let bad = aeropoly(&["analyze", "--example", "twist_feedback", "--set", "k=abc"]);
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn textbook_normalisation_of_modes() {
+    let o = aeropoly(&[
+        "analyze",
+        "--example",
+        "two_segment",
+        "--normalize",
+        "last",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["real_roots"][1]["mode"], serde_json::json!([-2.0, 1.0]));
+    assert_eq!(v["real_roots"][1]["strain_energy_exact"], "15");
+    assert_eq!(v["real_roots"][0]["strain_energy_exact"], "5/8");
+    assert_eq!(v["divergence"]["strain_energy"], 0.625);
+}
+
+#[test]
+fn missing_file_is_a_clear_error() {
+    let o = aeropoly(&["analyze", "/no/such/model.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: /no/such/model.toml: cannot read the model file"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn broken_models_give_located_messages_and_status_2() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/broken");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    assert!(files.len() >= 25, "only {} broken models", files.len());
+    let mut failures = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let expected = text
+            .lines()
+            .next()
+            .and_then(|l| l.strip_prefix("# error: "))
+            .expect("first line names the error");
+        let path = f.display().to_string();
+        let o = aeropoly(&["analyze", &path]);
+        let err = stderr(&o);
+        let want = format!("error: {path}:{expected}");
+        if o.status.code() != Some(2) || !err.starts_with(&want) {
+            failures.push(format!(
+                "{}:\n  want {want}\n  got  {err} (status {:?})",
+                f.display(),
+                o.status.code()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,213 @@
+//! Properties of the exact real-root engine: certified brackets, agreement
+//! with Sturm counts, multiplicities that multiply back; plus the reference
+//! polynomials (x⁴ − 7x³ + 7x − 1, the degree-N chain polynomial, the
+//! feedback model).
+
+use std::cmp::Ordering;
+use std::time::Instant;
+
+use aeropoly::algo::{
+    RealRoot, count_real_roots_in, real_roots, sign_at, square_free_decomposition,
+    square_free_part, sturm_count, sturm_count_all,
+};
+use aeropoly::domain::{Q, int, rat};
+use aeropoly::numeric::{complex_roots, q_to_f64};
+use aeropoly::poly::UPoly;
+use num_bigint::BigInt;
+use num_traits::One;
+use proptest::prelude::*;
+
+/// Every bracket certified by exact signs of the square-free part, brackets
+/// disjoint and ascending, count equal to Sturm's.
+fn check_roots(p: &UPoly<Q>) -> Vec<RealRoot> {
+    let r = real_roots(p);
+    let sqf = square_free_part(p);
+    for x in &r {
+        match &x.exact {
+            Some(e) => {
+                assert!(x.lo == *e && x.hi == *e);
+                assert_eq!(sign_at(&sqf, e), Ordering::Equal);
+                assert_eq!(sign_at(p, e), Ordering::Equal);
+            }
+            None => {
+                assert!(x.lo < x.hi);
+                let (sl, sh) = (sign_at(&sqf, &x.lo), sign_at(&sqf, &x.hi));
+                assert!(sl.is_ne() && sh.is_ne() && sl != sh, "bracket {x:?}");
+                assert_eq!(sturm_count(p, &x.lo, &x.hi), 1);
+            }
+        }
+        assert!(x.multiplicity >= 1);
+    }
+    for w in r.windows(2) {
+        assert!(w[0].hi < w[1].lo, "overlap {w:?}");
+    }
+    assert_eq!(r.len(), sturm_count_all(p));
+    r
+}
+
+fn lin(a: &Q) -> UPoly<Q> {
+    UPoly::new(vec![-a.clone(), Q::one()])
+}
+
+/// A root chosen from integers, simple fractions like 2/3, and near-clustered
+/// pairs a, a + 2⁻²⁰.
+fn root_strategy() -> impl Strategy<Value = Vec<Q>> {
+    prop_oneof![
+        (-20i64..20).prop_map(|a| vec![int(a)]),
+        (-20i64..20, 1i64..10).prop_map(|(a, b)| vec![rat(a, b)]),
+        (-8i64..8).prop_map(|a| {
+            let e = Q::new(BigInt::one(), BigInt::one() << 20usize);
+            vec![int(a), int(a) + e]
+        }),
+    ]
+}
+
+fn poly_strategy() -> impl Strategy<Value = (UPoly<Q>, Vec<(Q, usize)>)> {
+    (
+        prop::collection::vec((root_strategy(), 1usize..4), 0..6),
+        prop::collection::vec(-9i64..10, 0..6),
+        -5i64..6,
+    )
+        .prop_filter_map("zero", |(roots, extra, scale)| {
+            let mut p = UPoly::constant(int(scale));
+            let mut known = Vec::new();
+            for (rs, m) in roots {
+                for r in rs {
+                    p = p.mul(&lin(&r).pow(m as u32));
+                    known.push((r, m));
+                }
+            }
+            // A random extra factor (possibly with irrational/complex roots).
+            let extra = UPoly::from_ints(&extra);
+            if !extra.is_zero() {
+                p = p.mul(&extra);
+            }
+            (!p.is_zero() && p.degree().unwrap_or(0) <= 30).then_some((p, known))
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn brackets_are_certified((p, known) in poly_strategy()) {
+        let r = check_roots(&p);
+        // Every planted rational root is found exactly, with at least its
+        // planted multiplicity (the extra factor may add to it).
+        for (root, m) in &known {
+            let hit = r.iter().find(|x| x.exact.as_ref() == Some(root));
+            prop_assert!(hit.is_some(), "missing {root}");
+            prop_assert!(hit.unwrap().multiplicity >= *m);
+        }
+        // Multiplicities multiply back.
+        let rebuilt = square_free_decomposition(&p)
+            .iter()
+            .fold(UPoly::constant(p.content()), |acc, f| acc.mul(&f.factor.pow(f.multiplicity as u32)));
+        prop_assert_eq!(rebuilt, p.clone());
+        // Root-count agreement with complex roots: the degree is accounted for.
+        let deg_real: usize = r.iter().map(|x| x.multiplicity).sum();
+        let deg_cplx: usize = complex_roots(&p).iter().map(|z| 2 * z.multiplicity).sum();
+        prop_assert_eq!(deg_real + deg_cplx, p.degree().unwrap_or(0));
+    }
+
+    #[test]
+    fn interval_counts_match_sturm((p, _) in poly_strategy(), a in -30i64..30, b in 1i64..40, d in 1i64..7) {
+        let lo = rat(a, d);
+        let hi = &lo + rat(b, d);
+        // (lo, hi) open vs (lo, hi] half-open: differ by whether hi is a root.
+        let at_hi = usize::from(sign_at(&p, &hi).is_eq());
+        prop_assert_eq!(count_real_roots_in(&p, &lo, &hi) + at_hi, sturm_count(&p, &lo, &hi));
+    }
+}
+
+#[test]
+fn x4_minus_7x3_plus_7x_minus_1() {
+    let p = UPoly::from_ints(&[-1, 7, 0, -7, 1]);
+    let r = check_roots(&p);
+    assert_eq!(r.len(), 4);
+    // (x − 1)(x + 1)(x² − 7x + 1): ±1 exact, (7 ± 3√5)/2 bracketed.
+    assert_eq!(r[0].exact, Some(int(-1)));
+    assert_eq!(r[2].exact, Some(int(1)));
+    let big = (7.0 + 3.0 * 5f64.sqrt()) / 2.0;
+    assert!((q_to_f64(&r[3].midpoint()) - big).abs() <= 1e-15 * big);
+    assert!((q_to_f64(&r[3].midpoint()) - 6.854).abs() < 1e-3);
+}
+
+#[test]
+fn feedback_model_roots() {
+    let r = check_roots(&UPoly::from_ints(&[6, -7, 1]));
+    let exact: Vec<Option<Q>> = r.iter().map(|x| x.exact.clone()).collect();
+    assert_eq!(exact, vec![Some(int(1)), Some(int(6))]);
+    // With gain k = −2: q̄² − 3q̄ + 6, roots 1.5 ± 1.9365i.
+    let p = UPoly::from_ints(&[6, -3, 1]);
+    assert!(real_roots(&p).is_empty());
+    let z = complex_roots(&p);
+    assert_eq!(z.len(), 1);
+    assert!((z[0].re - 1.5).abs() < 1e-14 && (z[0].im - 1.9365).abs() < 1e-4);
+}
+
+#[test]
+fn cubic_reference_roots() {
+    let r = check_roots(&UPoly::from_ints(&[-3, 18, -18, 4]));
+    let got: Vec<f64> = r.iter().map(|x| q_to_f64(&x.midpoint())).collect();
+    for (g, e) in got.iter().zip([0.2079, 1.1471, 3.1450]) {
+        assert!((g - e).abs() < 1e-4, "{got:?}");
+    }
+}
+
+/// det(T − x·I), T = tridiag(−1, 2, −1) of order N with last diagonal 1.
+fn chain(n: usize) -> UPoly<Q> {
+    let two_minus_x = UPoly::from_ints(&[2, -1]);
+    let (mut prev, mut cur) = (UPoly::from_ints(&[1]), UPoly::from_ints(&[1]));
+    for k in 1..=n {
+        let diag = if k == n {
+            UPoly::from_ints(&[1, -1])
+        } else {
+            two_minus_x.clone()
+        };
+        let next = if k == 1 {
+            diag
+        } else {
+            diag.mul(&cur).sub(&prev)
+        };
+        prev = cur;
+        cur = next;
+    }
+    cur
+}
+
+fn check_chain(n: usize) -> f64 {
+    let p = chain(n);
+    let start = Instant::now();
+    let r = real_roots(&p);
+    let secs = start.elapsed().as_secs_f64();
+    assert_eq!(r.len(), n);
+    let lowest = q_to_f64(&r[0].midpoint());
+    let s = (std::f64::consts::PI / (4 * n + 2) as f64).sin();
+    let expect = 4.0 * s * s;
+    assert!(
+        (lowest - expect).abs() <= 1e-14 * expect,
+        "{lowest} vs {expect}"
+    );
+    for (k, x) in r.iter().enumerate() {
+        let s = ((2 * k + 1) as f64 * std::f64::consts::PI / (4 * n + 2) as f64).sin();
+        let e = 4.0 * s * s;
+        assert!((q_to_f64(&x.midpoint()) - e).abs() <= 1e-13 * e.max(1e-3));
+    }
+    secs
+}
+
+#[test]
+fn chain_polynomial_degree_200() {
+    let secs = check_chain(200);
+    eprintln!("chain N=200: isolate+refine {secs:.3} s");
+}
+
+#[test]
+#[ignore = "timing; run with --ignored in release"]
+fn chain_polynomial_timings() {
+    for n in [100, 200, 400] {
+        let secs = check_chain(n);
+        eprintln!("chain N={n}: isolate+refine {secs:.3} s");
+    }
+}
