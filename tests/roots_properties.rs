@@ -7,8 +7,8 @@ use std::cmp::Ordering;
 use std::time::Instant;
 
 use aeropoly::algo::{
-    RealRoot, count_real_roots_in, real_roots, sign_at, square_free_decomposition,
-    square_free_part, sturm_count, sturm_count_all,
+    RealRoot, count_real_roots_in, real_roots, sign_at, square_free_decomposition, square_free_part, sturm_count,
+    sturm_count_all,
 };
 use aeropoly::domain::{Q, int, rat};
 use aeropoly::numeric::{complex_roots, q_to_f64};
@@ -165,11 +165,7 @@ fn chain(n: usize) -> UPoly<Q> {
         } else {
             two_minus_x.clone()
         };
-        let next = if k == 1 {
-            diag
-        } else {
-            diag.mul(&cur).sub(&prev)
-        };
+        let next = if k == 1 { diag } else { diag.mul(&cur).sub(&prev) };
         prev = cur;
         cur = next;
     }
@@ -185,10 +181,7 @@ fn check_chain(n: usize) -> f64 {
     let lowest = q_to_f64(&r[0].midpoint());
     let s = (std::f64::consts::PI / (4 * n + 2) as f64).sin();
     let expect = 4.0 * s * s;
-    assert!(
-        (lowest - expect).abs() <= 1e-14 * expect,
-        "{lowest} vs {expect}"
-    );
+    assert!((lowest - expect).abs() <= 1e-14 * expect, "{lowest} vs {expect}");
     for (k, x) in r.iter().enumerate() {
         let s = ((2 * k + 1) as f64 * std::f64::consts::PI / (4 * n + 2) as f64).sin();
         let e = 4.0 * s * s;

@@ -96,7 +96,7 @@ mod tests {
         assert!(int(1000) < Q::from_integer(BigInt::from(1) << k as usize));
         assert!(k <= 12);
         let m = nonzero_root_lower_bound_log2(&p);
-        assert!(m >= 10 && m <= 14);
+        assert!((10..=14).contains(&m));
         assert_eq!(root_bound_log2(&UPoly::zero()), 0);
         assert_eq!(root_bound_log2(&UPoly::from_ints(&[3])), 0);
         assert_eq!(root_bound_log2(&UPoly::from_ints(&[0, 0, 7])), 0);

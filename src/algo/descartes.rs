@@ -145,11 +145,7 @@ fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
             1 => out.push(Isolated::Open(to_x(&c, j), to_x(&(&c + 1u32), j))),
             _ => {
                 let d = poly.len() - 1;
-                let mut left: Vec<BigInt> = poly
-                    .into_iter()
-                    .enumerate()
-                    .map(|(i, c)| c << (d - i))
-                    .collect();
+                let mut left: Vec<BigInt> = poly.into_iter().enumerate().map(|(i, c)| c << (d - i)).collect();
                 left = remove_two_content(left);
                 let mut right = left.clone();
                 taylor_shift_1(&mut right);
@@ -225,11 +221,7 @@ pub(crate) fn taylor_shift_1(q: &mut [BigInt]) {
 
 /// Divides out the largest power of two dividing every coefficient.
 fn remove_two_content(mut q: Vec<BigInt>) -> Vec<BigInt> {
-    let t = q
-        .iter()
-        .filter_map(BigInt::trailing_zeros)
-        .min()
-        .unwrap_or(0);
+    let t = q.iter().filter_map(BigInt::trailing_zeros).min().unwrap_or(0);
     if t > 0 {
         for c in q.iter_mut() {
             *c >>= t as usize;
@@ -285,10 +277,7 @@ mod tests {
         assert!(isolate_real_roots(&[]).is_empty());
         assert!(isolate_real_roots(&ints(&[7])).is_empty());
         assert!(isolate_real_roots(&ints(&[1, 0, 1])).is_empty());
-        assert_eq!(
-            isolate_real_roots(&ints(&[0, 0, 5])),
-            vec![Isolated::Exact(int(0))]
-        );
+        assert_eq!(isolate_real_roots(&ints(&[0, 0, 5])), vec![Isolated::Exact(int(0))]);
     }
 
     #[test]
@@ -309,9 +298,7 @@ mod tests {
 
     #[test]
     fn repeated_and_clustered_roots() {
-        let a = UPoly::from_ints(&[-1, 1])
-            .pow(3)
-            .mul(&UPoly::from_ints(&[-2, 0, 1]));
+        let a = UPoly::from_ints(&[-1, 1]).pow(3).mul(&UPoly::from_ints(&[-2, 0, 1]));
         check(&a.primitive_ints(), 3);
         // (x − 1)(x − 1 − 2⁻³⁰)
         let e = Q::new(BigInt::one(), BigInt::one() << 30);
@@ -321,9 +308,7 @@ mod tests {
 
     #[test]
     fn wilkinson_20() {
-        let p = (1..=20).fold(UPoly::from_ints(&[1]), |acc, i| {
-            acc.mul(&UPoly::from_ints(&[-i, 1]))
-        });
+        let p = (1..=20).fold(UPoly::from_ints(&[1]), |acc, i| acc.mul(&UPoly::from_ints(&[-i, 1])));
         let r = check(&p.primitive_ints(), 20);
         assert!(r.iter().filter(|x| matches!(x, Isolated::Exact(_))).count() >= 1);
     }

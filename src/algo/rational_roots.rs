@@ -64,9 +64,7 @@ fn simplest_positive(lo: &Q, hi: &Q) -> Q {
     terms
         .into_iter()
         .rev()
-        .fold(Q::from_integer(last), |acc, t| {
-            Q::from_integer(t) + acc.recip()
-        })
+        .fold(Q::from_integer(last), |acc, t| Q::from_integer(t) + acc.recip())
 }
 
 /// Whether `x` is a root of the integer polynomial `a`, with the cheap
@@ -94,8 +92,7 @@ pub(crate) fn exact_if_rational(a: &[BigInt], lo: &Q, hi: &Q) -> Isolated {
     };
     // |aₙ| < 2^ℓ, so a width ≤ 2^{−2ℓ−1} is below 1/aₙ².
     let t = 2 * lead.bits() as i64 + 1;
-    let narrowed = refine_ints(a, lo, hi, Stop::Absolute(t))
-        .unwrap_or_else(|| Isolated::Open(lo.clone(), hi.clone()));
+    let narrowed = refine_ints(a, lo, hi, Stop::Absolute(t)).unwrap_or_else(|| Isolated::Open(lo.clone(), hi.clone()));
     match narrowed {
         Isolated::Open(l, h) => {
             let r = simplest_rational_between(&l, &h);
@@ -122,10 +119,7 @@ mod tests {
         assert_eq!(simplest_rational_between(&int(3), &int(5)), int(3));
         assert_eq!(simplest_rational_between(&rat(5, 2), &rat(7, 3)), rat(5, 2));
         assert_eq!(simplest_rational_between(&rat(0, 1), &rat(1, 1000)), int(0));
-        assert_eq!(
-            simplest_rational_between(&rat(1, 1000), &rat(1, 999)),
-            rat(1, 999)
-        );
+        assert_eq!(simplest_rational_between(&rat(1, 1000), &rat(1, 999)), rat(1, 999));
         // 355/113 is the simplest rational within 3e-7 of π.
         let (lo, hi) = (rat(3_141_592, 1_000_000), rat(3_141_593, 1_000_000));
         assert_eq!(simplest_rational_between(&lo, &hi), rat(355, 113));
@@ -142,14 +136,8 @@ mod tests {
             exact_if_rational(&a, &rat(1, 4), &rat(1, 2)),
             Isolated::Exact(rat(1, 3))
         );
-        assert_eq!(
-            exact_if_rational(&a, &int(5), &int(7)),
-            Isolated::Exact(int(6))
-        );
-        assert!(matches!(
-            exact_if_rational(&a, &int(1), &int(2)),
-            Isolated::Open(..)
-        ));
+        assert_eq!(exact_if_rational(&a, &int(5), &int(7)), Isolated::Exact(int(6)));
+        assert!(matches!(exact_if_rational(&a, &int(1), &int(2)), Isolated::Open(..)));
         assert!(!is_rational_root(&a, &rat(1, 2)));
         assert!(is_rational_root(&a, &int(6)));
     }

@@ -96,8 +96,9 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
             let iso = match iso {
                 Isolated::Open(l, h) => match proper_bracket(&a, &da, l, h) {
                     Isolated::Open(l, h) => match exact_if_rational(&a, &l, &h) {
-                        Isolated::Open(l, h) => refine_ints(&a, &l, &h, Stop::Relative(bits))
-                            .unwrap_or(Isolated::Open(l, h)),
+                        Isolated::Open(l, h) => {
+                            refine_ints(&a, &l, &h, Stop::Relative(bits)).unwrap_or(Isolated::Open(l, h))
+                        }
                         exact => exact,
                     },
                     exact => exact,
@@ -157,9 +158,7 @@ pub fn count_real_roots_in(p: &UPoly<Q>, lo: &Q, hi: &Q) -> usize {
                 }
                 match proper_bracket(&a, &da, l.clone(), h.clone()) {
                     Isolated::Exact(x) => lo < &x && &x < hi,
-                    Isolated::Open(l, h) => {
-                        above(&a, &l, &h, lo) == Some(true) && above(&a, &l, &h, hi) == Some(false)
-                    }
+                    Isolated::Open(l, h) => above(&a, &l, &h, lo) == Some(true) && above(&a, &l, &h, hi) == Some(false),
                 }
             }
         })
@@ -218,11 +217,7 @@ fn proper_bracket(a: &[BigInt], da: &[BigInt], mut l: Q, mut h: Q) -> Isolated {
 
 /// The coefficients of the derivative.
 fn derivative_ints(a: &[BigInt]) -> Vec<BigInt> {
-    a.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, c)| c * BigInt::from(i))
-        .collect()
+    a.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect()
 }
 
 /// The multiplicity of the isolated root: that of the factor vanishing at it

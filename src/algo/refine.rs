@@ -53,11 +53,7 @@ pub fn sign_at(p: &UPoly<Q>, x: &Q) -> Ordering {
     // The primitive part has the sign of p times the sign of the content,
     // which is the sign of the leading coefficient.
     let s = sign_at_ints(&p.primitive_ints(), x);
-    if p.lead().is_negative() {
-        s.reverse()
-    } else {
-        s
-    }
+    if p.lead().is_negative() { s.reverse() } else { s }
 }
 
 /// Refines an isolating interval of `p` until
@@ -133,12 +129,7 @@ impl Dyadic {
 /// Replaces a rational bracket by a dyadic one inside it. Each side is either
 /// `Err(dyadic endpoint)` or `Ok(exact root)` met on the way.
 #[allow(clippy::type_complexity)]
-fn dyadic_bracket(
-    a: &[BigInt],
-    mut lo: Q,
-    mut hi: Q,
-    slo: Ordering,
-) -> Option<(Result<Q, Dyadic>, Result<Q, Dyadic>)> {
+fn dyadic_bracket(a: &[BigInt], mut lo: Q, mut hi: Q, slo: Ordering) -> Option<(Result<Q, Dyadic>, Result<Q, Dyadic>)> {
     // Each pass either finishes or shrinks the bracket at least fourfold
     // towards the root, which is at positive distance from both ends, so the
     // loop ends; the cap is only a guard.
@@ -161,10 +152,7 @@ fn dyadic_bracket(
                 let hi2 = if Dyadic::from_q(&hi).is_some() {
                     hi.clone()
                 } else {
-                    Q::new(
-                        (&hi * Q::from_integer(scale.clone())).floor().to_integer(),
-                        scale,
-                    )
+                    Q::new((&hi * Q::from_integer(scale.clone())).floor().to_integer(), scale)
                 };
                 let (s2l, s2h) = (sign_at_ints(a, &lo2), sign_at_ints(a, &hi2));
                 if s2l == Ordering::Equal {
@@ -237,13 +225,7 @@ fn qir(a: &[BigInt], lo: Dyadic, hi: Dyadic, stop: Stop) -> Isolated {
          -> Option<Q> {
             let v = value(&j);
             match v.sign() {
-                num_bigint::Sign::NoSign => Some(
-                    Dyadic {
-                        m: point(&j),
-                        s: s_new,
-                    }
-                    .to_q(),
-                ),
+                num_bigint::Sign::NoSign => Some(Dyadic { m: point(&j), s: s_new }.to_q()),
                 sg if sg == sl => {
                     if j > *left {
                         *left = j;
@@ -263,25 +245,16 @@ fn qir(a: &[BigInt], lo: Dyadic, hi: Dyadic, stop: Stop) -> Isolated {
         let one = BigInt::one();
         // The ends are known; probe the nearest interior point.
         let first = guess.clamp(one.clone(), &big_n - &one);
-        if let Some(x) = probe(
-            first.clone(),
-            &mut left,
-            &mut right,
-            &mut left_v,
-            &mut right_v,
-        ) {
+        if let Some(x) = probe(first.clone(), &mut left, &mut right, &mut left_v, &mut right_v) {
             return Isolated::Exact(x);
         }
         // Probe the neighbour on the side the root lies.
-        let second = if left == first {
-            &first + &one
-        } else {
-            &first - &one
-        };
-        if second > left && second < right {
-            if let Some(x) = probe(second, &mut left, &mut right, &mut left_v, &mut right_v) {
-                return Isolated::Exact(x);
-            }
+        let second = if left == first { &first + &one } else { &first - &one };
+        if second > left
+            && second < right
+            && let Some(x) = probe(second, &mut left, &mut right, &mut left_v, &mut right_v)
+        {
+            return Isolated::Exact(x);
         }
         let success = &right - &left == one;
         let lv = left_v.unwrap_or_else(|| value(&left));
@@ -307,9 +280,7 @@ fn stopped(ml: &BigInt, mh: &BigInt, s: u64, stop: Stop) -> bool {
     let w = mh - ml;
     match stop {
         Stop::Relative(bits) => {
-            ml.sign() == mh.sign()
-                && !ml.is_zero()
-                && (w << bits as usize) <= ml.abs().min(mh.abs())
+            ml.sign() == mh.sign() && !ml.is_zero() && (w << bits as usize) <= ml.abs().min(mh.abs())
         }
         Stop::Absolute(t) => {
             // w / 2^s ≤ 2^{−t}  ⇔  w ≤ 2^{s − t}.
@@ -397,10 +368,7 @@ mod tests {
     fn exact_dyadic_and_rational_endpoints() {
         // Root 3/8 is met exactly at a test point.
         let p = UPoly::from_ints(&[-3, 8]);
-        assert_eq!(
-            refine_root(&p, &int(0), &int(1), 60),
-            Some(Isolated::Exact(rat(3, 8)))
-        );
+        assert_eq!(refine_root(&p, &int(0), &int(1), 60), Some(Isolated::Exact(rat(3, 8))));
         // Non-dyadic ends: root 1/3 of 3x − 1 within (1/7, 5/7).
         let q = UPoly::from_ints(&[-1, 3]);
         let Some(Isolated::Open(lo, hi)) = refine_root(&q, &rat(1, 7), &rat(5, 7), 60) else {

@@ -215,10 +215,7 @@ pub(crate) fn is_square_free_modular(a: &[BigInt]) -> bool {
     }
     PRIMES.iter().any(|&prime| {
         let pb = BigInt::from(prime);
-        let f: Vec<u64> = a
-            .iter()
-            .map(|c| c.mod_floor(&pb).to_u64().unwrap_or(0))
-            .collect();
+        let f: Vec<u64> = a.iter().map(|c| c.mod_floor(&pb).to_u64().unwrap_or(0)).collect();
         if f.last() == Some(&0) {
             return false;
         }
@@ -296,10 +293,7 @@ mod tests {
         assert!(square_free_decomposition(&UPoly::zero()).is_empty());
         assert!(square_free_decomposition(&UPoly::from_ints(&[5])).is_empty());
         assert_eq!(square_free_part(&UPoly::zero()), UPoly::zero());
-        assert_eq!(
-            square_free_part(&UPoly::from_ints(&[-3])),
-            UPoly::from_ints(&[1])
-        );
+        assert_eq!(square_free_part(&UPoly::from_ints(&[-3])), UPoly::from_ints(&[1]));
     }
 
     #[test]
@@ -318,9 +312,7 @@ mod tests {
         assert_eq!(rebuild(&p), p);
         assert_eq!(
             square_free_part(&p),
-            UPoly::from_ints(&[0, 1])
-                .mul(&d[0].factor)
-                .mul(&d[2].factor)
+            UPoly::from_ints(&[0, 1]).mul(&d[0].factor).mul(&d[2].factor)
         );
     }
 
@@ -337,9 +329,7 @@ mod tests {
     fn modular_test_never_certifies_a_square() {
         let sq = lin(3).pow(2).mul(&lin(5)).primitive_ints();
         assert!(!is_square_free_modular(&sq));
-        assert!(is_square_free_modular(
-            &lin(3).mul(&lin(5)).primitive_ints()
-        ));
+        assert!(is_square_free_modular(&lin(3).mul(&lin(5)).primitive_ints()));
     }
 
     #[test]

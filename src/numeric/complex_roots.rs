@@ -213,10 +213,7 @@ fn aberth(c: &[f64]) -> Vec<Complex64> {
                 continue;
             }
             let ratio = newton_ratio(c, z[i]);
-            let s: Complex64 = (0..n)
-                .filter(|&j| j != i)
-                .map(|j| (z[i] - z[j]).inv())
-                .sum();
+            let s: Complex64 = (0..n).filter(|&j| j != i).map(|j| (z[i] - z[j]).inv()).sum();
             let w = ratio / (Complex64::from(1.0) - ratio * s);
             if w.is_finite() {
                 z[i] -= w;

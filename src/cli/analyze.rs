@@ -1,0 +1,90 @@
+//! `aeropoly analyze`: read a model, analyse it, print a report.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::ValueEnum;
+
+use super::{InputError, load_source, parse_binding};
+use aeropoly::analysis::{AnalysisOptions, Normalization, analyze};
+use aeropoly::domain::Q;
+use aeropoly::model::LoadOptions;
+use aeropoly::report;
+
+/// Arguments of `analyze`.
+#[derive(clap::Args)]
+pub struct AnalyzeArgs {
+    /// The model file (TOML).
+    #[arg(required_unless_present = "example", conflicts_with = "example")]
+    pub file: Option<PathBuf>,
+    /// Analyse a built-in example instead (see `aeropoly examples`).
+    #[arg(long, value_name = "NAME")]
+    pub example: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Bind a parameter or free symbol to an exact value (decimal or fraction).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_binding)]
+    pub set: Vec<(String, Q)>,
+    /// How mode shapes are scaled: largest component +1, or last component +1.
+    #[arg(long, value_enum, default_value_t = Norm::Largest)]
+    pub normalize: Norm,
+}
+
+impl AnalyzeArgs {
+    /// The arguments of a plain `analyze --example NAME`.
+    pub fn example(name: &str) -> Self {
+        AnalyzeArgs {
+            file: None,
+            example: Some(name.to_string()),
+            format: Format::Text,
+            set: Vec::new(),
+            normalize: Norm::Largest,
+        }
+    }
+}
+
+/// Report formats.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Format {
+    /// Plain text for people.
+    Text,
+    /// JSON for programs.
+    Json,
+}
+
+/// Mode-shape normalisations.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Norm {
+    /// Largest component +1.
+    Largest,
+    /// Last component +1.
+    Last,
+}
+
+/// Runs `analyze`, returning the report.
+pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
+    let started = Instant::now();
+    let options = LoadOptions { overrides: args.set.clone(), ..Default::default() };
+    let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
+    let parse_ms = started.elapsed().as_secs_f64() * 1e3;
+    let analysis_options = AnalysisOptions {
+        normalization: match args.normalize {
+            Norm::Largest => Normalization::Largest,
+            Norm::Last => Normalization::Last,
+        },
+        ..Default::default()
+    };
+    let mut analysis = analyze(&model, &analysis_options);
+    analysis.timings.parse = parse_ms;
+    analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
+    Ok(match args.format {
+        Format::Text => report::text::report(&model, &analysis),
+        Format::Json => {
+            let mut s = serde_json::to_string_pretty(&report::json::report(&model, &analysis))
+                .expect("a JSON value always serialises");
+            s.push('\n');
+            s
+        }
+    })
+}

@@ -1,0 +1,57 @@
+//! Pieces shared by the subcommands: loading a model from a file or a
+//! built-in example, `--set` bindings, and user-facing errors.
+
+pub mod analyze;
+
+use std::path::Path;
+
+use aeropoly::builtin::{EXAMPLES, example};
+use aeropoly::domain::{Q, parse_rational};
+use aeropoly::model::{LoadOptions, Model, ModelError, parse_model};
+
+/// A failure the user can act on (exit status 2).
+pub struct InputError(pub String);
+
+/// Parses `NAME=VALUE` with an exact decimal or fraction value.
+pub fn parse_binding(s: &str) -> Result<(String, Q), String> {
+    let (name, value) = s.split_once('=').ok_or_else(|| format!("`{s}` is not NAME=VALUE"))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(format!("`{s}` has no name before `=`"));
+    }
+    let q = parse_rational(value).map_err(|e| e.to_string())?;
+    Ok((name.to_string(), q))
+}
+
+/// `origin:line:column: entry: message`.
+pub fn describe(origin: &str, e: &ModelError) -> String {
+    match e.location {
+        Some(l) => format!("{origin}:{}:{}: {}: {}", l.line, l.column, e.entry, e.kind),
+        None => format!("{origin}: {}: {}", e.entry, e.kind),
+    }
+}
+
+/// The text of a model file or built-in example, and how to name it in messages.
+pub fn read_source(file: Option<&Path>, example_name: Option<&str>) -> Result<(String, String), InputError> {
+    match (file, example_name) {
+        (Some(path), _) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| InputError(format!("{}: cannot read the model file: {e}", path.display())))?;
+            Ok((path.display().to_string(), text))
+        }
+        (None, Some(name)) => {
+            let ex = example(name).ok_or_else(|| {
+                let names: Vec<&str> = EXAMPLES.iter().map(|e| e.name).collect();
+                InputError(format!("there is no built-in example `{name}`; the examples are: {}", names.join(", ")))
+            })?;
+            Ok((format!("example `{}`", ex.name), ex.source.to_string()))
+        }
+        (None, None) => Err(InputError("give a model file or --example NAME".into())),
+    }
+}
+
+/// Reads and parses a model from a file or a built-in example.
+pub fn load_source(file: Option<&Path>, example_name: Option<&str>, options: &LoadOptions) -> Result<Model, InputError> {
+    let (origin, source) = read_source(file, example_name)?;
+    parse_model(&source, options).map_err(|e| InputError(describe(&origin, &e)))
+}

@@ -1,0 +1,118 @@
+//! The stability index against independent checks on random models:
+//! floating-point eigenvalues of K(s) at each sample point (skipped where
+//! they are too close to call), and the definite-pencil shortcut against the
+//! exact sample-point count.
+
+use aeropoly::analysis::{AnalysisOptions, analyze, stability_indices};
+use aeropoly::domain::{Q, int};
+use aeropoly::matrix::Matrix;
+use aeropoly::model::Model;
+use aeropoly::numeric::q_to_f64;
+use aeropoly::poly::UPoly;
+use nalgebra::DMatrix;
+use proptest::prelude::*;
+
+fn matrix(n: usize, v: &[i64]) -> Matrix<Q> {
+    Matrix::from_rows((0..n).map(|i| (0..n).map(|j| int(v[i * n + j])).collect()).collect()).unwrap()
+}
+
+/// K_S = BᵀB + nI (symmetric positive definite).
+fn spd(n: usize, b: &[i64]) -> Matrix<Q> {
+    let b = matrix(n, b);
+    let mut ks = b.transpose().mul(&b);
+    for i in 0..n {
+        let v = ks.get(i, i) + int(n as i64);
+        ks.set(i, i, v);
+    }
+    ks
+}
+
+fn k_of(ks: &Matrix<Q>, ka: &Matrix<Q>) -> Matrix<UPoly<Q>> {
+    let n = ks.rows();
+    let mut k = Matrix::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            k.set(i, j, UPoly::new(vec![ks.get(i, j).clone(), -ka.get(i, j).clone()]));
+        }
+    }
+    k
+}
+
+/// Negative real eigenvalues by floating point, or `None` if any eigenvalue
+/// is too close to the real axis or to zero to decide.
+fn float_index(k: &Matrix<UPoly<Q>>, s: &Q) -> Option<usize> {
+    let n = k.rows();
+    let m = DMatrix::from_fn(n, n, |i, j| q_to_f64(&k.get(i, j).eval(s)));
+    let scale = m.amax().max(1.0);
+    let mut count = 0;
+    for z in m.complex_eigenvalues().iter() {
+        let tiny = 1e-7 * scale;
+        if z.im.abs() < tiny && z.re.abs() < tiny {
+            return None;
+        }
+        if z.im.abs() < tiny {
+            if z.re < 0.0 {
+                count += 1;
+            }
+        } else if z.im.abs() < 1e-4 * scale {
+            return None;
+        }
+    }
+    Some(count)
+}
+
+fn dims() -> impl Strategy<Value = (usize, Vec<i64>, Vec<i64>)> {
+    (2usize..=6).prop_flat_map(|n| {
+        (Just(n), prop::collection::vec(-4i64..=4, n * n), prop::collection::vec(-4i64..=4, n * n))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn index_matches_floating_eigenvalues((n, b, a) in dims()) {
+        let ks = spd(n, &b);
+        let ka = matrix(n, &a);
+        let model = Model::from_parts("random", &vec!["x"; n], &ks, &ka);
+        let analysis = analyze(&model, &AnalysisOptions::default());
+        let roots = analysis.roots.expect("numeric model");
+        let k = k_of(&ks, &ka);
+        // K_S is positive definite: stable at q̄ = 0.
+        let at_zero = roots.intervals.iter().find(|iv| iv.from.is_none_or(|f| f < 0.0) && iv.to.is_none_or(|t| t > 0.0)).unwrap();
+        prop_assert_eq!(at_zero.index, 0);
+        for iv in &roots.intervals {
+            if let Some(f) = float_index(&k, &iv.sample) {
+                prop_assert_eq!(iv.index, f, "sample {}", iv.sample);
+            }
+        }
+        // Classes follow from the indices.
+        for r in &roots.real {
+            let class = r.class.name();
+            let expect = match (r.index_below, r.index_above) {
+                (x, y) if x == y => "touch",
+                (0, _) => "entry",
+                (_, 0) => "exit",
+                _ => "transition",
+            };
+            prop_assert_eq!(class, expect);
+        }
+    }
+
+    #[test]
+    fn definite_pencil_shortcut_agrees_with_sample_points((n, b, a) in dims()) {
+        let ks = spd(n, &b);
+        // A symmetric definite K_A: CᵀC + I (or its negative).
+        let ka_pos = spd(n, &a);
+        for ka in [ka_pos.clone(), ka_pos.scale(&int(-1))] {
+            let k = k_of(&ks, &ka);
+            let delta = aeropoly::matrix::determinant(&k);
+            let roots = aeropoly::algo::real_roots(&delta);
+            let (fast, _, m1) = stability_indices(&k, Some((&ks, &ka)), &delta, &roots);
+            let (slow, _, m2) = stability_indices(&k, None, &delta, &roots);
+            prop_assert_eq!(m1, aeropoly::analysis::IndexMethod::DefinitePencil);
+            prop_assert_eq!(m2, aeropoly::analysis::IndexMethod::SamplePoints);
+            prop_assert_eq!(fast, slow);
+        }
+    }
+}
