@@ -35,10 +35,7 @@ pub const EXAMPLES: &[Example] = &[
         "tandem_pair",
         "tandem pair on springs k and 2k: Δ = q̄² − 4q̄ + 2, divergence 0.5858"
     ),
-    example!(
-        "three_segment",
-        "three segments, springs 3K, 2K, K: divergence 0.2079"
-    ),
+    example!("three_segment", "three segments, springs 3K, 2K, K: divergence 0.2079"),
     example!(
         "staggered_equilibrium",
         "swept staggered pair (t = tan Λ free), equilibrium derivation"
@@ -55,10 +52,7 @@ pub const EXAMPLES: &[Example] = &[
         "two_segment_aileron",
         "two segments with an aileron: lift and roll reversal (the default)"
     ),
-    example!(
-        "twist_feedback",
-        "two segments with twist feedback gain k (free)"
-    ),
+    example!("twist_feedback", "two segments with twist feedback gain k (free)"),
     example!(
         "bar_three_springs",
         "bar on three springs, all symbols free: q_D S C = 2K(a²+ab+b²)/(a−b+3d)"

@@ -39,7 +39,10 @@ fn run(cli: Cli) -> Result<String, InputError> {
         Some(Command::Analyze(args)) => cli::analyze::run(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
-            Ok(EXAMPLES.iter().map(|e| format!("{:<width$}  {}\n", e.name, e.summary)).collect())
+            Ok(EXAMPLES
+                .iter()
+                .map(|e| format!("{:<width$}  {}\n", e.name, e.summary))
+                .collect())
         }
     }
 }

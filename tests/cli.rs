@@ -50,35 +50,20 @@ fn examples_are_listed_and_runnable() {
 
 #[test]
 fn json_report_follows_the_contract() {
-    let o = aeropoly(&[
-        "analyze",
-        "--example",
-        "two_segment_aileron",
-        "--format",
-        "json",
-    ]);
+    let o = aeropoly(&["analyze", "--example", "two_segment_aileron", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("valid JSON");
     assert_eq!(v["variable"], "qbar");
     assert_eq!(v["dofs"], serde_json::json!(["theta1", "theta2"]));
-    assert_eq!(
-        v["characteristic"]["coefficients"],
-        serde_json::json!(["1", "-3", "1"])
-    );
-    assert_eq!(
-        v["characteristic"]["primitive"],
-        serde_json::json!(["1", "-3", "1"])
-    );
+    assert_eq!(v["characteristic"]["coefficients"], serde_json::json!(["1", "-3", "1"]));
+    assert_eq!(v["characteristic"]["primitive"], serde_json::json!(["1", "-3", "1"]));
     assert_eq!(
         v["outputs"]["lift"]["numerator"],
         serde_json::json!(["2/5", "-27/10", "9/10"])
     );
     assert_eq!(v["outputs"]["lift"]["rigid"], serde_json::json!(["2/5"]));
     assert!((v["outputs"]["lift"]["reversal"].as_f64().unwrap() - 0.1563).abs() < 1e-4);
-    assert_eq!(
-        v["responses"]["outboard"]["theta1"],
-        serde_json::json!(["0", "-1/2"])
-    );
+    assert_eq!(v["responses"]["outboard"]["theta1"], serde_json::json!(["0", "-1/2"]));
     let roots = v["real_roots"].as_array().unwrap();
     assert_eq!(roots.len(), 2);
     assert_eq!(roots[0]["class"], "entry");
@@ -102,13 +87,7 @@ fn json_report_follows_the_contract() {
 
 #[test]
 fn free_symbols_print_as_expressions_and_set_binds_them() {
-    let o = aeropoly(&[
-        "analyze",
-        "--example",
-        "staggered_equilibrium",
-        "--format",
-        "json",
-    ]);
+    let o = aeropoly(&["analyze", "--example", "staggered_equilibrium", "--format", "json"]);
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(
         v["characteristic"]["coefficients"],
@@ -126,21 +105,14 @@ fn free_symbols_print_as_expressions_and_set_binds_them() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    assert_eq!(
-        v["characteristic"]["coefficients"],
-        serde_json::json!(["6", "-3", "1"])
-    );
+    assert_eq!(v["characteristic"]["coefficients"], serde_json::json!(["6", "-3", "1"]));
     assert_eq!(v["real_roots"], serde_json::json!([]));
     assert!((v["complex_roots"][0]["re"].as_f64().unwrap() - 1.5).abs() < 1e-12);
     assert!((v["complex_roots"][0]["im"].as_f64().unwrap() - 1.9365).abs() < 1e-4);
     assert!(v["divergence"].is_null());
     let bad = aeropoly(&["analyze", "--example", "twist_feedback", "--set", "kk=1"]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(
-        stderr(&bad).contains("did you mean `k`?"),
-        "{}",
-        stderr(&bad)
-    );
+    assert!(stderr(&bad).contains("did you mean `k`?"), "{}", stderr(&bad));
     let bad = aeropoly(&["analyze", "--example", "twist_feedback", "--set", "k=abc"]);
     assert_eq!(bad.status.code(), Some(2));
 }
@@ -177,10 +149,7 @@ fn missing_file_is_a_clear_error() {
 #[test]
 fn broken_models_give_located_messages_and_status_2() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/broken");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
+    let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
     assert!(files.len() >= 25, "only {} broken models", files.len());
     let mut failures = Vec::new();

@@ -46,9 +46,7 @@ fn three_forms_give_the_same_polynomial() {
             let m = parse_model(src, &Default::default()).unwrap();
             assert_eq!(
                 m.stiffness,
-                parse_model(EXPLICIT, &Default::default())
-                    .unwrap()
-                    .stiffness
+                parse_model(EXPLICIT, &Default::default()).unwrap().stiffness
             );
             analyze(&m, &AnalysisOptions::default()).characteristic
         })
@@ -62,28 +60,8 @@ fn three_forms_give_the_same_polynomial() {
 
 #[test]
 fn parts_are_known_only_without_an_explicit_matrix() {
-    assert!(
-        parse_model(PARTS, &Default::default())
-            .unwrap()
-            .parts
-            .is_some()
-    );
-    assert!(
-        parse_model(ELEMENTS, &Default::default())
-            .unwrap()
-            .parts
-            .is_some()
-    );
-    assert!(
-        parse_model(EXPLICIT, &Default::default())
-            .unwrap()
-            .parts
-            .is_none()
-    );
-    assert!(
-        parse_model(MIXED, &Default::default())
-            .unwrap()
-            .parts
-            .is_none()
-    );
+    assert!(parse_model(PARTS, &Default::default()).unwrap().parts.is_some());
+    assert!(parse_model(ELEMENTS, &Default::default()).unwrap().parts.is_some());
+    assert!(parse_model(EXPLICIT, &Default::default()).unwrap().parts.is_none());
+    assert!(parse_model(MIXED, &Default::default()).unwrap().parts.is_none());
 }

@@ -63,7 +63,11 @@ fn float_index(k: &Matrix<UPoly<Q>>, s: &Q) -> Option<usize> {
 
 fn dims() -> impl Strategy<Value = (usize, Vec<i64>, Vec<i64>)> {
     (2usize..=6).prop_flat_map(|n| {
-        (Just(n), prop::collection::vec(-4i64..=4, n * n), prop::collection::vec(-4i64..=4, n * n))
+        (
+            Just(n),
+            prop::collection::vec(-4i64..=4, n * n),
+            prop::collection::vec(-4i64..=4, n * n),
+        )
     })
 }
 
@@ -79,12 +83,15 @@ proptest! {
         let roots = analysis.roots.expect("numeric model");
         let k = k_of(&ks, &ka);
         // K_S is positive definite: stable at q̄ = 0.
-        let at_zero = roots.intervals.iter().find(|iv| iv.from.is_none_or(|f| f < 0.0) && iv.to.is_none_or(|t| t > 0.0)).unwrap();
-        prop_assert_eq!(at_zero.index, 0);
+        prop_assert_eq!(aeropoly::analysis::negative_eigenvalues(&ks), 0);
         for iv in &roots.intervals {
             if let Some(f) = float_index(&k, &iv.sample) {
                 prop_assert_eq!(iv.index, f, "sample {}", iv.sample);
             }
+        }
+        // Next to each simple root exactly one real eigenvalue crosses zero.
+        for r in roots.real.iter().filter(|r| r.root.multiplicity == 1) {
+            prop_assert_eq!(r.index_below.abs_diff(r.index_above), 1);
         }
         // Classes follow from the indices.
         for r in &roots.real {
@@ -108,11 +115,13 @@ proptest! {
             let k = k_of(&ks, &ka);
             let delta = aeropoly::matrix::determinant(&k);
             let roots = aeropoly::algo::real_roots(&delta);
-            let (fast, _, m1) = stability_indices(&k, Some((&ks, &ka)), &delta, &roots);
-            let (slow, _, m2) = stability_indices(&k, None, &delta, &roots);
-            prop_assert_eq!(m1, aeropoly::analysis::IndexMethod::DefinitePencil);
-            prop_assert_eq!(m2, aeropoly::analysis::IndexMethod::SamplePoints);
-            prop_assert_eq!(fast, slow);
+            let fast = stability_indices(&k, Some((&ks, &ka)), &delta, &roots);
+            let slow = stability_indices(&k, None, &delta, &roots);
+            prop_assert_eq!(fast.method, aeropoly::analysis::IndexMethod::DefinitePencil);
+            prop_assert_eq!(slow.method, aeropoly::analysis::IndexMethod::SymmetricSamples);
+            prop_assert_eq!(&fast.intervals, &slow.intervals);
+            prop_assert_eq!(&fast.below, &slow.below);
+            prop_assert_eq!(&fast.above, &slow.above);
         }
     }
 }

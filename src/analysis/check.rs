@@ -90,18 +90,10 @@ pub fn check_expected(model: &Model, a: &Analysis) -> Vec<Check> {
     }
     if let (Some(printed), Some(r)) = (&e.real_roots, &a.roots) {
         let computed: Vec<CertifiedRoot> = r.real.iter().map(|c| c.root.clone()).collect();
-        let agrees = printed.len() == computed.len()
-            && printed
-                .iter()
-                .zip(&computed)
-                .all(|(p, c)| number_agrees(p, c));
+        let agrees = printed.len() == computed.len() && printed.iter().zip(&computed).all(|(p, c)| number_agrees(p, c));
         out.push(Check {
             what: "real roots".into(),
-            printed: printed
-                .iter()
-                .map(|p| p.text.clone())
-                .collect::<Vec<_>>()
-                .join(", "),
+            printed: printed.iter().map(|p| p.text.clone()).collect::<Vec<_>>().join(", "),
             computed: show(&computed),
             status: if agrees {
                 CheckStatus::Agrees
@@ -122,7 +114,12 @@ pub fn check_expected(model: &Model, a: &Analysis) -> Vec<Check> {
             },
         });
     }
-    for (name, numerator, reversal) in &e.outputs {
+    for crate::model::ExpectedOutput {
+        name,
+        numerator,
+        reversal,
+    } in &e.outputs
+    {
         let Some(o) = a.outputs.iter().find(|o| &o.name == name) else {
             continue;
         };
@@ -138,10 +135,7 @@ pub fn check_expected(model: &Model, a: &Analysis) -> Vec<Check> {
             out.push(Check {
                 what: format!("reversal of `{name}`"),
                 printed: printed.text.clone(),
-                computed: o
-                    .reversal
-                    .as_ref()
-                    .map_or("none".into(), |c| format!("{:.6}", c.value)),
+                computed: o.reversal.as_ref().map_or("none".into(), |c| format!("{:.6}", c.value)),
                 status: match &o.reversal {
                     Some(c) if number_agrees(printed, c) => CheckStatus::Agrees,
                     _ => CheckStatus::Disagrees,
@@ -179,17 +173,11 @@ mod tests {
     #[test]
     fn proportional_polynomials_agree_up_to_a_factor() {
         let p = |c: &[i64]| super::super::to_param(&UPoly::from_ints(c));
-        assert_eq!(
-            poly_status(&p(&[6, -7, 1]), &p(&[6, -7, 1])),
-            CheckStatus::Agrees
-        );
+        assert_eq!(poly_status(&p(&[6, -7, 1]), &p(&[6, -7, 1])), CheckStatus::Agrees);
         assert_eq!(
             poly_status(&p(&[-3, 18, -18, 4]), &p(&[6, -36, 36, -8])),
             CheckStatus::AgreesUpToFactor(int(-2))
         );
-        assert_eq!(
-            poly_status(&p(&[6, -7, 1]), &p(&[6, -6, 1])),
-            CheckStatus::Disagrees
-        );
+        assert_eq!(poly_status(&p(&[6, -7, 1]), &p(&[6, -6, 1])), CheckStatus::Disagrees);
     }
 }

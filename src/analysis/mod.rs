@@ -17,7 +17,7 @@ use num_traits::{Signed, Zero};
 
 pub use check::{Check, CheckStatus, check_expected};
 pub use modes::{Mode, Normalization, strain_energy};
-pub use stability::{IndexMethod, negative_eigenvalues, sample_points, stability_indices};
+pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
 
 use crate::algo::{RealRoot, real_roots, real_roots_with_precision};
 use crate::domain::Q;
@@ -166,9 +166,7 @@ impl NoDivergence {
             NoDivergence::AllComplex => {
                 "the characteristic polynomial has no real root (all roots are complex): no divergence at any speed"
             }
-            NoDivergence::AllNegative => {
-                "every real root is negative: no divergence at positive dynamic pressure"
-            }
+            NoDivergence::AllNegative => "every real root is negative: no divergence at positive dynamic pressure",
             NoDivergence::NoEntry => "no root at non-negative q̄ is a stability entry",
             NoDivergence::Singular => "K is singular at every q̄ (det K ≡ 0)",
         }
@@ -274,11 +272,7 @@ fn certified(p: &UPoly<Q>) -> Vec<CertifiedRoot> {
 fn lowest_positive(roots: &[CertifiedRoot]) -> Option<CertifiedRoot> {
     roots
         .iter()
-        .find(|r| {
-            r.exact
-                .as_ref()
-                .map_or(!r.lo.is_negative(), |x| x.is_positive())
-        })
+        .find(|r| r.exact.as_ref().map_or(!r.lo.is_negative(), |x| x.is_positive()))
         .cloned()
 }
 
@@ -318,11 +312,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         let mut m = Matrix::zeros(n, n);
         for i in 0..n {
             for j in 0..n {
-                let p = model
-                    .stiffness
-                    .get(i, j)
-                    .to_rational_upoly(0)
-                    .expect("no free symbols");
+                let p = model.stiffness.get(i, j).to_rational_upoly(0).expect("no free symbols");
                 m.set(i, j, p);
             }
         }
@@ -347,11 +337,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
                 match solve(k, &rhs) {
                     Some((d, nums)) => (
                         to_param(&d),
-                        Some(
-                            nums.iter()
-                                .map(|v| v.iter().map(to_param).collect())
-                                .collect(),
-                        ),
+                        Some(nums.iter().map(|v| v.iter().map(to_param).collect()).collect()),
                     ),
                     None => (ParamPoly::zero(), None),
                 }
@@ -359,10 +345,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         }
         None => {
             if rhs_all.is_empty() {
-                (
-                    determinant(&model.stiffness).to_upoly_in(0),
-                    Some(Vec::new()),
-                )
+                (determinant(&model.stiffness).to_upoly_in(0), Some(Vec::new()))
             } else {
                 match solve(&model.stiffness, &rhs_all) {
                     Some((d, nums)) => (
@@ -397,11 +380,11 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         && let Some(ksq) = constant_matrix(ks)
         && determinant(&ksq).is_zero()
     {
-        warnings.push("the structural matrix K_S is singular (a rigid-body freedom: the structure is not restrained)".to_string());
-    } else if !singular && characteristic.coeff(0).is_zero() {
         warnings.push(
-            "K(0) is singular: Δ(0) = 0, the structure itself has a rigid-body freedom".to_string(),
+            "the structural matrix K_S is singular (a rigid-body freedom: the structure is not restrained)".to_string(),
         );
+    } else if !singular && characteristic.coeff(0).is_zero() {
+        warnings.push("K(0) is singular: Δ(0) = 0, the structure itself has a rigid-body freedom".to_string());
     }
 
     let mut outputs = Vec::new();
@@ -439,11 +422,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
 
     // Certified roots: only when every coefficient is a number.
     let roots_start = Instant::now();
-    let numeric = if free {
-        None
-    } else {
-        to_rational(&characteristic)
-    };
+    let numeric = if free { None } else { to_rational(&characteristic) };
     let mut roots = None;
     if free {
         warnings.push(format!(
@@ -463,13 +442,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             c.real_roots = to_rational(&c.poly).map(|p| certified(&p));
         }
         if !singular {
-            roots = Some(characteristic_roots(
-                model,
-                k,
-                delta,
-                options,
-                &mut warnings,
-            ));
+            roots = Some(characteristic_roots(model, k, delta, options, &mut warnings));
         }
     }
     let roots_ms = roots_start.elapsed().as_secs_f64() * 1e3;
@@ -491,11 +464,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         },
     };
     analysis.checks = check_expected(model, &analysis);
-    for c in analysis
-        .checks
-        .iter()
-        .filter(|c| c.status.is_disagreement())
-    {
+    for c in analysis.checks.iter().filter(|c| c.status.is_disagreement()) {
         analysis.warnings.push(format!(
             "the printed {} ({}) disagrees with exact algebra ({}); the exact result is reported",
             c.what, c.printed, c.computed
@@ -516,22 +485,31 @@ fn characteristic_roots(
         .parts
         .as_ref()
         .and_then(|(ks, ka)| Some((constant_matrix(ks)?, constant_matrix(ka)?)));
-    let (idx, samples, index_method) =
-        stability_indices(k, parts.as_ref().map(|(a, b)| (a, b)), delta, &raw);
-    if !stability::check_signs(delta, &samples, &idx) {
-        warnings.push(
-            "internal check failed: sign Δ ≠ (−1)^index on some interval; please report this model"
-                .into(),
-        );
+    let ix = stability_indices(k, parts.as_ref().map(|(a, b)| (a, b)), delta, &raw);
+    if !stability::check_signs(delta, &ix.samples, &ix.intervals) {
+        warnings.push("internal check failed: sign Δ ≠ (−1)^index on some interval; please report this model".into());
     }
+    for i in 0..ix.intervals.len() {
+        let (start, end) = (i.checked_sub(1).map(|j| ix.above[j]), ix.below.get(i).copied());
+        if start.is_some_and(|x| x != ix.intervals[i]) || end.is_some_and(|x| x != ix.intervals[i]) {
+            warnings.push(format!(
+                "the stability index varies inside interval {} (between roots {} and {}): a pair of real eigenvalues of K turns complex there without Δ vanishing",
+                i + 1,
+                i,
+                i + 1
+            ));
+        }
+    }
+    let idx = &ix.intervals;
+    let (samples, index_method) = (&ix.samples, ix.method);
     let mut real: Vec<CharacteristicRoot> = raw
         .iter()
         .enumerate()
         .map(|(i, r)| CharacteristicRoot {
             root: CertifiedRoot::from_real(r),
-            class: RootClass::of(idx[i], idx[i + 1]),
-            index_below: idx[i],
-            index_above: idx[i + 1],
+            class: RootClass::of(ix.below[i], ix.above[i]),
+            index_below: ix.below[i],
+            index_above: ix.above[i],
             mode: None,
             strain_energy: None,
         })
@@ -568,11 +546,7 @@ fn characteristic_roots(
                 Some(x) => modes::exact_mode(k, x, options.normalization),
                 None => {
                     let t = &tight[i];
-                    modes::approximate_mode(
-                        k,
-                        &((&t.lo + &t.hi) / Q::from_integer(2.into())),
-                        options.normalization,
-                    )
+                    modes::approximate_mode(k, &((&t.lo + &t.hi) / Q::from_integer(2.into())), options.normalization)
                 }
             };
             if let Some(m) = &mode {

@@ -88,13 +88,7 @@ pub fn approximate_mode(k: &Matrix<UPoly<Q>>, r: &Q, how: Normalization) -> Opti
         let identity: Vec<Vec<Q>> = (0..n)
             .map(|j| {
                 (0..n)
-                    .map(|i| {
-                        if i == j {
-                            Q::from_integer(1.into())
-                        } else {
-                            Q::zero()
-                        }
-                    })
+                    .map(|i| if i == j { Q::from_integer(1.into()) } else { Q::zero() })
                     .collect()
             })
             .collect();
@@ -130,11 +124,7 @@ pub fn approximate_mode(k: &Matrix<UPoly<Q>>, r: &Q, how: Normalization) -> Opti
 /// ½ vᵀ K_S v, exactly.
 pub fn strain_energy(ks: &Matrix<Q>, v: &[Q]) -> Q {
     let kv = ks.mul_vec(v);
-    v.iter()
-        .zip(&kv)
-        .map(|(a, b)| a * b)
-        .fold(Q::zero(), |acc, t| acc + t)
-        / Q::from_integer(2.into())
+    v.iter().zip(&kv).map(|(a, b)| a * b).fold(Q::zero(), |acc, t| acc + t) / Q::from_integer(2.into())
 }
 
 /// ½ vᵀ K_S v in floating point.

@@ -15,12 +15,18 @@
 //!    characteristic polynomial det(λI − K(s)), isolated exactly.
 //!
 //! Each result is checked against sign Δ(s) = (−1)^index.
+//!
+//! For a non-symmetric K the index need not be constant between roots of Δ:
+//! two negative real eigenvalues may merge into a complex pair (Δ keeps its
+//! sign). Roots are then classified by the counts just below and above them.
 
 use std::cmp::Ordering;
 
 use num_traits::{Signed, Zero};
 
-use crate::algo::{RealRoot, real_roots, sign_at, simplest_rational_between};
+use crate::algo::{
+    RealRoot, count_real_roots_in, root_bound_log2, sign_at, simplest_rational_between, square_free_decomposition,
+};
 use crate::domain::Q;
 use crate::matrix::{Matrix, charpoly, symmetric_inertia};
 use crate::poly::UPoly;
@@ -30,8 +36,11 @@ use crate::poly::UPoly;
 pub enum IndexMethod {
     /// Counting roots of a symmetric pencil with definite K_A.
     DefinitePencil,
-    /// Exact inertia / characteristic polynomial at each sample point.
-    SamplePoints,
+    /// K(q̄) symmetric: exact inertia at one point of each interval.
+    SymmetricSamples,
+    /// K(q̄) not symmetric: exact counts at a point of each interval and
+    /// just below and above each root.
+    NearRoots,
 }
 
 impl IndexMethod {
@@ -41,8 +50,11 @@ impl IndexMethod {
             IndexMethod::DefinitePencil => {
                 "symmetric pencil with definite K_A: Sylvester inertia, no per-interval work"
             }
-            IndexMethod::SamplePoints => {
-                "exact inertia of K(s) at a rational point s of each interval"
+            IndexMethod::SymmetricSamples => {
+                "K symmetric: exact LDLᵀ inertia of K(s) at a rational point s of each interval"
+            }
+            IndexMethod::NearRoots => {
+                "K not symmetric: exact count of negative real eigenvalues (characteristic polynomial of K(s)) at a point of each interval and just below and above each root"
             }
         }
     }
@@ -93,28 +105,17 @@ pub fn negative_eigenvalues(a: &Matrix<Q>) -> usize {
     {
         return inertia.negative;
     }
+    // Counting needs isolation only, not refinement: per square-free factor,
+    // the roots in (−2^B, 0) with B a root bound.
     let chi = charpoly(a);
-    real_roots(&chi)
+    square_free_decomposition(&chi)
         .iter()
-        .filter(|r| is_negative_root(&chi, r))
-        .map(|r| r.multiplicity)
+        .map(|f| {
+            let bound =
+                Q::from_integer(num_bigint::BigInt::from(1) << (root_bound_log2(&f.factor).max(0) as usize + 1));
+            f.multiplicity * count_real_roots_in(&f.factor, &-bound, &Q::zero())
+        })
         .sum()
-}
-
-fn is_negative_root(p: &UPoly<Q>, r: &RealRoot) -> bool {
-    if let Some(x) = &r.exact {
-        return x.is_negative();
-    }
-    if !r.hi.is_positive() {
-        return true;
-    }
-    if !r.lo.is_negative() {
-        return false;
-    }
-    // The bracket straddles 0, which is not a root: the root is left of 0 iff
-    // the sign changes between lo and 0.
-    let s0 = sign_at(p, &Q::zero());
-    s0 != Ordering::Equal && sign_at(p, &r.lo) != s0
 }
 
 /// Whether `m` is a definite constant matrix: `Some(true)` for positive,
@@ -134,24 +135,69 @@ fn definiteness(m: &Matrix<Q>) -> Option<bool> {
     }
 }
 
-/// The stability index on each interval (`roots.len() + 1` of them, from
-/// below the first root up), and the method used.
+/// The stability indices of a model: per interval and next to each root.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StabilityIndices {
+    /// How they were counted.
+    pub method: IndexMethod,
+    /// One rational sample point per interval (`roots.len() + 1`).
+    pub samples: Vec<Q>,
+    /// The index at each sample point.
+    pub intervals: Vec<usize>,
+    /// Per root, the index just below it.
+    pub below: Vec<usize>,
+    /// Per root, the index just above it.
+    pub above: Vec<usize>,
+}
+
+/// Points just below and just above each root and outside every other
+/// bracket: simple rationals within 2⁻²⁰ (relative) of the bracket ends and
+/// within a quarter of the gap to the neighbouring brackets.
+fn near_points(roots: &[RealRoot]) -> Vec<(Q, Q)> {
+    let one = Q::from_integer(1.into());
+    let eps = Q::new(1.into(), num_bigint::BigInt::from(1u64 << 20));
+    let four = Q::from_integer(4.into());
+    let two = Q::from_integer(2.into());
+    (0..roots.len())
+        .map(|i| {
+            let (lo, hi) = (&roots[i].lo, &roots[i].hi);
+            let left_gap = if i > 0 { lo - &roots[i - 1].hi } else { one.clone() };
+            let right_gap = if i + 1 < roots.len() {
+                &roots[i + 1].lo - hi
+            } else {
+                one.clone()
+            };
+            let scale = |x: &Q| if x.abs() > one { x.abs() * &eps } else { eps.clone() };
+            let dl = [left_gap / &four, scale(lo)].into_iter().min().expect("two values");
+            let dr = [right_gap / &four, scale(hi)].into_iter().min().expect("two values");
+            let below = simplest_rational_between(&(lo - &dl), &(lo - &dl / &two));
+            let above = simplest_rational_between(&(hi + &dr / &two), &(hi + &dr));
+            (below, above)
+        })
+        .collect()
+}
+
+/// The stability index on each interval and beside each root.
 ///
 /// `k` is K(q̄); `parts` is (K_S, K_A) when K = K_S − q̄ K_A with constant
-/// matrices. Also returns the sample points.
+/// matrices. When K(q̄) is symmetric its eigenvalues are real and change sign
+/// only at roots of Δ, so one sample per interval decides everything. When it
+/// is not, two negative real eigenvalues can merge into a complex pair between
+/// roots without Δ vanishing, so the index next to each root is counted
+/// separately (at the ends of its refined bracket).
 pub fn stability_indices(
     k: &Matrix<UPoly<Q>>,
     parts: Option<(&Matrix<Q>, &Matrix<Q>)>,
     delta: &UPoly<Q>,
     roots: &[RealRoot],
-) -> (Vec<usize>, Vec<Q>, IndexMethod) {
+) -> StabilityIndices {
     let samples = sample_points(roots);
     if let Some((ks, ka)) = parts
         && ks.first_asymmetry().is_none()
         && let Some(positive) = definiteness(ka)
     {
-        let mut idx = Vec::with_capacity(samples.len());
         let total: usize = roots.iter().map(|r| r.multiplicity).sum();
+        let mut idx = Vec::with_capacity(samples.len());
         let mut below = 0;
         idx.push(if positive { 0 } else { total });
         for r in roots {
@@ -159,24 +205,39 @@ pub fn stability_indices(
             idx.push(if positive { below } else { total - below });
         }
         debug_assert!(check_signs(delta, &samples, &idx));
-        return (idx, samples, IndexMethod::DefinitePencil);
+        return StabilityIndices {
+            method: IndexMethod::DefinitePencil,
+            below: idx[..roots.len()].to_vec(),
+            above: idx[1..].to_vec(),
+            samples,
+            intervals: idx,
+        };
     }
-    let idx: Vec<usize> = samples
-        .iter()
-        .map(|s| negative_eigenvalues(&eval_matrix(k, s)))
-        .collect();
-    debug_assert!(check_signs(delta, &samples, &idx));
-    (idx, samples, IndexMethod::SamplePoints)
+    let count = |s: &Q| negative_eigenvalues(&eval_matrix(k, s));
+    let intervals: Vec<usize> = samples.iter().map(count).collect();
+    if k.first_asymmetry().is_none() {
+        return StabilityIndices {
+            method: IndexMethod::SymmetricSamples,
+            below: intervals[..roots.len()].to_vec(),
+            above: intervals[1..].to_vec(),
+            samples,
+            intervals,
+        };
+    }
+    let near = near_points(roots);
+    StabilityIndices {
+        method: IndexMethod::NearRoots,
+        below: near.iter().map(|(b, _)| count(b)).collect(),
+        above: near.iter().map(|(_, a)| count(a)).collect(),
+        samples,
+        intervals,
+    }
 }
 
 /// sign Δ(s) = (−1)^index at every sample point.
 pub fn check_signs(delta: &UPoly<Q>, samples: &[Q], idx: &[usize]) -> bool {
     samples.iter().zip(idx).all(|(s, &i)| {
-        let expect = if i % 2 == 0 {
-            Ordering::Greater
-        } else {
-            Ordering::Less
-        };
+        let expect = if i % 2 == 0 { Ordering::Greater } else { Ordering::Less };
         sign_at(delta, s) == expect
     })
 }

@@ -65,7 +65,10 @@ pub enum Norm {
 /// Runs `analyze`, returning the report.
 pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
     let started = Instant::now();
-    let options = LoadOptions { overrides: args.set.clone(), ..Default::default() };
+    let options = LoadOptions {
+        overrides: args.set.clone(),
+        ..Default::default()
+    };
     let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
     let parse_ms = started.elapsed().as_secs_f64() * 1e3;
     let analysis_options = AnalysisOptions {

@@ -42,7 +42,10 @@ pub fn read_source(file: Option<&Path>, example_name: Option<&str>) -> Result<(S
         (None, Some(name)) => {
             let ex = example(name).ok_or_else(|| {
                 let names: Vec<&str> = EXAMPLES.iter().map(|e| e.name).collect();
-                InputError(format!("there is no built-in example `{name}`; the examples are: {}", names.join(", ")))
+                InputError(format!(
+                    "there is no built-in example `{name}`; the examples are: {}",
+                    names.join(", ")
+                ))
             })?;
             Ok((format!("example `{}`", ex.name), ex.source.to_string()))
         }
@@ -51,7 +54,11 @@ pub fn read_source(file: Option<&Path>, example_name: Option<&str>) -> Result<(S
 }
 
 /// Reads and parses a model from a file or a built-in example.
-pub fn load_source(file: Option<&Path>, example_name: Option<&str>, options: &LoadOptions) -> Result<Model, InputError> {
+pub fn load_source(
+    file: Option<&Path>,
+    example_name: Option<&str>,
+    options: &LoadOptions,
+) -> Result<Model, InputError> {
     let (origin, source) = read_source(file, example_name)?;
     parse_model(&source, options).map_err(|e| InputError(describe(&origin, &e)))
 }

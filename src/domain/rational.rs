@@ -146,9 +146,7 @@ mod tests {
 
     #[test]
     fn rejects_non_numbers() {
-        for bad in [
-            "", "-", ".", "1e", "e5", "inf", "nan", "1.2.3", "0x10", "1/0",
-        ] {
+        for bad in ["", "-", ".", "1e", "e5", "inf", "nan", "1.2.3", "0x10", "1/0"] {
             assert!(parse_rational(bad).is_err(), "{bad}");
         }
         assert!(matches!(

@@ -103,8 +103,8 @@ pub fn solve<R: Ring>(k: &Matrix<R>, rhs: &[Vec<R>]) -> Option<(R, Vec<Vec<R>>)>
         let mut x: Vec<R> = vec![R::zero(); n];
         for i in (0..n).rev() {
             let mut acc = d.mul(a.get(i, n + r));
-            for j in (i + 1)..n {
-                acc = acc.sub(&a.get(i, j).mul(&x[j]));
+            for (j, xj) in x.iter().enumerate().skip(i + 1) {
+                acc = acc.sub(&a.get(i, j).mul(xj));
             }
             x[i] = acc
                 .exact_div(a.get(i, i))
@@ -127,26 +127,15 @@ mod tests {
     use crate::poly::{MPoly, UPoly};
 
     fn qm(rows: &[&[i64]]) -> Matrix<Q> {
-        Matrix::from_rows(
-            rows.iter()
-                .map(|r| r.iter().map(|&x| int(x)).collect())
-                .collect(),
-        )
-        .unwrap()
+        Matrix::from_rows(rows.iter().map(|r| r.iter().map(|&x| int(x)).collect()).collect()).unwrap()
     }
 
     #[test]
     fn determinants_with_pivoting() {
         assert_eq!(determinant(&qm(&[&[0, 1], &[1, 0]])), int(-1));
         assert_eq!(determinant(&qm(&[&[1, 2], &[2, 4]])), int(0));
-        assert_eq!(
-            determinant(&qm(&[&[0, 0, 1], &[0, 1, 0], &[1, 0, 0]])),
-            int(-1)
-        );
-        assert_eq!(
-            determinant(&qm(&[&[2, 0, 1], &[1, 3, 2], &[1, 1, 2]])),
-            int(6)
-        );
+        assert_eq!(determinant(&qm(&[&[0, 0, 1], &[0, 1, 0], &[1, 0, 0]])), int(-1));
+        assert_eq!(determinant(&qm(&[&[2, 0, 1], &[1, 3, 2], &[1, 1, 2]])), int(6));
         assert_eq!(determinant(&Matrix::<Q>::zeros(0, 0)), int(1));
     }
 

@@ -36,9 +36,9 @@ pub fn charpoly(a: &Matrix<Q>) -> UPoly<Q> {
                 continue;
             }
             let u = &h[i][m - 1] / &pivot;
-            for j in 0..n {
-                let t = &u * &h[m][j];
-                h[i][j] -= t;
+            let row_m = h[m].clone();
+            for (x, y) in h[i].iter_mut().zip(&row_m) {
+                *x -= &u * y;
             }
             for row in h.iter_mut() {
                 let t = &u * &row[i];
@@ -74,12 +74,7 @@ mod tests {
     #[test]
     fn matches_determinant_of_lambda_minus_a() {
         let rows: &[&[i64]] = &[&[1, 2, 0, 3], &[0, 0, 1, 1], &[4, 1, 2, 0], &[1, 1, 1, 5]];
-        let a = Matrix::from_rows(
-            rows.iter()
-                .map(|r| r.iter().map(|&x| int(x)).collect())
-                .collect(),
-        )
-        .unwrap();
+        let a = Matrix::from_rows(rows.iter().map(|r| r.iter().map(|&x| int(x)).collect()).collect()).unwrap();
         let lam = a.map(|x| UPoly::constant(-x.clone()));
         let mut m = lam;
         for i in 0..4 {

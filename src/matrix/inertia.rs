@@ -64,9 +64,9 @@ pub fn symmetric_inertia(a: &Matrix<Q>) -> Option<Inertia> {
                 continue;
             }
             let l = &m[i][k] / &d;
-            for j in (k + 1)..n {
-                let t = &l * &m[k][j];
-                m[i][j] -= t;
+            let row_k = m[k].clone();
+            for (x, y) in m[i].iter_mut().zip(&row_k).skip(k + 1) {
+                *x -= &l * y;
             }
         }
     }

@@ -102,20 +102,11 @@ impl<R: Ring> Matrix<R> {
 
     /// `self + other` (same shape).
     pub fn add(&self, other: &Self) -> Self {
-        assert_eq!(
-            (self.rows, self.cols),
-            (other.rows, other.cols),
-            "shape mismatch"
-        );
+        assert_eq!((self.rows, self.cols), (other.rows, other.cols), "shape mismatch");
         Matrix {
             rows: self.rows,
             cols: self.cols,
-            data: self
-                .data
-                .iter()
-                .zip(&other.data)
-                .map(|(a, b)| a.add(b))
-                .collect(),
+            data: self.data.iter().zip(&other.data).map(|(a, b)| a.add(b)).collect(),
         }
     }
 

@@ -33,9 +33,9 @@ pub fn null_space(a: &Matrix<Q>) -> Vec<Vec<Q>> {
         for i in 0..rows {
             if i != r && !m[i][c].is_zero() {
                 let f = m[i][c].clone();
-                for j in 0..cols {
-                    let t = &f * &m[r][j];
-                    m[i][j] -= t;
+                let row_r = m[r].clone();
+                for (x, y) in m[i].iter_mut().zip(&row_r) {
+                    *x -= &f * y;
                 }
             }
         }

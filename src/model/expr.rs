@@ -109,9 +109,7 @@ pub enum ExprErrorKind {
     #[error("the power {0} exceeds the limit {MAX_EXPONENT}")]
     PowerTooLarge(String),
     /// Division by something that is not a constant.
-    #[error(
-        "division by `{0}`, which is not a constant (only division by numbers keeps entries polynomial)"
-    )]
+    #[error("division by `{0}`, which is not a constant (only division by numbers keeps entries polynomial)")]
     DivisionBySymbol(String),
     /// Division by zero.
     #[error("division by zero")]
@@ -149,9 +147,7 @@ fn tokenize(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
             continue;
         }
         if c.is_ascii_digit() || (c == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            while i < bytes.len()
-                && (bytes[i].is_ascii_digit() || bytes[i] == b'.' || bytes[i] == b'_')
-            {
+            while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.' || bytes[i] == b'_') {
                 i += 1;
             }
             if i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
@@ -223,11 +219,7 @@ impl Parser<'_> {
             let op = *op;
             self.pos += 1;
             let rhs = self.term()?;
-            acc = if op == '+' {
-                acc.add(&rhs)
-            } else {
-                acc.sub(&rhs)
-            };
+            acc = if op == '+' { acc.add(&rhs) } else { acc.sub(&rhs) };
         }
         Ok(acc)
     }
@@ -300,11 +292,10 @@ impl Parser<'_> {
                 if !text.bytes().all(|b| b.is_ascii_digit() || b == b'_') {
                     return self.err(ExprErrorKind::NonIntegerPower, tspan);
                 }
-                let value: num_bigint::BigUint =
-                    text.replace('_', "").parse().map_err(|_| ExprError {
-                        kind: ExprErrorKind::NonIntegerPower,
-                        span: tspan.clone(),
-                    })?;
+                let value: num_bigint::BigUint = text.replace('_', "").parse().map_err(|_| ExprError {
+                    kind: ExprErrorKind::NonIntegerPower,
+                    span: tspan.clone(),
+                })?;
                 match value.to_u32().filter(|&e| e <= MAX_EXPONENT) {
                     Some(e) => e,
                     None => return self.err(ExprErrorKind::PowerTooLarge(text), tspan),
@@ -336,10 +327,7 @@ impl Parser<'_> {
         let (tok, span) = match self.toks.get(self.pos) {
             Some(t) => t.clone(),
             None => {
-                return self.err(
-                    ExprErrorKind::UnexpectedEnd("a number, a symbol or `(`"),
-                    self.span(),
-                );
+                return self.err(ExprErrorKind::UnexpectedEnd("a number, a symbol or `(`"), self.span());
             }
         };
         self.pos += 1;
@@ -488,9 +476,7 @@ mod tests {
                 "qbar" => Some(Binding::Var(0)),
                 "k" => Some(Binding::Var(1)),
                 "G" => Some(Binding::Value(rat(3, 2))),
-                "theta1" => Some(Binding::Forbidden(
-                    "a dof may not appear in a matrix entry".into(),
-                )),
+                "theta1" => Some(Binding::Forbidden("a dof may not appear in a matrix entry".into())),
                 _ => None,
             }
         }
@@ -516,10 +502,7 @@ mod tests {
             parse("2 - qbar/2").unwrap(),
             MPoly::constant(int(2)).sub(&q.scale(&rat(1, 2)))
         );
-        assert_eq!(
-            parse("(1 + qbar)^2").unwrap(),
-            MPoly::constant(int(1)).add(&q).pow(2)
-        );
+        assert_eq!(parse("(1 + qbar)^2").unwrap(), MPoly::constant(int(1)).add(&q).pow(2));
         assert_eq!(parse("1e-3").unwrap(), MPoly::constant(rat(1, 1000)));
         assert_eq!(parse("G*2").unwrap(), MPoly::constant(int(3)));
         assert_eq!(
@@ -544,14 +527,8 @@ mod tests {
         assert_eq!(kind("  "), ExprErrorKind::Empty);
         assert!(matches!(kind("1 +"), ExprErrorKind::UnexpectedEnd(_)));
         assert!(matches!(kind("1 $ 2"), ExprErrorKind::UnexpectedChar('$')));
-        assert!(matches!(
-            kind("theta1 + 1"),
-            ExprErrorKind::Forbidden { .. }
-        ));
-        assert!(matches!(
-            kind("sin(qbar)"),
-            ExprErrorKind::UnknownFunction(_)
-        ));
+        assert!(matches!(kind("theta1 + 1"), ExprErrorKind::Forbidden { .. }));
+        assert!(matches!(kind("sin(qbar)"), ExprErrorKind::UnknownFunction(_)));
         match kind("qbr + 1") {
             ExprErrorKind::UnknownSymbol { name, suggestion } => {
                 assert_eq!(name, "qbr");

@@ -13,7 +13,7 @@ use thiserror::Error;
 use toml_edit::{Item, TableLike, Value};
 
 use super::expr::{Binding, ExprError, Scope, closest, parse_expression};
-use super::model::{Crossover, Expected, Input, Model, Output, PrintedNumber};
+use super::model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::matrix::Matrix;
 use crate::poly::{MPoly, Symbols};
@@ -212,14 +212,7 @@ const TOP_KEYS: &[&str] = &[
 const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
 const MATRIX_KEYS: [&str; 3] = ["stiffness", "structural", "aerodynamic"];
-const ELEMENT_KEYS: &[&str] = &[
-    "name",
-    "description",
-    "dofs",
-    "stiffness",
-    "structural",
-    "aerodynamic",
-];
+const ELEMENT_KEYS: &[&str] = &["name", "description", "dofs", "stiffness", "structural", "aerodynamic"];
 const INPUT_KEYS: &[&str] = &["description", "rhs"];
 const OUTPUT_KEYS: &[&str] = &["description", "input", "expr"];
 const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
@@ -254,6 +247,9 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     .load(doc.as_table(), &options.overrides)
 }
 
+/// A name and where it was written.
+type NamedSpan = (String, Option<Range<usize>>);
+
 struct Loader<'s> {
     src: &'s str,
     max_dofs: usize,
@@ -284,19 +280,12 @@ fn type_name(item: &Item) -> String {
 
 fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 impl Loader<'_> {
-    fn err(
-        &self,
-        kind: ModelErrorKind,
-        entry: impl Into<String>,
-        span: Option<Range<usize>>,
-    ) -> ModelError {
+    fn err(&self, kind: ModelErrorKind, entry: impl Into<String>, span: Option<Range<usize>>) -> ModelError {
         ModelError {
             kind,
             entry: entry.into(),
@@ -304,12 +293,7 @@ impl Loader<'_> {
         }
     }
 
-    fn check_keys(
-        &self,
-        table: &dyn TableLike,
-        allowed: &[&str],
-        prefix: &str,
-    ) -> Result<(), ModelError> {
+    fn check_keys(&self, table: &dyn TableLike, allowed: &[&str], prefix: &str) -> Result<(), ModelError> {
         for (key, _) in table.iter() {
             if !allowed.contains(&key) {
                 let span = table.key(key).and_then(|k| k.span());
@@ -341,11 +325,7 @@ impl Loader<'_> {
         }
     }
 
-    fn string_list(
-        &self,
-        item: &Item,
-        entry: &str,
-    ) -> Result<Vec<(String, Option<Range<usize>>)>, ModelError> {
+    fn string_list(&self, item: &Item, entry: &str) -> Result<Vec<NamedSpan>, ModelError> {
         let arr = item.as_array().ok_or_else(|| {
             self.err(
                 ModelErrorKind::WrongType {
@@ -391,9 +371,7 @@ impl Loader<'_> {
                 // Point inside the string when its text is the expression verbatim.
                 let span = v.span().map(|sp| {
                     let raw = &self.src[sp.clone()];
-                    let verbatim = !raw.contains('\\')
-                        && !raw.starts_with("\"\"\"")
-                        && !raw.starts_with("'''");
+                    let verbatim = !raw.contains('\\') && !raw.starts_with("\"\"\"") && !raw.starts_with("'''");
                     if verbatim {
                         sp.start + 1 + e.span.start..sp.end
                     } else {
@@ -413,13 +391,7 @@ impl Loader<'_> {
         }
     }
 
-    fn matrix(
-        &self,
-        item: &Item,
-        entry: &str,
-        n: usize,
-        scope: &ModelScope,
-    ) -> Result<Matrix<MPoly>, ModelError> {
+    fn matrix(&self, item: &Item, entry: &str, n: usize, scope: &ModelScope) -> Result<Matrix<MPoly>, ModelError> {
         let wrong = |found: String, span| {
             self.err(
                 ModelErrorKind::WrongType {
@@ -430,9 +402,7 @@ impl Loader<'_> {
                 span,
             )
         };
-        let rows = item
-            .as_array()
-            .ok_or_else(|| wrong(type_name(item), item.span()))?;
+        let rows = item.as_array().ok_or_else(|| wrong(type_name(item), item.span()))?;
         if rows.len() != n {
             return Err(self.err(
                 ModelErrorKind::WrongRows {
@@ -445,9 +415,9 @@ impl Loader<'_> {
         }
         let mut m = Matrix::zeros(n, n);
         for (i, row) in rows.iter().enumerate() {
-            let cells = row.as_array().ok_or_else(|| {
-                wrong(format!("{} as row {}", row.type_name(), i + 1), row.span())
-            })?;
+            let cells = row
+                .as_array()
+                .ok_or_else(|| wrong(format!("{} as row {}", row.type_name(), i + 1), row.span()))?;
             if cells.len() != n {
                 return Err(self.err(
                     ModelErrorKind::WrongColumns {
@@ -460,24 +430,14 @@ impl Loader<'_> {
                 ));
             }
             for (j, cell) in cells.iter().enumerate() {
-                let e = self.scalar(
-                    cell,
-                    &format!("{entry}, row {}, column {}", i + 1, j + 1),
-                    scope,
-                )?;
+                let e = self.scalar(cell, &format!("{entry}, row {}, column {}", i + 1, j + 1), scope)?;
                 m.set(i, j, e);
             }
         }
         Ok(m)
     }
 
-    fn vector(
-        &self,
-        item: &Item,
-        entry: &str,
-        n: usize,
-        scope: &ModelScope,
-    ) -> Result<Vec<MPoly>, ModelError> {
+    fn vector(&self, item: &Item, entry: &str, n: usize, scope: &ModelScope) -> Result<Vec<MPoly>, ModelError> {
         let arr = item.as_array().ok_or_else(|| {
             self.err(
                 ModelErrorKind::WrongType {
@@ -532,9 +492,7 @@ impl Loader<'_> {
         if let Some(aot) = item.as_array_of_tables() {
             return Ok(aot.iter().map(|t| t as &dyn TableLike).collect());
         }
-        let arr = item
-            .as_array()
-            .ok_or_else(|| wrong(type_name(item), item.span()))?;
+        let arr = item.as_array().ok_or_else(|| wrong(type_name(item), item.span()))?;
         arr.iter()
             .map(|v| {
                 v.as_inline_table()
@@ -574,21 +532,20 @@ impl Loader<'_> {
         // Every name in one table, so a clash is caught wherever it is.
         let mut used: HashMap<String, &'static str> = HashMap::new();
         used.insert(variable.clone(), "the variable");
-        let mut claim =
-            |name: &str, what: &'static str, entry: &str, span: Option<Range<usize>>| {
-                self.name(name, entry, span.clone())?;
-                if let Some(prev) = used.insert(name.to_string(), what) {
-                    return Err(self.err(
-                        ModelErrorKind::DuplicateName {
-                            name: name.to_string(),
-                            previous: prev,
-                        },
-                        entry,
-                        span,
-                    ));
-                }
-                Ok(())
-            };
+        let mut claim = |name: &str, what: &'static str, entry: &str, span: Option<Range<usize>>| {
+            self.name(name, entry, span.clone())?;
+            if let Some(prev) = used.insert(name.to_string(), what) {
+                return Err(self.err(
+                    ModelErrorKind::DuplicateName {
+                        name: name.to_string(),
+                        previous: prev,
+                    },
+                    entry,
+                    span,
+                ));
+            }
+            Ok(())
+        };
 
         let dofs_item = top
             .get("dofs")
@@ -629,11 +586,7 @@ impl Loader<'_> {
                 let entry = format!("parameters.{name}");
                 let key_span = table.key(name).and_then(|k| k.span());
                 if free.iter().any(|f| f == name) {
-                    return Err(self.err(
-                        ModelErrorKind::FreeAndBound(name.to_string()),
-                        entry,
-                        key_span,
-                    ));
+                    return Err(self.err(ModelErrorKind::FreeAndBound(name.to_string()), entry, key_span));
                 }
                 claim(name, "a parameter", &entry, key_span)?;
                 let names: HashMap<String, Binding> = parameters
@@ -706,9 +659,7 @@ impl Loader<'_> {
                 Binding::Forbidden("a dof name can appear only in an output".into()),
             );
         }
-        let entry_scope = ModelScope {
-            names: &entry_names,
-        };
+        let entry_scope = ModelScope { names: &entry_names };
 
         // K = explicit + structural − variable·aerodynamic, from any mix of forms.
         let zero = Matrix::<MPoly>::zeros(n, n);
@@ -728,9 +679,9 @@ impl Loader<'_> {
                     None => format!("element {}", e + 1),
                 };
                 self.check_keys(table, ELEMENT_KEYS, &format!("{label}: "))?;
-                let dofs_item = table.get("dofs").ok_or_else(|| {
-                    self.err(ModelErrorKind::MissingKey("dofs"), &label, elements.span())
-                })?;
+                let dofs_item = table
+                    .get("dofs")
+                    .ok_or_else(|| self.err(ModelErrorKind::MissingKey("dofs"), &label, elements.span()))?;
                 let mut map = Vec::new();
                 for (d, span) in self.string_list(dofs_item, &format!("{label} dofs"))? {
                     match dofs.iter().position(|x| *x == d) {
@@ -760,18 +711,13 @@ impl Loader<'_> {
                     }
                 }
                 if map.is_empty() {
-                    return Err(self.err(
-                        ModelErrorKind::NoDofs,
-                        format!("{label} dofs"),
-                        dofs_item.span(),
-                    ));
+                    return Err(self.err(ModelErrorKind::NoDofs, format!("{label} dofs"), dofs_item.span()));
                 }
                 let mut any = false;
                 for (k, key) in MATRIX_KEYS.iter().enumerate() {
                     if let Some(item) = table.get(key) {
                         let target = &mut sums[k];
-                        let local =
-                            self.matrix(item, &format!("{label} {key}"), map.len(), &entry_scope)?;
+                        let local = self.matrix(item, &format!("{label} {key}"), map.len(), &entry_scope)?;
                         for (a, &ga) in map.iter().enumerate() {
                             for (b, &gb) in map.iter().enumerate() {
                                 let v = target.get(ga, gb).add(local.get(a, b));
@@ -791,9 +737,7 @@ impl Loader<'_> {
             return Err(self.err(ModelErrorKind::NoStiffness, "file", Some(0..0)));
         }
         let [explicit, structural, aerodynamic] = sums;
-        let stiffness = explicit
-            .add(&structural)
-            .add(&aerodynamic.scale(&MPoly::var(0).neg()));
+        let stiffness = explicit.add(&structural).add(&aerodynamic.scale(&MPoly::var(0).neg()));
         let parts = (!given[0]).then_some((structural, aerodynamic));
 
         // Load cases.
@@ -805,9 +749,9 @@ impl Loader<'_> {
                 self.name(name, &entry, table.key(name).and_then(|k| k.span()))?;
                 let case_table = self.table(case, &entry)?;
                 self.check_keys(case_table, INPUT_KEYS, &format!("{entry}."))?;
-                let rhs_item = case_table.get("rhs").ok_or_else(|| {
-                    self.err(ModelErrorKind::MissingKey("rhs"), &entry, case.span())
-                })?;
+                let rhs_item = case_table
+                    .get("rhs")
+                    .ok_or_else(|| self.err(ModelErrorKind::MissingKey("rhs"), &entry, case.span()))?;
                 let rhs = self.vector(rhs_item, &format!("{entry}.rhs"), n, &entry_scope)?;
                 inputs.push(Input {
                     name: name.to_string(),
@@ -835,20 +779,17 @@ impl Loader<'_> {
                 let input = match spec_table.get("input") {
                     Some(it) => {
                         let iname = self.string(it, &format!("{entry}.input"))?;
-                        input_names
-                            .iter()
-                            .position(|x| *x == iname)
-                            .ok_or_else(|| {
-                                self.err(
-                                    ModelErrorKind::UnknownReference {
-                                        what: "input",
-                                        suggestion: closest(&iname, &input_names),
-                                        name: iname,
-                                    },
-                                    format!("{entry}.input"),
-                                    it.span(),
-                                )
-                            })?
+                        input_names.iter().position(|x| *x == iname).ok_or_else(|| {
+                            self.err(
+                                ModelErrorKind::UnknownReference {
+                                    what: "input",
+                                    suggestion: closest(&iname, &input_names),
+                                    name: iname,
+                                },
+                                format!("{entry}.input"),
+                                it.span(),
+                            )
+                        })?
                     }
                     None if inputs.len() == 1 => 0,
                     None if inputs.is_empty() => {
@@ -863,16 +804,12 @@ impl Loader<'_> {
                         ));
                     }
                     None => {
-                        return Err(self.err(
-                            ModelErrorKind::AmbiguousInput,
-                            format!("{entry}.input"),
-                            spec.span(),
-                        ));
+                        return Err(self.err(ModelErrorKind::AmbiguousInput, format!("{entry}.input"), spec.span()));
                     }
                 };
-                let expr_item = spec_table.get("expr").ok_or_else(|| {
-                    self.err(ModelErrorKind::MissingKey("expr"), &entry, spec.span())
-                })?;
+                let expr_item = spec_table
+                    .get("expr")
+                    .ok_or_else(|| self.err(ModelErrorKind::MissingKey("expr"), &entry, spec.span()))?;
                 let expr_entry = format!("{entry}.expr");
                 let expr_text = self.string(expr_item, &expr_entry)?;
                 let value = match expr_item {
@@ -924,42 +861,33 @@ impl Loader<'_> {
             for (c, table) in self.tables(item, "crossover")?.into_iter().enumerate() {
                 let entry = format!("crossover {}", c + 1);
                 self.check_keys(table, CROSSOVER_KEYS, &format!("{entry}: "))?;
-                let outs_item = table.get("outputs").ok_or_else(|| {
-                    self.err(ModelErrorKind::MissingKey("outputs"), &entry, item.span())
-                })?;
+                let outs_item = table
+                    .get("outputs")
+                    .ok_or_else(|| self.err(ModelErrorKind::MissingKey("outputs"), &entry, item.span()))?;
                 let outs = self.string_list(outs_item, &format!("{entry} outputs"))?;
                 if outs.len() != 2 {
-                    return Err(self.err(
-                        ModelErrorKind::CrossoverArity(outs.len()),
-                        entry,
-                        outs_item.span(),
-                    ));
+                    return Err(self.err(ModelErrorKind::CrossoverArity(outs.len()), entry, outs_item.span()));
                 }
                 let mut idx = [0usize; 2];
                 for (k, (name, span)) in outs.into_iter().enumerate() {
-                    idx[k] = output_names
-                        .iter()
-                        .position(|x| *x == name)
-                        .ok_or_else(|| {
-                            self.err(
-                                ModelErrorKind::UnknownReference {
-                                    what: "output",
-                                    suggestion: closest(&name, &output_names),
-                                    name,
-                                },
-                                format!("{entry} outputs"),
-                                span,
-                            )
-                        })?;
+                    idx[k] = output_names.iter().position(|x| *x == name).ok_or_else(|| {
+                        self.err(
+                            ModelErrorKind::UnknownReference {
+                                what: "output",
+                                suggestion: closest(&name, &output_names),
+                                name,
+                            },
+                            format!("{entry} outputs"),
+                            span,
+                        )
+                    })?;
                 }
                 crossovers.push(Crossover { outputs: idx });
             }
         }
 
         let expected = match top.get("expected") {
-            Some(item) => {
-                Some(self.expected(item, &ModelScope { names: &names }, &output_names)?)
-            }
+            Some(item) => Some(self.expected(item, &ModelScope { names: &names }, &output_names)?),
             None => None,
         };
 
@@ -982,10 +910,7 @@ impl Loader<'_> {
 
     fn printed(&self, v: &Value, entry: &str) -> Result<PrintedNumber, ModelError> {
         let text = match v {
-            Value::Integer(_) | Value::Float(_) => v
-                .span()
-                .map(|s| self.src[s].trim().to_string())
-                .unwrap_or_default(),
+            Value::Integer(_) | Value::Float(_) => v.span().map(|s| self.src[s].trim().to_string()).unwrap_or_default(),
             Value::String(s) => s.value().trim().to_string(),
             other => {
                 return Err(self.err(
@@ -998,23 +923,13 @@ impl Loader<'_> {
                 ));
             }
         };
-        let value = parse_rational(&text)
-            .map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))?;
+        let value = parse_rational(&text).map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))?;
         let mantissa = text.split(['e', 'E']).next().unwrap_or("");
         let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len() as u32);
-        Ok(PrintedNumber {
-            text,
-            value,
-            decimals,
-        })
+        Ok(PrintedNumber { text, value, decimals })
     }
 
-    fn printed_poly(
-        &self,
-        item: &Item,
-        entry: &str,
-        scope: &ModelScope,
-    ) -> Result<(String, MPoly), ModelError> {
+    fn printed_poly(&self, item: &Item, entry: &str, scope: &ModelScope) -> Result<(String, MPoly), ModelError> {
         let text = self.string(item, entry)?;
         match item {
             Item::Value(v) => Ok((text, self.scalar(v, entry, scope)?)),
@@ -1022,12 +937,7 @@ impl Loader<'_> {
         }
     }
 
-    fn expected(
-        &self,
-        item: &Item,
-        scope: &ModelScope,
-        outputs: &[String],
-    ) -> Result<Expected, ModelError> {
+    fn expected(&self, item: &Item, scope: &ModelScope, outputs: &[String]) -> Result<Expected, ModelError> {
         let table = self.table(item, "expected")?;
         self.check_keys(table, EXPECTED_KEYS, "expected.")?;
         let mut e = Expected::default();
@@ -1079,7 +989,11 @@ impl Loader<'_> {
                     Some(Item::Value(v)) => Some(self.printed(v, &format!("{entry}.reversal"))?),
                     _ => None,
                 };
-                e.outputs.push((name.to_string(), numerator, reversal));
+                e.outputs.push(ExpectedOutput {
+                    name: name.to_string(),
+                    numerator,
+                    reversal,
+                });
             }
         }
         Ok(e)

@@ -7,4 +7,4 @@ mod file;
 mod model;
 
 pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
-pub use model::{Crossover, Expected, Input, Model, Output, PrintedNumber};
+pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};

@@ -60,7 +60,18 @@ pub struct Expected {
     /// The divergence value as printed.
     pub divergence: Option<PrintedNumber>,
     /// Per output: the numerator and the reversal value as printed.
-    pub outputs: Vec<(String, Option<(String, MPoly)>, Option<PrintedNumber>)>,
+    pub outputs: Vec<ExpectedOutput>,
+}
+
+/// Printed results for one output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExpectedOutput {
+    /// The output's name.
+    pub name: String,
+    /// The numerator as printed, and parsed.
+    pub numerator: Option<(String, MPoly)>,
+    /// The reversal value as printed.
+    pub reversal: Option<PrintedNumber>,
 }
 
 /// An aeroelastic model with its aeroelastic stiffness matrix assembled.
@@ -107,12 +118,7 @@ impl Model {
     /// let m = Model::from_parts("two segments", &["theta1", "theta2"], &ks, &ka);
     /// assert_eq!(m.stiffness.get(0, 0).to_text(&m.symbols), "-qbar + 5");
     /// ```
-    pub fn from_parts(
-        title: &str,
-        dofs: &[&str],
-        structural: &Matrix<Q>,
-        aerodynamic: &Matrix<Q>,
-    ) -> Model {
+    pub fn from_parts(title: &str, dofs: &[&str], structural: &Matrix<Q>, aerodynamic: &Matrix<Q>) -> Model {
         let ks = structural.map(|q| MPoly::constant(q.clone()));
         let ka = aerodynamic.map(|q| MPoly::constant(q.clone()));
         let k = ks.add(&ka.scale(&MPoly::var(0).neg()));

@@ -94,10 +94,7 @@ impl<R: Ring> UPoly<R> {
     }
 
     fn checked(self) -> Self {
-        debug_assert!(
-            !self.coeffs.last().is_some_and(Ring::is_zero),
-            "UPoly not canonical"
-        );
+        debug_assert!(!self.coeffs.last().is_some_and(Ring::is_zero), "UPoly not canonical");
         self
     }
 
@@ -182,17 +179,15 @@ impl<R: Ring> UPoly<R> {
 
     /// Evaluates at `x` by Horner's rule.
     pub fn eval(&self, x: &R) -> R {
-        self.coeffs
-            .iter()
-            .rev()
-            .fold(R::zero(), |acc, c| acc.mul(x).add(c))
+        self.coeffs.iter().rev().fold(R::zero(), |acc, c| acc.mul(x).add(c))
     }
 
     /// The composition `self(other(x))`, by Horner's rule.
     pub fn compose(&self, other: &Self) -> Self {
-        self.coeffs.iter().rev().fold(Self::zero(), |acc, c| {
-            acc.mul(other).add(&Self::constant(c.clone()))
-        })
+        self.coeffs
+            .iter()
+            .rev()
+            .fold(Self::zero(), |acc, c| acc.mul(other).add(&Self::constant(c.clone())))
     }
 
     /// The formal derivative.

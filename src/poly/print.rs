@@ -37,10 +37,7 @@ impl Symbols {
 
     /// The name of variable `i` (`x{i}` if the table has none).
     pub fn name(&self, i: usize) -> String {
-        self.names
-            .get(i)
-            .cloned()
-            .unwrap_or_else(|| format!("x{i}"))
+        self.names.get(i).cloned().unwrap_or_else(|| format!("x{i}"))
     }
 
     /// All names in variable order.
@@ -187,18 +184,12 @@ impl UPoly<Q> {
     /// assert_eq!(UPoly::from_ints(&[6, -7, 1]).to_text("qbar"), "qbar^2 - 7*qbar + 6");
     /// ```
     pub fn to_text(&self, var: &str) -> String {
-        join(
-            &upoly_terms(self, var, rational_term, Style::Text, join),
-            Style::Text,
-        )
+        join(&upoly_terms(self, var, rational_term, Style::Text, join), Style::Text)
     }
 
     /// LaTeX in the variable `var`, e.g. `\bar{q}^{2} - 7 \bar{q} + 6`.
     pub fn to_latex(&self, var: &str) -> String {
-        join(
-            &upoly_terms(self, var, rational_term, Style::Latex, join),
-            Style::Latex,
-        )
+        join(&upoly_terms(self, var, rational_term, Style::Latex, join), Style::Latex)
     }
 }
 
@@ -240,9 +231,9 @@ impl MPoly {
 }
 
 const GREEK: &[&str] = &[
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Phi", "Psi", "Omega",
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
+    "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi",
+    "Pi", "Sigma", "Phi", "Psi", "Omega",
 ];
 
 /// The LaTeX spelling of a symbol name: `qbar` → `\bar{q}`, `theta1` →
@@ -259,9 +250,7 @@ pub fn latex_symbol(name: &str) -> String {
     if let Some((base, sub)) = name.split_once('_') {
         return format!("{}_{{{}}}", latex_symbol(base), sub.replace('_', "\\_"));
     }
-    let split = name
-        .find(|c: char| c.is_ascii_digit())
-        .unwrap_or(name.len());
+    let split = name.find(|c: char| c.is_ascii_digit()).unwrap_or(name.len());
     let (base, digits) = name.split_at(split);
     let base_tex = if GREEK.contains(&base) {
         format!("\\{base}")
@@ -306,10 +295,7 @@ mod tests {
         assert_eq!(p.to_text("qbar", &s), "qbar^2 + (10*t - 3)*qbar + 1");
         let k = UPoly::new(vec![MPoly::zero(), t.scale(&int(-2))]);
         assert_eq!(k.to_text("qbar", &s), "-2*t*qbar");
-        let neg = UPoly::new(vec![
-            MPoly::zero(),
-            t.scale(&int(-2)).sub(&MPoly::constant(int(7))),
-        ]);
+        let neg = UPoly::new(vec![MPoly::zero(), t.scale(&int(-2)).sub(&MPoly::constant(int(7)))]);
         assert_eq!(neg.to_text("qbar", &s), "-(2*t + 7)*qbar");
     }
 }

@@ -56,11 +56,7 @@ impl UPoly<Q> {
 
     /// The primitive part's coefficients as integers (ascending).
     pub fn primitive_ints(&self) -> Vec<BigInt> {
-        self.primitive()
-            .coeffs()
-            .iter()
-            .map(|c| c.numer().clone())
-            .collect()
+        self.primitive().coeffs().iter().map(|c| c.numer().clone()).collect()
     }
 
     /// The monic associate (leading coefficient 1); zero stays zero.

@@ -133,6 +133,11 @@ impl MPoly {
         self.terms.is_empty()
     }
 
+    /// Whether there are no terms (the zero polynomial).
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
     /// The value if this is a constant.
     pub fn as_constant(&self) -> Option<Q> {
         match self.terms.len() {
@@ -149,11 +154,7 @@ impl MPoly {
 
     /// The largest total degree (0 for zero).
     pub fn total_degree(&self) -> u32 {
-        self.terms
-            .keys()
-            .map(Monomial::total_degree)
-            .max()
-            .unwrap_or(0)
+        self.terms.keys().map(Monomial::total_degree).max().unwrap_or(0)
     }
 
     /// Whether variable `var` occurs.
@@ -180,9 +181,7 @@ impl MPoly {
 
     fn checked(self) -> Self {
         debug_assert!(
-            self.terms
-                .iter()
-                .all(|(m, c)| !c.is_zero() && m.0.last() != Some(&0)),
+            self.terms.iter().all(|(m, c)| !c.is_zero() && m.0.last() != Some(&0)),
             "MPoly not canonical"
         );
         self

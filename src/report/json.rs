@@ -65,22 +65,16 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
     for o in &a.outputs {
         let mut m = Map::new();
         m.insert("input".into(), json!(o.input));
-        m.insert(
-            "numerator".into(),
-            json!(coefficient_strings(&o.numerator, syms)),
-        );
+        m.insert("numerator".into(), json!(coefficient_strings(&o.numerator, syms)));
         m.insert("rigid".into(), json!(coefficient_strings(&o.rigid, syms)));
         m.insert("text".into(), json!(o.numerator.to_text(var, syms)));
         m.insert(
             "real_roots".into(),
-            o.real_roots.as_ref().map_or(Value::Null, |rs| {
-                Value::Array(rs.iter().map(root_value).collect())
-            }),
+            o.real_roots
+                .as_ref()
+                .map_or(Value::Null, |rs| Value::Array(rs.iter().map(root_value).collect())),
         );
-        m.insert(
-            "reversal".into(),
-            o.reversal.as_ref().map_or(Value::Null, root_value),
-        );
+        m.insert("reversal".into(), o.reversal.as_ref().map_or(Value::Null, root_value));
         outputs.insert(o.name.clone(), Value::Object(m));
     }
     out.insert("outputs".into(), Value::Object(outputs));
@@ -115,10 +109,7 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                     );
                     m.insert(
                         "exact".into(),
-                        c.root
-                            .exact
-                            .as_ref()
-                            .map_or(Value::Null, |x| json!(format_rational(x))),
+                        c.root.exact.as_ref().map_or(Value::Null, |x| json!(format_rational(x))),
                     );
                     m.insert("multiplicity".into(), json!(c.root.multiplicity));
                     m.insert("class".into(), json!(c.class.name()));

@@ -40,11 +40,7 @@ pub fn primitive(p: &ParamPoly) -> (Q, ParamPoly) {
         return (Q::zero(), ParamPoly::zero());
     }
     let mut content = Q::new(num, den);
-    let lead_sign_negative = p
-        .lead()
-        .terms()
-        .next_back()
-        .is_some_and(|(_, q)| q.is_negative());
+    let lead_sign_negative = p.lead().terms().next_back().is_some_and(|(_, q)| q.is_negative());
     if lead_sign_negative {
         content = -content;
     }

@@ -15,13 +15,7 @@ fn matrix_lines(m: &Matrix<MPoly>, syms: &Symbols, indent: &str) -> String {
         .map(|i| (0..m.cols()).map(|j| m.get(i, j).to_text(syms)).collect())
         .collect();
     let widths: Vec<usize> = (0..m.cols())
-        .map(|j| {
-            cells
-                .iter()
-                .map(|r| r[j].chars().count())
-                .max()
-                .unwrap_or(1)
-        })
+        .map(|j| cells.iter().map(|r| r[j].chars().count()).max().unwrap_or(1))
         .collect();
     let mut out = String::new();
     for row in &cells {
@@ -74,10 +68,7 @@ fn roots_list(rs: &[CertifiedRoot]) -> String {
 }
 
 fn vector(v: &[f64]) -> String {
-    format!(
-        "({})",
-        v.iter().map(|x| fmt_f(*x)).collect::<Vec<_>>().join(", ")
-    )
+    format!("({})", v.iter().map(|x| fmt_f(*x)).collect::<Vec<_>>().join(", "))
 }
 
 fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
@@ -136,12 +127,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
     let _ = writeln!(o, "  Δ = {}", a.characteristic.to_text(var, syms));
     let (content, prim) = primitive(&a.characteristic);
     if !a.characteristic.is_zero() && content != num_traits::One::one() {
-        let _ = writeln!(
-            o,
-            "    = {} · ({})",
-            format_rational(&content),
-            prim.to_text(var, syms)
-        );
+        let _ = writeln!(o, "    = {} · ({})", format_rational(&content), prim.to_text(var, syms));
     }
     let _ = writeln!(o);
 
@@ -158,10 +144,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
             for c in &r.real {
                 let bracket = match &c.root.exact {
                     Some(x) => format!("exact {}", format_rational(x)),
-                    None => format!(
-                        "width {:.1e}",
-                        crate::numeric::q_to_f64(&(&c.root.hi - &c.root.lo))
-                    ),
+                    None => format!("width {:.1e}", crate::numeric::q_to_f64(&(&c.root.hi - &c.root.lo))),
                 };
                 let _ = writeln!(
                     o,
@@ -191,10 +174,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 );
             }
         }
-        let _ = writeln!(
-            o,
-            "Stability index (negative real eigenvalues of K; 0 = stable):"
-        );
+        let _ = writeln!(o, "Stability index (negative real eigenvalues of K; 0 = stable):");
         for iv in &r.intervals {
             let from = iv.from.map_or("-∞".to_string(), fmt_f);
             let to = iv.to.map_or("+∞".to_string(), fmt_f);
@@ -202,11 +182,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 o,
                 "  {from} < {var} < {to}: index {}{}",
                 iv.index,
-                if iv.index == 0 {
-                    " (stable)"
-                } else {
-                    " (unstable)"
-                }
+                if iv.index == 0 { " (stable)" } else { " (unstable)" }
             );
         }
         let _ = writeln!(o, "  method: {}", r.index_method.describe());
@@ -216,12 +192,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 let c = &r.real[i];
                 let _ = writeln!(o, "Divergence: {var}_D = {}", value(&c.root));
                 if let Some(m) = &c.mode {
-                    let _ = writeln!(
-                        o,
-                        "  mode ({}) = {}",
-                        model.dofs.join(", "),
-                        vector(&m.shape)
-                    );
+                    let _ = writeln!(o, "  mode ({}) = {}", model.dofs.join(", "), vector(&m.shape));
                 }
                 if let Some((e, exact)) = &c.strain_energy {
                     let _ = writeln!(
@@ -254,12 +225,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                     .as_ref()
                     .map(|(e, _)| format!(", strain energy {}", fmt_f(*e)))
                     .unwrap_or_default();
-                let _ = writeln!(
-                    o,
-                    "  {var} = {}: {}{energy}",
-                    value(&c.root),
-                    vector(&m.shape)
-                );
+                let _ = writeln!(o, "  {var} = {}: {}{energy}", value(&c.root), vector(&m.shape));
             }
         }
         let _ = writeln!(o);
