@@ -142,7 +142,7 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                 Value::Array(
                     r.complex
                         .iter()
-                        .map(|z| json!({"re": float(z.re), "im": float(z.im), "multiplicity": z.multiplicity}))
+                        .map(|z| json!({"re": float(z.re), "im": float(z.im), "multiplicity": z.multiplicity, "residual": float(z.residual)}))
                         .collect(),
                 ),
             );
