@@ -65,3 +65,34 @@ fn parts_are_known_only_without_an_explicit_matrix() {
     assert!(parse_model(EXPLICIT, &Default::default()).unwrap().parts.is_none());
     assert!(parse_model(MIXED, &Default::default()).unwrap().parts.is_none());
 }
+
+#[test]
+fn parameters_may_use_each_other_in_any_order_and_set_propagates() {
+    let src = r#"
+dofs = ["a"]
+structural = [["KT"]]
+aerodynamic = [["ratio"]]
+[parameters]
+ratio = "KT/2"
+KT = 4
+"#;
+    let syms = aeropoly::poly::Symbols::new(vec!["qbar".into()]);
+    let m = parse_model(src, &Default::default()).unwrap();
+    assert_eq!(
+        analyze(&m, &AnalysisOptions::default())
+            .characteristic
+            .to_text("qbar", &syms),
+        "-2*qbar + 4"
+    );
+    let set = aeropoly::model::LoadOptions {
+        overrides: vec![("KT".into(), aeropoly::domain::int(6))],
+        ..Default::default()
+    };
+    let m = parse_model(src, &set).unwrap();
+    assert_eq!(
+        analyze(&m, &AnalysisOptions::default())
+            .characteristic
+            .to_text("qbar", &syms),
+        "-3*qbar + 6"
+    );
+}

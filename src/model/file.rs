@@ -12,7 +12,7 @@ use std::ops::Range;
 use thiserror::Error;
 use toml_edit::{Item, TableLike, Value};
 
-use super::expr::{Binding, ExprError, Scope, closest, parse_expression};
+use super::expr::{Binding, ExprError, ExprErrorKind, Scope, closest, parse_expression};
 use super::model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::matrix::Matrix;
@@ -159,6 +159,9 @@ pub enum ModelErrorKind {
     /// A symbol declared free and also given a value.
     #[error("`{0}` is declared free and also given a value in [parameters]")]
     FreeAndBound(String),
+    /// Parameters defined from each other in a cycle.
+    #[error("`{0}` is defined in terms of itself (a cycle among the parameters)")]
+    CyclicParameter(String),
     /// More dofs than the limit.
     #[error("the model has {found} dofs, more than the limit {limit}")]
     TooManyDofs {
@@ -578,8 +581,9 @@ impl Loader<'_> {
             }
         }
 
-        // Parameters, each a constant (it may use the parameters before it).
-        let mut parameters: Vec<(String, Q)> = Vec::new();
+        // Parameters: constants, possibly defined from each other in any order;
+        // `--set` fixes one before the others that use it are evaluated.
+        let mut pending: Vec<(String, &Item, Option<Range<usize>>)> = Vec::new();
         if let Some(p) = top.get("parameters") {
             let table = self.table(p, "parameters")?;
             for (name, item) in table.iter() {
@@ -588,48 +592,22 @@ impl Loader<'_> {
                 if free.iter().any(|f| f == name) {
                     return Err(self.err(ModelErrorKind::FreeAndBound(name.to_string()), entry, key_span));
                 }
-                claim(name, "a parameter", &entry, key_span)?;
-                let names: HashMap<String, Binding> = parameters
-                    .iter()
-                    .map(|(k, v)| (k.clone(), Binding::Value(v.clone())))
-                    .collect();
-                let value = match item {
-                    Item::Value(v) => self.scalar(v, &entry, &ModelScope { names: &names })?,
-                    other => {
-                        return Err(self.err(
-                            ModelErrorKind::WrongType {
-                                expected: "a number or a constant expression",
-                                found: type_name(other),
-                            },
-                            entry,
-                            other.span(),
-                        ));
-                    }
-                };
-                let value = value.as_constant().ok_or_else(|| {
-                    self.err(
-                        ModelErrorKind::WrongType {
-                            expected: "a constant",
-                            found: "a polynomial".into(),
-                        },
-                        &entry,
-                        item.span(),
-                    )
-                })?;
-                parameters.push((name.to_string(), value));
+                claim(name, "a parameter", &entry, key_span.clone())?;
+                pending.push((name.to_string(), item, key_span));
             }
         }
-
+        let mut parameters: Vec<(String, Q)> = Vec::new();
         for (name, value) in overrides {
-            if let Some(p) = parameters.iter_mut().find(|(k, _)| k == name) {
-                p.1 = value.clone();
+            if let Some(i) = pending.iter().position(|(k, _, _)| k == name) {
+                pending.remove(i);
+                parameters.push((name.clone(), value.clone()));
             } else if let Some(i) = free.iter().position(|f| f == name) {
                 free.remove(i);
                 parameters.push((name.clone(), value.clone()));
-            } else {
-                let known: Vec<String> = parameters
+            } else if !parameters.iter().any(|(k, _)| k == name) {
+                let known: Vec<String> = pending
                     .iter()
-                    .map(|(k, _)| k.clone())
+                    .map(|(k, _, _)| k.clone())
                     .chain(free.iter().cloned())
                     .collect();
                 return Err(ModelError {
@@ -640,6 +618,62 @@ impl Loader<'_> {
                     entry: format!("--set {name}"),
                     location: None,
                 });
+            }
+        }
+        while !pending.is_empty() {
+            let mut scope_names: HashMap<String, Binding> = parameters
+                .iter()
+                .map(|(k, v)| (k.clone(), Binding::Value(v.clone())))
+                .collect();
+            let constant_only = Binding::Forbidden("a parameter must be a constant".into());
+            scope_names.insert(variable.clone(), constant_only.clone());
+            for x in free.iter().chain(&dofs) {
+                scope_names.insert(x.clone(), constant_only.clone());
+            }
+            let waiting = Binding::Forbidden(String::new());
+            for (k, _, _) in &pending {
+                scope_names.insert(k.clone(), waiting.clone());
+            }
+            let scope = ModelScope { names: &scope_names };
+            let mut progressed = false;
+            let mut first_error = None;
+            let mut still = Vec::new();
+            for (name, item, key_span) in std::mem::take(&mut pending) {
+                let entry = format!("parameters.{name}");
+                let result = match item {
+                    Item::Value(v) => self.scalar(v, &entry, &scope),
+                    other => Err(self.err(
+                        ModelErrorKind::WrongType {
+                            expected: "a number or a constant expression",
+                            found: type_name(other),
+                        },
+                        &entry,
+                        other.span(),
+                    )),
+                };
+                match result {
+                    Ok(value) => {
+                        let value = value.as_constant().expect("parameters see only constants");
+                        parameters.push((name, value));
+                        progressed = true;
+                    }
+                    // Uses a parameter not evaluated yet: try again next round.
+                    Err(ModelError {
+                        kind: ModelErrorKind::Expression(ref e),
+                        ..
+                    }) if matches!(&e.kind, ExprErrorKind::Forbidden { reason, .. } if reason.is_empty()) => {
+                        if first_error.is_none() {
+                            first_error =
+                                Some(self.err(ModelErrorKind::CyclicParameter(name.clone()), &entry, key_span.clone()));
+                        }
+                        still.push((name, item, key_span));
+                    }
+                    Err(e) => return Err(e),
+                }
+            }
+            pending = still;
+            if !progressed && let Some(e) = first_error {
+                return Err(e);
             }
         }
 
