@@ -150,6 +150,9 @@ where
             let mut t = ts.pop().expect("one term");
             t.powers.extend(powers);
             out.push(t);
+        } else if powers.is_empty() {
+            // The constant term needs no brackets.
+            out.extend(ts);
         } else {
             // A bracketed coefficient: pull a common sign out when every term is negative.
             let negative = ts.iter().all(|t| t.negative);

@@ -126,7 +126,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
     let _ = writeln!(o, "Characteristic polynomial Δ({var}) = det K({var}):");
     let _ = writeln!(o, "  Δ = {}", a.characteristic.to_text(var, syms));
     let (content, prim) = primitive(&a.characteristic);
-    if a.characteristic.degree().is_some_and(|d| d > 0) && content != num_traits::One::one() {
+    if a.characteristic.degree().is_some_and(|d| d > 0) && num_traits::Signed::abs(&content) != num_traits::One::one() {
         let _ = writeln!(o, "    = {} · ({})", format_rational(&content), prim.to_text(var, syms));
     }
     let _ = writeln!(o);
