@@ -6,5 +6,6 @@ pub mod domain;
 pub mod matrix;
 pub mod model;
 pub mod numeric;
+pub mod physics;
 pub mod poly;
 pub mod report;

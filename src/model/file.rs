@@ -167,6 +167,9 @@ pub enum ModelErrorKind {
         /// The limit.
         limit: usize,
     },
+    /// A value the format does not accept, with the reason.
+    #[error("{0}")]
+    InvalidValue(String),
 }
 
 /// A model-file error: what, where in the file, and which entry.
@@ -208,6 +211,10 @@ const TOP_KEYS: &[&str] = &[
     "outputs",
     "crossover",
     "expected",
+    // Physics extensions (src/model/continuous.rs, reference.rs; mass below).
+    "mass",
+    "reference",
+    "continuous",
 ];
 const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -236,7 +243,10 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         entry: "file".into(),
         location: e.span().map(|s| Location::of_offset(src, s.start)),
     })?;
-    Loader {
+    // A `[continuous]` wing becomes its chain model before the rest is read.
+    let expanded = super::continuous::expand(doc.as_table(), src)?;
+    let top = expanded.as_ref().map_or(doc.as_table(), |(t, _)| t);
+    let mut model = Loader {
         src,
         max_dofs: if options.max_dofs == 0 {
             MAX_DOFS
@@ -244,7 +254,10 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
             options.max_dofs
         },
     }
-    .load(doc.as_table(), &options.overrides)
+    .load(top, &options.overrides)?;
+    model.reference = super::reference::parse_reference(top, src)?;
+    model.continuous = expanded.map(|(_, spec)| spec);
+    Ok(model)
 }
 
 /// A name and where it was written.
@@ -891,6 +904,11 @@ impl Loader<'_> {
             None => None,
         };
 
+        let mass = match top.get("mass") {
+            Some(item) => Some(self.matrix(item, "mass", n, &ModelScope { names: &names })?),
+            None => None,
+        };
+
         debug_assert!(stiffness.rows() == n && !dofs.is_empty());
         Ok(Model {
             title,
@@ -905,6 +923,9 @@ impl Loader<'_> {
             outputs,
             crossovers,
             expected,
+            mass,
+            reference: None,
+            continuous: None,
         })
     }
 

@@ -1,10 +1,14 @@
 //! Aeroelastic models: the expression language, the TOML model file and the
 //! assembled [`Model`] with K(q̄) as a matrix of exact polynomials.
 
+mod continuous;
 pub mod expr;
 mod file;
 #[allow(clippy::module_inception)]
 mod model;
+mod reference;
 
 pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
+pub use continuous::{CONTINUOUS_KEYS, ContinuousSpec, MAX_ELEMENTS, RootCondition, chain_entries};
+pub use reference::{REFERENCE_KEYS, Reference, Units};

@@ -1,6 +1,8 @@
 //! The assembled model: K(q̄) as a matrix of exact polynomials plus load
 //! cases, outputs and crossovers, independent of how it was written down.
 
+use super::continuous::ContinuousSpec;
+use super::reference::Reference;
 use crate::domain::Q;
 use crate::matrix::Matrix;
 use crate::poly::{MPoly, Symbols};
@@ -106,6 +108,12 @@ pub struct Model {
     pub crossovers: Vec<Crossover>,
     /// Printed reference results to check, if any.
     pub expected: Option<Expected>,
+    /// The mass matrix M (`mass = [[...]]`), for natural frequencies.
+    pub mass: Option<Matrix<MPoly>>,
+    /// What q̄ means physically and where the wing flies (`[reference]`).
+    pub reference: Option<Reference>,
+    /// The continuous wing this chain model was built from (`[continuous]`).
+    pub continuous: Option<ContinuousSpec>,
 }
 
 impl Model {
@@ -135,6 +143,9 @@ impl Model {
             outputs: Vec::new(),
             crossovers: Vec::new(),
             expected: None,
+            mass: None,
+            reference: None,
+            continuous: None,
         }
     }
 

@@ -1,0 +1,297 @@
+//! The `[continuous]` section: a uniform continuous wing in torsion, which the
+//! loader replaces by its N-segment chain (see `physics::continuous` for the
+//! maths).
+//!
+//! ```toml
+//! [continuous]
+//! elements = 8          # N rigid segments joined by torsion springs
+//! root = "spring"       # "clamped" (default) or "spring"
+//! beta = 0.25           # β = GJ/(K_T b), for root = "spring"
+//! length = 10           # optional physical data (any consistent units):
+//! GJ = 2.5e6            #   they give q = q̄·GJ/(c e c_lα L²)
+//! chord = 2
+//! e = 0.2
+//! lift_slope = 6
+//! ```
+//!
+//! The chain is written into the document as `dofs`, `structural` and
+//! `aerodynamic` entries (exact fractions as expression strings), so the rest
+//! of the loader, and every analysis, treat it as an ordinary matrix model with
+//! q̄ = q c e c_lα L²/GJ. A file with `[continuous]` must not give its own
+//! matrices.
+
+use toml_edit::{Item, Table, Value};
+
+use super::file::{Location, ModelError, ModelErrorKind};
+use crate::domain::{Q, format_rational, int, parse_rational};
+
+/// Keys of `[continuous]`.
+pub const CONTINUOUS_KEYS: &[&str] = &[
+    "description",
+    "elements",
+    "root",
+    "beta",
+    "length",
+    "GJ",
+    "chord",
+    "e",
+    "lift_slope",
+];
+
+/// Largest chain a model file may ask for (the analysis is exact and dense).
+pub const MAX_ELEMENTS: usize = 400;
+
+/// How the root of a continuous wing is held.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RootCondition {
+    /// Built in: θ(0) = 0.
+    Clamped,
+    /// A torsion spring K_T: GJ θ'(0) = K_T θ(0), with β = GJ/(K_T L) > 0.
+    Spring {
+        /// β = GJ/(K_T L).
+        beta: Q,
+    },
+}
+
+/// A uniform continuous wing in torsion with a free tip.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContinuousSpec {
+    /// Number of chain segments in the model file's matrix model.
+    pub elements: usize,
+    /// The root condition.
+    pub root: RootCondition,
+    /// Optional physical data `(L, GJ, c, e, c_lα)`, all given or none.
+    pub physical: Option<[Q; 5]>,
+}
+
+impl ContinuousSpec {
+    /// q per unit q̄, GJ/(c e c_lα L²), when the physical data are given.
+    pub fn qbar_to_q(&self) -> Option<Q> {
+        let [l, gj, c, e, cla] = self.physical.as_ref()?;
+        Some(gj / (c * e * cla * l * l))
+    }
+}
+
+/// K_S (per unit GJ/L) and the diagonal of K_A of the N-segment chain, with
+/// K(q̄) = K_S − q̄ K_A and q̄ = q c e c_lα L²/GJ: springs GJ/h between
+/// segment centres (h = L/N), a root spring 2GJ/h from the wall to the first
+/// centre (in series with K_T for a spring root), lift on each segment.
+/// Returns (diagonal of K_S, its off-diagonal (all −N), diagonal of K_A).
+pub fn chain_entries(n: usize, root: &RootCondition) -> (Vec<Q>, Q, Vec<Q>) {
+    let nq = int(n as i64);
+    let half_cell = int(2) * &nq;
+    let root_spring = match root {
+        RootCondition::Clamped => half_cell,
+        // 1/(1/K_T + h/(2GJ)) in units GJ/L: 1/(β + 1/(2N)).
+        RootCondition::Spring { beta } => Q::from_integer(1.into()) / (beta + int(1) / half_cell),
+    };
+    let diag = (0..n)
+        .map(|i| {
+            let left = if i == 0 { root_spring.clone() } else { nq.clone() };
+            let right = if i + 1 < n { nq.clone() } else { int(0) };
+            left + right
+        })
+        .collect();
+    (diag, -nq.clone(), vec![int(1) / nq; n])
+}
+
+pub(crate) fn err(src: &str, kind: ModelErrorKind, entry: &str, item: Option<&Item>) -> ModelError {
+    ModelError {
+        kind,
+        entry: entry.to_string(),
+        location: item
+            .and_then(|i| i.span())
+            .map(|s| Location::of_offset(src, s.start)),
+    }
+}
+
+pub(crate) fn invalid(src: &str, msg: String, entry: &str, item: &Item) -> ModelError {
+    err(src, ModelErrorKind::InvalidValue(msg), entry, Some(item))
+}
+
+/// An exact number: an integer, a float read from its source text, or a
+/// string holding a decimal or fraction.
+pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelError> {
+    let text = match item.as_value() {
+        Some(Value::Integer(i)) => return Ok(int(*i.value())),
+        Some(Value::Float(f)) => f
+            .span()
+            .map(|s| src[s].to_string())
+            .unwrap_or_else(|| f.value().to_string()),
+        Some(Value::String(s)) => s.value().clone(),
+        _ => {
+            return Err(err(
+                src,
+                ModelErrorKind::WrongType {
+                    expected: "a number",
+                    found: item.type_name().into(),
+                },
+                entry,
+                Some(item),
+            ));
+        }
+    };
+    parse_rational(&text).map_err(|e| err(src, ModelErrorKind::Number(e), entry, Some(item)))
+}
+
+/// Reads `[continuous]` if present and, if so, returns a copy of the top
+/// table with the chain's `dofs`, `structural` and `aerodynamic` added.
+pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>, ModelError> {
+    let Some(item) = top.get("continuous") else {
+        return Ok(None);
+    };
+    let Some(table) = item.as_table_like() else {
+        return Err(err(
+            src,
+            ModelErrorKind::WrongType {
+                expected: "a table",
+                found: item.type_name().into(),
+            },
+            "continuous",
+            Some(item),
+        ));
+    };
+    for (key, _) in table.iter() {
+        if !CONTINUOUS_KEYS.contains(&key) {
+            let known: Vec<String> = CONTINUOUS_KEYS.iter().map(|s| s.to_string()).collect();
+            return Err(ModelError {
+                kind: ModelErrorKind::UnknownKey {
+                    key: key.to_string(),
+                    suggestion: super::expr::closest(key, &known),
+                },
+                entry: format!("continuous.{key}"),
+                location: table
+                    .key(key)
+                    .and_then(|k| k.span())
+                    .map(|s| Location::of_offset(src, s.start)),
+            });
+        }
+    }
+    for key in ["dofs", "stiffness", "structural", "aerodynamic", "element"] {
+        if let Some(i) = top.get(key) {
+            return Err(invalid(
+                src,
+                format!("a model with [continuous] builds its own chain: remove `{key}`"),
+                key,
+                i,
+            ));
+        }
+    }
+    let elements = match table.get("elements") {
+        None => 8,
+        Some(i) => match i.as_integer() {
+            Some(v) if v >= 1 && v as usize <= MAX_ELEMENTS => v as usize,
+            _ => {
+                return Err(invalid(
+                    src,
+                    format!("`elements` must be an integer from 1 to {MAX_ELEMENTS}"),
+                    "continuous.elements",
+                    i,
+                ));
+            }
+        },
+    };
+    let root_kind = match table.get("root") {
+        None => "clamped".to_string(),
+        Some(i) => i
+            .as_str()
+            .map(str::to_string)
+            .ok_or_else(|| invalid(src, "`root` must be \"clamped\" or \"spring\"".into(), "continuous.root", i))?,
+    };
+    let root = match (root_kind.as_str(), table.get("beta")) {
+        ("clamped", None) => RootCondition::Clamped,
+        ("clamped", Some(i)) => {
+            return Err(invalid(
+                src,
+                "`beta` is for root = \"spring\"".into(),
+                "continuous.beta",
+                i,
+            ));
+        }
+        ("spring", Some(i)) => {
+            let beta = number(src, i, "continuous.beta")?;
+            if beta <= int(0) {
+                return Err(invalid(src, "`beta` must be positive".into(), "continuous.beta", i));
+            }
+            RootCondition::Spring { beta }
+        }
+        ("spring", None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("beta"), "continuous", Some(item)));
+        }
+        _ => {
+            return Err(invalid(
+                src,
+                format!("`root` must be \"clamped\" or \"spring\", not \"{root_kind}\""),
+                "continuous.root",
+                table.get("root").unwrap_or(item),
+            ));
+        }
+    };
+    let names = ["length", "GJ", "chord", "e", "lift_slope"];
+    let given: Vec<Option<Q>> = names
+        .iter()
+        .map(|k| {
+            table
+                .get(k)
+                .map(|i| {
+                    let entry = format!("continuous.{k}");
+                    let v = number(src, i, &entry)?;
+                    if v <= int(0) {
+                        return Err(invalid(src, format!("`{k}` must be positive"), &entry, i));
+                    }
+                    Ok(v)
+                })
+                .transpose()
+        })
+        .collect::<Result<_, _>>()?;
+    let physical = if given.iter().all(Option::is_none) {
+        None
+    } else if let Some(k) = names.iter().zip(&given).find(|(_, g)| g.is_none()) {
+        return Err(invalid(
+            src,
+            format!("give all of length, GJ, chord, e, lift_slope or none (`{}` is missing)", k.0),
+            "continuous",
+            item,
+        ));
+    } else {
+        let v: Vec<Q> = given.into_iter().flatten().collect();
+        Some([v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone(), v[4].clone()])
+    };
+    let spec = ContinuousSpec {
+        elements,
+        root,
+        physical,
+    };
+
+    let (diag, off, aero) = chain_entries(elements, &spec.root);
+    let mut out = top.clone();
+    let mut dofs = toml_edit::Array::new();
+    for i in 1..=elements {
+        dofs.push(format!("theta{i}"));
+    }
+    let matrix = |f: &dyn Fn(usize, usize) -> Q| {
+        let mut rows = toml_edit::Array::new();
+        for i in 0..elements {
+            let mut row = toml_edit::Array::new();
+            for j in 0..elements {
+                row.push(format_rational(&f(i, j)));
+            }
+            rows.push(row);
+        }
+        Item::Value(Value::Array(rows))
+    };
+    let structural = matrix(&|i, j| {
+        if i == j {
+            diag[i].clone()
+        } else if i.abs_diff(j) == 1 {
+            off.clone()
+        } else {
+            int(0)
+        }
+    });
+    let aerodynamic = matrix(&|i, j| if i == j { aero[i].clone() } else { int(0) });
+    out.insert("dofs", Item::Value(Value::Array(dofs)));
+    out.insert("structural", structural);
+    out.insert("aerodynamic", aerodynamic);
+    Ok(Some((out, spec)))
+}

@@ -1,0 +1,159 @@
+//! The `[reference]` section: what q̄ means in physical units, and where the
+//! wing flies.
+//!
+//! ```toml
+//! [reference]
+//! qbar_to_q = "3000"     # q = q̄ · qbar_to_q (e.g. K_T/(S e C_Lα), times 2 if q̄ was defined with 2K_T)
+//! units = "psf"          # "psf" (US: slug/ft³, ft/s) or "Pa" (SI: kg/m³, m/s)
+//! altitude = 35000       # optional, in ft for psf and m for Pa
+//! density = 7.365e-4     # optional overrides of the standard atmosphere
+//! speed_of_sound = 973
+//! ```
+
+use toml_edit::{Item, Table};
+
+use super::continuous::{err, invalid, number};
+use super::expr::closest;
+use super::file::{Location, ModelError, ModelErrorKind};
+use crate::domain::{Q, int};
+
+/// Keys of `[reference]`.
+pub const REFERENCE_KEYS: &[&str] = &["qbar_to_q", "units", "altitude", "density", "speed_of_sound"];
+
+/// Unit systems for dimensional results.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Units {
+    /// psf, slug/ft³, ft/s, ft.
+    Us,
+    /// Pa, kg/m³, m/s, m.
+    Si,
+}
+
+impl Units {
+    /// The pressure unit's name.
+    pub fn pressure(self) -> &'static str {
+        match self {
+            Units::Us => "psf",
+            Units::Si => "Pa",
+        }
+    }
+    /// The speed unit's name.
+    pub fn speed(self) -> &'static str {
+        match self {
+            Units::Us => "ft/s",
+            Units::Si => "m/s",
+        }
+    }
+    /// The length unit's name.
+    pub fn length(self) -> &'static str {
+        match self {
+            Units::Us => "ft",
+            Units::Si => "m",
+        }
+    }
+    /// The density unit's name.
+    pub fn density(self) -> &'static str {
+        match self {
+            Units::Us => "slug/ft³",
+            Units::Si => "kg/m³",
+        }
+    }
+}
+
+/// The reference data of a model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reference {
+    /// q per unit q̄.
+    pub qbar_to_q: Q,
+    /// The unit system of every number here.
+    pub units: Units,
+    /// Flight altitude (ft or m).
+    pub altitude: Option<Q>,
+    /// Density at that altitude, overriding the standard atmosphere.
+    pub density: Option<Q>,
+    /// Speed of sound there, overriding the standard atmosphere.
+    pub speed_of_sound: Option<Q>,
+}
+
+/// Reads `[reference]` from the top table, if present.
+pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, ModelError> {
+    let Some(item) = top.get("reference") else {
+        return Ok(None);
+    };
+    let Some(table) = item.as_table_like() else {
+        return Err(err(
+            src,
+            ModelErrorKind::WrongType {
+                expected: "a table",
+                found: item.type_name().into(),
+            },
+            "reference",
+            Some(item),
+        ));
+    };
+    for (key, _) in table.iter() {
+        if !REFERENCE_KEYS.contains(&key) {
+            let known: Vec<String> = REFERENCE_KEYS.iter().map(|s| s.to_string()).collect();
+            return Err(ModelError {
+                kind: ModelErrorKind::UnknownKey {
+                    key: key.to_string(),
+                    suggestion: closest(key, &known),
+                },
+                entry: format!("reference.{key}"),
+                location: table
+                    .key(key)
+                    .and_then(|k| k.span())
+                    .map(|s| Location::of_offset(src, s.start)),
+            });
+        }
+    }
+    let positive = |key: &str, i: &Item| -> Result<Q, ModelError> {
+        let entry = format!("reference.{key}");
+        let v = number(src, i, &entry)?;
+        if v <= int(0) {
+            return Err(invalid(src, format!("`{key}` must be positive"), &entry, i));
+        }
+        Ok(v)
+    };
+    let qbar_to_q = match table.get("qbar_to_q") {
+        Some(i) => positive("qbar_to_q", i)?,
+        None => return Err(err(src, ModelErrorKind::MissingKey("qbar_to_q"), "reference", Some(item))),
+    };
+    let units = match table.get("units") {
+        None => Units::Si,
+        Some(i) => match i.as_str() {
+            Some("psf") => Units::Us,
+            Some("Pa") => Units::Si,
+            _ => {
+                return Err(invalid(
+                    src,
+                    "`units` must be \"psf\" or \"Pa\"".into(),
+                    "reference.units",
+                    i,
+                ));
+            }
+        },
+    };
+    let altitude = match table.get("altitude") {
+        None => None,
+        Some(i) => {
+            let v = number(src, i, "reference.altitude")?;
+            if v < int(0) {
+                return Err(invalid(src, "`altitude` must not be negative".into(), "reference.altitude", i));
+            }
+            Some(v)
+        }
+    };
+    let density = table.get("density").map(|i| positive("density", i)).transpose()?;
+    let speed_of_sound = table
+        .get("speed_of_sound")
+        .map(|i| positive("speed_of_sound", i))
+        .transpose()?;
+    Ok(Some(Reference {
+        qbar_to_q,
+        units,
+        altitude,
+        density,
+        speed_of_sound,
+    }))
+}

@@ -1,0 +1,268 @@
+//! The uniform continuous wing in torsion, and its convergent chain models.
+//!
+//! **Continuous problem.** GJ θ'' + q c e c_lα θ = 0 on 0 < x < L, free tip
+//! θ'(L) = 0. With q̄ = q c e c_lα L²/GJ = (λL)² the solution is
+//! θ = cos(λ(L − x)); the root condition gives the divergence equation
+//!
+//! * clamped, θ(0) = 0: cos λL = 0, so λL = π/2 and q̄_D = π²/4;
+//! * spring K_T, GJ θ'(0) = K_T θ(0) with β = GJ/(K_T L): β λL tan λL = 1
+//!   (β = 1/4: λL = 1.2646).
+//!
+//! Both are g(x) = β x sin x − cos x = 0 (β = 0 clamped), with exactly one root
+//! on (0, π) (g(0) = −1, g(π) = 1, and x tan x < 0 on (π/2, π)). It is found by
+//! bisection keeping a bracket with opposite signs of g evaluated in `f64`;
+//! a step is taken only while |g(mid)| exceeds a rounding margin, so the final
+//! bracket (width ~1e-15) is a bracket of the true root up to that margin. This
+//! is floating-point bracketing, not interval arithmetic: g is transcendental.
+//!
+//! **Chain.** N rigid segments of length h = L/N joined at their centres by
+//! springs GJ/h, the first held by 2GJ/h (the half segment to the wall, in
+//! series with K_T for a spring root), each with lift on its own twist:
+//! K(q̄) = K_S − q̄/N · I, a cell-centred finite-difference model of the same
+//! wing with error O(1/N²), hence Richardson extrapolation
+//! R = (4 q̄(2N) − q̄(N))/3.
+//!
+//! **Exact lowest root.** K(q̄) is symmetric tridiagonal with a positive
+//! diagonal K_A, so by Sylvester's law of inertia the number of roots of
+//! Δ_N = det K below a rational q̄ equals the number of sign changes in the
+//! leading principal minors p₀ = 1, p₁, …, p_N (the three-term recurrence
+//! p_k = (a_k − q̄ d_k) p_{k−1} − b²_{k−1} p_{k−2}), evaluated exactly in
+//! integers after clearing denominators. Bisection on these counts brackets
+//! the lowest root in O(N) exact operations per step, with no need to expand
+//! or isolate all N roots of Δ_N. A zero minor at a test point is avoided by
+//! moving the point by a tiny dyadic amount.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+use crate::domain::{Q, int};
+use crate::model::{RootCondition, chain_entries};
+use crate::numeric::q_to_f64;
+use crate::poly::UPoly;
+
+/// The exact characteristic polynomial Δ_N(q̄) = det K(q̄) of the N-segment
+/// chain, by the three-term recurrence.
+///
+/// ```
+/// use aeropoly::model::RootCondition;
+/// use aeropoly::physics::continuous::chain_polynomial;
+/// use aeropoly::poly::UPoly;
+/// // One segment, clamped: K = 2 − q̄.
+/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped), UPoly::from_ints(&[2, -1]));
+/// ```
+pub fn chain_polynomial(n: usize, root: &RootCondition) -> UPoly<Q> {
+    let (diag, off, aero) = chain_entries(n, root);
+    let b2 = UPoly::constant(&off * &off);
+    let mut prev = UPoly::constant(int(1));
+    let mut cur = UPoly::new(vec![diag[0].clone(), -aero[0].clone()]);
+    for k in 1..n {
+        let entry = UPoly::new(vec![diag[k].clone(), -aero[k].clone()]);
+        let next = entry.mul(&cur).sub(&b2.mul(&prev));
+        prev = std::mem::replace(&mut cur, next);
+    }
+    cur
+}
+
+/// The number of roots of Δ_N below `q` (counted with multiplicity, all
+/// real), or `None` if a leading minor vanishes at `q`.
+pub fn roots_below(diag: &[Q], off: &Q, aero: &[Q], q: &Q) -> Option<usize> {
+    // Clear denominators: c·K(q) has integer entries and minors of the same signs.
+    let entries: Vec<Q> = diag.iter().zip(aero).map(|(a, d)| a - q * d).collect();
+    let mut l = off.denom().clone();
+    for e in &entries {
+        l = l.lcm(e.denom());
+    }
+    let to_int = |x: &Q| (x * Q::from_integer(l.clone())).to_integer();
+    let b2 = {
+        let b = to_int(off);
+        &b * &b
+    };
+    let mut changes = 0;
+    let mut prev = BigInt::one();
+    let mut cur = to_int(&entries[0]);
+    let mut sign_prev = 1i8;
+    for k in 0..entries.len() {
+        if k > 0 {
+            let next = to_int(&entries[k]) * &cur - &b2 * &prev;
+            prev = std::mem::replace(&mut cur, next);
+        }
+        if cur.is_zero() {
+            return None;
+        }
+        let s = if cur.is_positive() { 1 } else { -1 };
+        if s != sign_prev {
+            changes += 1;
+        }
+        sign_prev = s;
+    }
+    Some(changes)
+}
+
+/// A certified bracket of the lowest root of the chain's Δ_N.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LowestRoot {
+    /// No root of Δ_N is ≤ `lo` … (and `lo ≥ 0`)
+    pub lo: Q,
+    /// … and exactly the lowest one is in (`lo`, `hi`].
+    pub hi: Q,
+}
+
+impl LowestRoot {
+    /// The midpoint as a float.
+    pub fn value(&self) -> f64 {
+        q_to_f64(&((&self.lo + &self.hi) / int(2)))
+    }
+}
+
+/// The lowest divergence root q̄₁ of the N-segment chain, bracketed to
+/// `hi − lo ≤ 2^{−bits}·hi` by exact Sturm-type counts (see the module doc).
+///
+/// ```
+/// use aeropoly::model::RootCondition;
+/// use aeropoly::physics::continuous::lowest_chain_root;
+/// // One clamped segment: 2 − q̄, root 2.
+/// let r = lowest_chain_root(1, &RootCondition::Clamped, 40);
+/// assert!(r.lo < aeropoly::domain::int(2) && aeropoly::domain::int(2) <= r.hi);
+/// ```
+pub fn lowest_chain_root(n: usize, root: &RootCondition, bits: u32) -> LowestRoot {
+    let (diag, off, aero) = chain_entries(n, root);
+    // A zero minor at a test point: nudge the point (exact counts elsewhere).
+    let count = |q: &Q| -> (Q, usize) {
+        let mut q = q.clone();
+        let mut nudge = Q::new(BigInt::one(), BigInt::one() << (bits as usize + 64));
+        loop {
+            if let Some(c) = roots_below(&diag, &off, &aero, &q) {
+                return (q, c);
+            }
+            q += &nudge;
+            nudge = &nudge / int(2);
+        }
+    };
+    // K_S is positive definite, so no root is ≤ 0; double until one is below hi.
+    let mut lo = int(0);
+    let mut hi = int(1);
+    loop {
+        let (h, c) = count(&hi);
+        if c >= 1 {
+            hi = h;
+            break;
+        }
+        lo = h;
+        hi = &hi * int(2);
+    }
+    let tol = Q::new(BigInt::one(), BigInt::one() << bits as usize);
+    while &hi - &lo > &hi * &tol {
+        let mid = (&lo + &hi) / int(2);
+        let (m, c) = count(&mid);
+        if c == 0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    LowestRoot { lo, hi }
+}
+
+/// One row of a convergence study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainResult {
+    /// N.
+    pub elements: usize,
+    /// The lowest root q̄₁(N), certified.
+    pub root: LowestRoot,
+    /// √q̄₁ = λL.
+    pub lambda_l: f64,
+    /// Richardson extrapolation (4 q̄(N) − q̄(N/2))/3 from the previous row.
+    pub richardson: Option<f64>,
+}
+
+/// Lowest chain roots for each N of `sizes` (each the double of the one
+/// before for the extrapolation to be Richardson's), with extrapolations.
+pub fn convergence(sizes: &[usize], root: &RootCondition, bits: u32) -> Vec<ChainResult> {
+    let mut out: Vec<ChainResult> = Vec::new();
+    for &n in sizes {
+        let r = lowest_chain_root(n, root, bits);
+        let v = r.value();
+        let richardson = out.last().and_then(|p| {
+            let ratio = n as f64 / p.elements as f64;
+            // General ratio ρ: (ρ² q(N) − q(N/ρ))/(ρ² − 1).
+            (ratio > 1.0).then(|| {
+                let r2 = ratio * ratio;
+                (r2 * v - p.root.value()) / (r2 - 1.0)
+            })
+        });
+        out.push(ChainResult {
+            elements: n,
+            root: r,
+            lambda_l: v.sqrt(),
+            richardson,
+        });
+    }
+    out
+}
+
+/// β as a float (0 for a clamped root).
+pub fn beta_of(root: &RootCondition) -> f64 {
+    match root {
+        RootCondition::Clamped => 0.0,
+        RootCondition::Spring { beta } => q_to_f64(beta),
+    }
+}
+
+/// A bracket `(lo, hi)` of the root λL of β x sin x − cos x = 0 on (0, π)
+/// (see the module doc for what it certifies).
+///
+/// ```
+/// let (lo, hi) = aeropoly::physics::continuous::transcendental_root(0.0);
+/// assert!(lo <= std::f64::consts::FRAC_PI_2 && std::f64::consts::FRAC_PI_2 <= hi && hi - lo < 1e-14);
+/// let (lo, _) = aeropoly::physics::continuous::transcendental_root(0.25);
+/// assert!((lo - 1.2646).abs() < 5e-5);
+/// ```
+pub fn transcendental_root(beta: f64) -> (f64, f64) {
+    let g = |x: f64| beta * x * x.sin() - x.cos();
+    let (mut lo, mut hi) = (0.0_f64, std::f64::consts::PI);
+    // g(lo) < 0 < g(hi) throughout.
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let v = g(mid);
+        // Below this, f64 rounding could flip the sign: stop, keep the bracket.
+        if v.abs() <= 4.0 * f64::EPSILON * (1.0 + beta * mid) {
+            // Shrink around mid only as far as the signs are sure.
+            let margin = 8.0 * f64::EPSILON * mid.max(1.0);
+            if g(mid - margin) < 0.0 && g(mid + margin) > 0.0 {
+                return (mid - margin, mid + margin);
+            }
+            break;
+        }
+        if v < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (lo, hi)
+}
+
+/// The analytic divergence value q̄_D = (λL)² of the continuous wing.
+pub fn analytic_qbar(root: &RootCondition) -> f64 {
+    let (lo, hi) = transcendental_root(beta_of(root));
+    let x = 0.5 * (lo + hi);
+    x * x
+}
+
+/// The continuous divergence mode θ(x/L) = cos(λL (1 − x/L)) at `points`
+/// stations, scaled to 1 at the tip.
+pub fn analytic_mode(root: &RootCondition, points: usize) -> Vec<(f64, f64)> {
+    let (lo, hi) = transcendental_root(beta_of(root));
+    let lam = 0.5 * (lo + hi);
+    (0..points)
+        .map(|i| {
+            let x = if points > 1 { i as f64 / (points - 1) as f64 } else { 1.0 };
+            (x, (lam * (1.0 - x)).cos())
+        })
+        .collect()
+}

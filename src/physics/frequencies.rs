@@ -1,0 +1,93 @@
+//! Natural frequencies of the aeroelastic structure as functions of q̄.
+//!
+//! With a mass matrix M (constant, symmetric positive definite), free
+//! vibration about equilibrium solves (K(q̄) − ω²M)θ = 0, so the squared
+//! frequencies are the roots in Ω = ω² of the two-variable polynomial
+//!
+//!     F(q̄, Ω) = det(K(q̄) − Ω M),
+//!
+//! expanded exactly by fraction-free Bareiss elimination over ℚ[q̄, Ω, …]
+//! (`matrix::determinant`). F(q̄, 0) = Δ(q̄), so where the structure diverges a
+//! squared frequency passes through zero: divergence is the static limit of
+//! a dynamic instability. For a rational q̄, F(q̄, ·) is a polynomial in ℚ[Ω]
+//! whose real roots are isolated and certified by `algo::real_roots`; a
+//! negative Ω means an exponentially growing motion (statically unstable).
+//! For the one-dof section, K = 1 − q̄, M = 1: Ω = 1 − q̄ and
+//! ω/ω_θ = √(1 − q̄).
+
+use crate::algo::{RealRoot, real_roots};
+use crate::domain::Q;
+use crate::matrix::{Matrix, determinant};
+use crate::numeric::q_to_f64;
+use crate::poly::{MPoly, UPoly};
+
+/// F(q̄, Ω) = det(K(q̄) − Ω M), with Ω the variable `omega2_var` (pass
+/// the number of model variables, i.e. one past the last free symbol).
+/// `None` if the matrices are not square of one size.
+///
+/// ```
+/// use aeropoly::matrix::Matrix;
+/// use aeropoly::poly::MPoly;
+/// use aeropoly::physics::frequencies::frequency_polynomial;
+/// let k = Matrix::from_rows(vec![vec![MPoly::constant(1.into()).sub(&MPoly::var(0))]]).unwrap();
+/// let m = Matrix::from_rows(vec![vec![MPoly::constant(1.into())]]).unwrap();
+/// let f = frequency_polynomial(&k, &m, 1).unwrap();
+/// // 1 − q̄ − Ω
+/// assert_eq!(f, MPoly::constant(1.into()).sub(&MPoly::var(0)).sub(&MPoly::var(1)));
+/// ```
+pub fn frequency_polynomial(k: &Matrix<MPoly>, m: &Matrix<MPoly>, omega2_var: usize) -> Option<MPoly> {
+    if !k.is_square() || k.rows() != m.rows() || !m.is_square() {
+        return None;
+    }
+    let w = MPoly::var(omega2_var);
+    let a = k.add(&m.map(|e| e.mul(&w).neg()));
+    Some(determinant(&a))
+}
+
+/// The squared frequencies at `qbar`: the real roots of F(q̄, Ω) in Ω. `None`
+/// if other symbols than q̄ and Ω remain (bind them first) or F(q̄, ·) ≡ 0.
+pub fn squared_frequencies(f: &MPoly, omega2_var: usize, qbar: &Q) -> Option<Vec<RealRoot>> {
+    let p: UPoly<Q> = f.substitute(0, qbar).to_rational_upoly(omega2_var)?;
+    if p.is_zero() {
+        return None;
+    }
+    Some(real_roots(&p))
+}
+
+/// One row of a frequency sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrequencyRow {
+    /// q̄.
+    pub qbar: Q,
+    /// The squared frequencies ω², ascending (negative: unstable motion).
+    pub omega2: Vec<f64>,
+    /// ω/ω_ref for each, with ω = √ω² (NaN where ω² < 0).
+    pub ratio: Vec<f64>,
+}
+
+/// The frequencies at each q̄ of `grid`, relative to ω_ref = the lowest
+/// frequency at q̄ = 0. `None` as in [`squared_frequencies`], or if the lowest
+/// squared frequency at q̄ = 0 is not positive.
+pub fn sweep(f: &MPoly, omega2_var: usize, grid: &[Q]) -> Option<(f64, Vec<FrequencyRow>)> {
+    let zero = squared_frequencies(f, omega2_var, &Q::from_integer(0.into()))?;
+    let w2_ref = q_to_f64(&zero.first()?.midpoint());
+    if w2_ref <= 0.0 {
+        return None;
+    }
+    let omega_ref = w2_ref.sqrt();
+    let mut rows = Vec::new();
+    for q in grid {
+        let roots = squared_frequencies(f, omega2_var, q)?;
+        let omega2: Vec<f64> = roots.iter().map(|r| q_to_f64(&r.midpoint())).collect();
+        let ratio = omega2
+            .iter()
+            .map(|&w2| if w2 >= 0.0 { w2.sqrt() / omega_ref } else { f64::NAN })
+            .collect();
+        rows.push(FrequencyRow {
+            qbar: q.clone(),
+            omega2,
+            ratio,
+        });
+    }
+    Some((omega_ref, rows))
+}

@@ -1,0 +1,128 @@
+//! Equilibria of a nonlinear one-dof section: cubic laws
+//!
+//!     P̄ = a₁ θ + a₃ θ³,   a₁ = 1 − q̄,   a₃ = κ + σ q̄,
+//!
+//! with σ = 16/3 for the aerodynamic softening lift C_Lα(θ − 16/3 θ³) of the
+//! primer ((1 − q̄)θ + 16/3 q̄θ³ = P̄), and κ = K_T1/K_T for a structural spring
+//! K_Tθ + K_T1θ³ (κ > 0 hardening, κ < 0 softening).
+//!
+//! For rational q̄, P̄, κ, σ the equilibria are the real roots of the exact
+//! cubic f(θ) = a₃θ³ + a₁θ − P̄, isolated and refined by `algo::real_roots`.
+//! An equilibrium is stable when the tangent stiffness dP̄/dθ = f′(θ) is
+//! positive. That sign is certified without evaluating f′ at an irrational
+//! point: at a simple root, f′ has the sign of f(hi) (f rises through the
+//! root iff f(lo) < 0 < f(hi)); at a multiple root f′ = 0 (a fold: neutral).
+//!
+//! With P̄ = 0 and σ > 0, κ = 0 the law has a pitchfork at q̄ = 1: below it
+//! θ = 0 is the only equilibrium and it is stable; above it θ = 0 is unstable
+//! and two stable equilibria θ = ±√((q̄ − 1)/(σ q̄)) appear.
+
+use std::cmp::Ordering;
+
+use crate::algo::{RealRoot, real_roots, sign_at};
+use crate::domain::{Q, int, rat};
+use crate::numeric::q_to_f64;
+use crate::poly::UPoly;
+
+/// A cubic law P̄ = (1 − q̄)θ + (κ + σq̄)θ³.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CubicLaw {
+    /// κ = K_T1/K_T, the structural cubic coefficient.
+    pub kappa: Q,
+    /// σ, the aerodynamic cubic coefficient (16/3 for the primer's lift law).
+    pub sigma: Q,
+}
+
+impl CubicLaw {
+    /// The primer's aerodynamic softening law, (1 − q̄)θ + 16/3 q̄θ³.
+    pub fn aerodynamic_softening() -> Self {
+        CubicLaw {
+            kappa: int(0),
+            sigma: rat(16, 3),
+        }
+    }
+
+    /// f(θ) = a₃θ³ + a₁θ − P̄ in ℚ[θ].
+    pub fn polynomial(&self, qbar: &Q, load: &Q) -> UPoly<Q> {
+        let a1 = int(1) - qbar;
+        let a3 = &self.kappa + &self.sigma * qbar;
+        UPoly::new(vec![-load.clone(), a1, int(0), a3])
+    }
+}
+
+/// Stability of an equilibrium.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stability {
+    /// dP̄/dθ > 0.
+    Stable,
+    /// dP̄/dθ < 0.
+    Unstable,
+    /// dP̄/dθ = 0 (a fold or the bifurcation point).
+    Neutral,
+}
+
+/// One equilibrium.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equilibrium {
+    /// θ, with its certified bracket.
+    pub theta: RealRoot,
+    /// θ as a float.
+    pub value: f64,
+    /// dP̄/dθ at θ (float, for display).
+    pub tangent_stiffness: f64,
+    /// Its stability, certified by exact signs.
+    pub stability: Stability,
+}
+
+/// All equilibria of `law` at `qbar` and load `load`, ascending in θ. A law
+/// that degenerates to 0 = P̄ (a₁ = a₃ = 0) gives none (or every θ if P̄ = 0:
+/// reported as none).
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::physics::nonlinear::{CubicLaw, Stability, equilibria};
+/// let e = equilibria(&CubicLaw::aerodynamic_softening(), &rat(3, 2), &rat(1, 100));
+/// let s: Vec<Stability> = e.iter().map(|x| x.stability).collect();
+/// assert_eq!(s, [Stability::Stable, Stability::Unstable, Stability::Stable]);
+/// ```
+pub fn equilibria(law: &CubicLaw, qbar: &Q, load: &Q) -> Vec<Equilibrium> {
+    let f = law.polynomial(qbar, load);
+    let df = f.derivative();
+    real_roots(&f)
+        .into_iter()
+        .map(|r| {
+            let stability = if r.multiplicity > 1 {
+                Stability::Neutral
+            } else if let Some(x) = &r.exact {
+                match sign_at(&df, x) {
+                    Ordering::Greater => Stability::Stable,
+                    Ordering::Less => Stability::Unstable,
+                    Ordering::Equal => Stability::Neutral,
+                }
+            } else {
+                // Simple root in (lo, hi): f′ has the sign of f(hi).
+                match sign_at(&f, &r.hi) {
+                    Ordering::Greater => Stability::Stable,
+                    _ => Stability::Unstable,
+                }
+            };
+            let value = q_to_f64(&r.midpoint());
+            let tangent_stiffness = q_to_f64(&df.eval(&r.midpoint()));
+            Equilibrium {
+                theta: r,
+                value,
+                tangent_stiffness,
+                stability,
+            }
+        })
+        .collect()
+}
+
+/// The bifurcation point of the unloaded law: q̄ where a₁ = 1 − q̄ = 0, i.e.
+/// q̄ = 1, where θ = 0 loses stability; the branches beyond it are
+/// θ = ±√((q̄ − 1)/(κ + σq̄)) when that is real.
+pub fn post_buckled_branch(law: &CubicLaw, qbar: f64) -> Option<f64> {
+    let a3 = q_to_f64(&law.kappa) + q_to_f64(&law.sigma) * qbar;
+    let t = (qbar - 1.0) / a3;
+    (t.is_finite() && t > 0.0).then(|| t.sqrt())
+}
