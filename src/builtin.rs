@@ -62,6 +62,22 @@ pub const EXAMPLES: &[Example] = &[
         "typical_section_plunge",
         "typical section with plunge and pitch: singular K_A, q_D = K_T/(S e C_Lα)"
     ),
+    example!(
+        "three_segment_35000ft",
+        "three segments at 35 000 ft, 1500 psf: match point M_D 0.894, V_D 870 ft/s"
+    ),
+    example!(
+        "continuous_clamped",
+        "continuous wing, clamped root, 8-segment chain: λL → π/2"
+    ),
+    example!(
+        "continuous_spring_root",
+        "continuous wing on a root spring, β = 1/4: λb → 1.2646"
+    ),
+    example!(
+        "typical_section_dynamics",
+        "plunge-pitch section with mass: one frequency falls to zero at q̄ = 1"
+    ),
 ];
 
 /// The built-in model called `name`.

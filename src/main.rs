@@ -31,12 +31,30 @@ enum Command {
     Analyze(AnalyzeArgs),
     /// List the built-in example models.
     Examples,
+    /// The ISA standard atmosphere, 0 to 20 km.
+    Atmosphere(cli::atmosphere::AtmosphereArgs),
+    /// Roots in physical units and the compressibility match point (needs `[reference]`).
+    Matchpoint(cli::matchpoint::MatchpointArgs),
+    /// A `[continuous]` wing: chain convergence and the transcendental solution.
+    Continuous(cli::continuous::ContinuousArgs),
+    /// Natural frequencies ω(q̄) from det(K(q̄) − ω²M) (needs `mass`).
+    Frequencies(cli::frequencies::FrequenciesArgs),
+    /// Equilibria of a cubic one-dof law and their stability.
+    Equilibria(cli::equilibria::EquilibriaArgs),
+    /// Thin-aerofoil flap coefficients for a flap-to-chord ratio.
+    Flap(cli::flap::FlapArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
         None => cli::analyze::run(AnalyzeArgs::example(DEFAULT_EXAMPLE)),
         Some(Command::Analyze(args)) => cli::analyze::run(args),
+        Some(Command::Atmosphere(a)) => cli::atmosphere::run(a),
+        Some(Command::Matchpoint(a)) => cli::matchpoint::run(a),
+        Some(Command::Continuous(a)) => cli::continuous::run(a),
+        Some(Command::Frequencies(a)) => cli::frequencies::run(a),
+        Some(Command::Equilibria(a)) => cli::equilibria::run(a),
+        Some(Command::Flap(a)) => cli::flap::run(a),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

@@ -2,6 +2,13 @@
 //! built-in example, `--set` bindings, and user-facing errors.
 
 pub mod analyze;
+pub mod atmosphere;
+pub mod continuous;
+pub mod equilibria;
+pub mod flap;
+pub mod frequencies;
+pub mod matchpoint;
+pub mod model_args;
 
 use std::path::Path;
 

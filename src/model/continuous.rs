@@ -22,6 +22,7 @@
 
 use toml_edit::{Item, Table, Value};
 
+use super::expr::{Binding, Scope, parse_expression};
 use super::file::{Location, ModelError, ModelErrorKind};
 use crate::domain::{Q, format_rational, int, parse_rational};
 
@@ -99,9 +100,7 @@ pub(crate) fn err(src: &str, kind: ModelErrorKind, entry: &str, item: Option<&It
     ModelError {
         kind,
         entry: entry.to_string(),
-        location: item
-            .and_then(|i| i.span())
-            .map(|s| Location::of_offset(src, s.start)),
+        location: item.and_then(|i| i.span()).map(|s| Location::of_offset(src, s.start)),
     }
 }
 
@@ -109,8 +108,20 @@ pub(crate) fn invalid(src: &str, msg: String, entry: &str, item: &Item) -> Model
     err(src, ModelErrorKind::InvalidValue(msg), entry, Some(item))
 }
 
+/// No names resolve: constants only.
+struct NoNames;
+
+impl Scope for NoNames {
+    fn resolve(&self, _: &str) -> Option<Binding> {
+        None
+    }
+    fn known_names(&self) -> Vec<String> {
+        Vec::new()
+    }
+}
+
 /// An exact number: an integer, a float read from its source text, or a
-/// string holding a decimal or fraction.
+/// string holding a constant expression.
 pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelError> {
     let text = match item.as_value() {
         Some(Value::Integer(i)) => return Ok(int(*i.value())),
@@ -118,7 +129,15 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
             .span()
             .map(|s| src[s].to_string())
             .unwrap_or_else(|| f.value().to_string()),
-        Some(Value::String(s)) => s.value().clone(),
+        // A string is a constant expression: "2*1500", "1/4".
+        Some(Value::String(s)) => {
+            return parse_expression(s.value(), &NoNames)
+                .map_err(|e| err(src, ModelErrorKind::Expression(e), entry, Some(item)))
+                .and_then(|p| {
+                    p.as_constant()
+                        .ok_or_else(|| invalid(src, "expected a constant (no symbols)".into(), entry, item))
+                });
+        }
         _ => {
             return Err(err(
                 src,
@@ -193,10 +212,14 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
     };
     let root_kind = match table.get("root") {
         None => "clamped".to_string(),
-        Some(i) => i
-            .as_str()
-            .map(str::to_string)
-            .ok_or_else(|| invalid(src, "`root` must be \"clamped\" or \"spring\"".into(), "continuous.root", i))?,
+        Some(i) => i.as_str().map(str::to_string).ok_or_else(|| {
+            invalid(
+                src,
+                "`root` must be \"clamped\" or \"spring\"".into(),
+                "continuous.root",
+                i,
+            )
+        })?,
     };
     let root = match (root_kind.as_str(), table.get("beta")) {
         ("clamped", None) => RootCondition::Clamped,
@@ -249,7 +272,10 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
     } else if let Some(k) = names.iter().zip(&given).find(|(_, g)| g.is_none()) {
         return Err(invalid(
             src,
-            format!("give all of length, GJ, chord, e, lift_slope or none (`{}` is missing)", k.0),
+            format!(
+                "give all of length, GJ, chord, e, lift_slope or none (`{}` is missing)",
+                k.0
+            ),
             "continuous",
             item,
         ));

@@ -8,7 +8,7 @@ mod file;
 mod model;
 mod reference;
 
+pub use continuous::{CONTINUOUS_KEYS, ContinuousSpec, MAX_ELEMENTS, RootCondition, chain_entries};
 pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
-pub use continuous::{CONTINUOUS_KEYS, ContinuousSpec, MAX_ELEMENTS, RootCondition, chain_entries};
 pub use reference::{REFERENCE_KEYS, Reference, Units};

@@ -117,7 +117,14 @@ pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, Mode
     };
     let qbar_to_q = match table.get("qbar_to_q") {
         Some(i) => positive("qbar_to_q", i)?,
-        None => return Err(err(src, ModelErrorKind::MissingKey("qbar_to_q"), "reference", Some(item))),
+        None => {
+            return Err(err(
+                src,
+                ModelErrorKind::MissingKey("qbar_to_q"),
+                "reference",
+                Some(item),
+            ));
+        }
     };
     let units = match table.get("units") {
         None => Units::Si,
@@ -139,7 +146,12 @@ pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, Mode
         Some(i) => {
             let v = number(src, i, "reference.altitude")?;
             if v < int(0) {
-                return Err(invalid(src, "`altitude` must not be negative".into(), "reference.altitude", i));
+                return Err(invalid(
+                    src,
+                    "`altitude` must not be negative".into(),
+                    "reference.altitude",
+                    i,
+                ));
             }
             Some(v)
         }

@@ -261,7 +261,11 @@ pub fn analytic_mode(root: &RootCondition, points: usize) -> Vec<(f64, f64)> {
     let lam = 0.5 * (lo + hi);
     (0..points)
         .map(|i| {
-            let x = if points > 1 { i as f64 / (points - 1) as f64 } else { 1.0 };
+            let x = if points > 1 {
+                i as f64 / (points - 1) as f64
+            } else {
+                1.0
+            };
             (x, (lam * (1.0 - x)).cos())
         })
         .collect()

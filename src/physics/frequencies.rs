@@ -63,6 +63,8 @@ pub struct FrequencyRow {
     pub omega2: Vec<f64>,
     /// ω/ω_ref for each, with ω = √ω² (NaN where ω² < 0).
     pub ratio: Vec<f64>,
+    /// Pairs of complex ω² (coalesced modes of a non-symmetric K), not listed above.
+    pub complex_pairs: usize,
 }
 
 /// The frequencies at each q̄ of `grid`, relative to ω_ref = the lowest
@@ -78,6 +80,8 @@ pub fn sweep(f: &MPoly, omega2_var: usize, grid: &[Q]) -> Option<(f64, Vec<Frequ
     let mut rows = Vec::new();
     for q in grid {
         let roots = squared_frequencies(f, omega2_var, q)?;
+        let degree = f.substitute(0, q).degree_in(omega2_var) as usize;
+        let real: usize = roots.iter().map(|r| r.multiplicity).sum();
         let omega2: Vec<f64> = roots.iter().map(|r| q_to_f64(&r.midpoint())).collect();
         let ratio = omega2
             .iter()
@@ -87,6 +91,7 @@ pub fn sweep(f: &MPoly, omega2_var: usize, grid: &[Q]) -> Option<(f64, Vec<Frequ
             qbar: q.clone(),
             omega2,
             ratio,
+            complex_pairs: degree.saturating_sub(real) / 2,
         });
     }
     Some((omega_ref, rows))

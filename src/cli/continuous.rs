@@ -1,0 +1,130 @@
+//! `aeropoly continuous`: a `[continuous]` wing solved by its chain models
+//! for increasing N (certified lowest roots, Richardson extrapolation) and by
+//! its transcendental divergence condition directly.
+
+use std::fmt::Write;
+
+use serde_json::json;
+
+use super::InputError;
+use super::model_args::{ModelArgs, PhysFormat, json_string, num};
+use aeropoly::domain::format_rational;
+use aeropoly::model::{MAX_ELEMENTS, RootCondition};
+use aeropoly::numeric::q_to_f64;
+use aeropoly::physics::continuous::{analytic_mode, beta_of, convergence, transcendental_root};
+
+/// Arguments of `continuous`.
+#[derive(clap::Args)]
+pub struct ContinuousArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Chain sizes N (each should double the one before); default 25, 50, 100, 200, 400.
+    #[arg(long, value_delimiter = ',')]
+    elements: Vec<usize>,
+    /// Relative precision of each certified root, in bits.
+    #[arg(long, default_value_t = 50)]
+    bits: u32,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = PhysFormat::Text)]
+    format: PhysFormat,
+}
+
+/// Runs `continuous`.
+pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
+    let model = args.model.load()?;
+    let Some(spec) = model.continuous.clone() else {
+        return Err(InputError("the model has no [continuous] section".into()));
+    };
+    let sizes = if args.elements.is_empty() {
+        vec![25, 50, 100, 200, 400]
+    } else {
+        args.elements.clone()
+    };
+    if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_ELEMENTS) {
+        return Err(InputError(format!(
+            "--elements {bad}: N must be from 1 to {MAX_ELEMENTS}"
+        )));
+    }
+    if !(8..=200).contains(&args.bits) {
+        return Err(InputError("--bits must be from 8 to 200".into()));
+    }
+    let rows = convergence(&sizes, &spec.root, args.bits);
+    let beta = beta_of(&spec.root);
+    let (lo, hi) = transcendental_root(beta);
+    let lambda = 0.5 * (lo + hi);
+    let exact_qbar = lambda * lambda;
+    let best = rows.last().map(|r| r.richardson.unwrap_or(r.root.value()));
+    let to_q = spec.qbar_to_q().map(|k| q_to_f64(&k));
+    let condition = match &spec.root {
+        RootCondition::Clamped => "clamped root: cos λL = 0".to_string(),
+        RootCondition::Spring { beta } => format!("root spring, β = {}: β λL tan λL = 1", format_rational(beta)),
+    };
+    Ok(match args.format {
+        PhysFormat::Json => json_string(&json!({
+            "root": match &spec.root { RootCondition::Clamped => "clamped", RootCondition::Spring { .. } => "spring" },
+            "beta": num(beta),
+            "transcendental": { "lambda_l_lo": num(lo), "lambda_l_hi": num(hi), "qbar": num(exact_qbar) },
+            "chain": rows.iter().map(|r| json!({
+                "elements": r.elements,
+                "qbar_lo": format_rational(&r.root.lo), "qbar_hi": format_rational(&r.root.hi),
+                "qbar": num(r.root.value()), "lambda_l": num(r.lambda_l),
+                "richardson_qbar": r.richardson.map(num),
+            })).collect::<Vec<_>>(),
+            "extrapolated_qbar": best.map(num),
+            "extrapolated_lambda_l": best.map(|b| num(b.sqrt())),
+            "q_divergence": to_q.map(|k| num(k * exact_qbar)),
+        })),
+        PhysFormat::Text => {
+            let mut s = format!("{}\n", model.title);
+            let _ = writeln!(
+                s,
+                "Uniform wing in torsion, free tip, q̄ = q c e c_lα L²/GJ = (λL)²; {condition}"
+            );
+            let _ = writeln!(
+                s,
+                "\nDirect: λL ∈ [{lo:.15}, {hi:.15}] (bisection, float signs with margin), q̄_D = {exact_qbar:.10}"
+            );
+            let _ = writeln!(
+                s,
+                "\nChain of N segments (exact lowest root of Δ_N by Sturm-type counts of leading minors):"
+            );
+            let _ = writeln!(
+                s,
+                "{:>6}  {:>16}  {:>14}  {:>16}  {:>10}",
+                "N", "q̄₁(N)", "λL", "Richardson q̄", "error"
+            );
+            for r in &rows {
+                let v = r.root.value();
+                let _ = writeln!(
+                    s,
+                    "{:>6}  {:>16.12}  {:>14.10}  {:>16}  {:>10.2e}",
+                    r.elements,
+                    v,
+                    r.lambda_l,
+                    r.richardson.map(|x| format!("{x:.12}")).unwrap_or_else(|| "-".into()),
+                    r.richardson.unwrap_or(v) - exact_qbar
+                );
+            }
+            if let Some(b) = best {
+                let _ = writeln!(
+                    s,
+                    "Extrapolated: q̄_D = {b:.12}, λL = {:.10} (direct {lambda:.10}, difference {:.1e})",
+                    b.sqrt(),
+                    b.sqrt() - lambda
+                );
+            }
+            if let Some(k) = to_q {
+                let _ = writeln!(
+                    s,
+                    "Divergence dynamic pressure q_D = q̄_D·GJ/(c e c_lα L²) = {:.6}",
+                    k * exact_qbar
+                );
+            }
+            let _ = writeln!(s, "\nDivergence mode θ(x)/θ(tip) = cos(λL(1 − x/L)):");
+            for (x, t) in analytic_mode(&spec.root, 6) {
+                let _ = writeln!(s, "  x/L = {x:.1}: {t:.4}");
+            }
+            s
+        }
+    })
+}

@@ -1,0 +1,380 @@
+//! Physics beyond the matrix (primer §3): the standard atmosphere, the
+//! compressibility match point, the continuous wing (transcendental and
+//! chain models), flap theory, natural frequencies and nonlinear equilibria.
+
+use std::process::{Command, Output};
+
+use aeropoly::algo::real_roots;
+use aeropoly::analysis::{AnalysisOptions, analyze};
+use aeropoly::domain::{Q, int, rat};
+use aeropoly::matrix::Matrix;
+use aeropoly::model::{Model, RootCondition, Units, parse_model};
+use aeropoly::numeric::q_to_f64;
+use aeropoly::physics::atmosphere::{isa, isa_ft};
+use aeropoly::physics::continuous::{chain_polynomial, convergence, lowest_chain_root, transcendental_root};
+use aeropoly::physics::dimensional::{dimensional, flight_condition};
+use aeropoly::physics::flap::{exact_decimal, flap};
+use aeropoly::physics::frequencies::{frequency_polynomial, squared_frequencies, sweep};
+use aeropoly::physics::matchpoint::match_point;
+use aeropoly::physics::nonlinear::{CubicLaw, Stability, equilibria, post_buckled_branch};
+use aeropoly::poly::MPoly;
+
+fn example(name: &str) -> Model {
+    parse_model(aeropoly::builtin::example(name).unwrap().source, &Default::default()).unwrap()
+}
+
+/// Agreement to `sig` significant figures.
+fn sig(x: f64, table: f64, digits: i32) -> bool {
+    let scale = 10f64.powi(table.abs().log10().floor() as i32 - digits + 1);
+    (x - table).abs() <= 0.5 * scale * 1.0001
+}
+
+fn aeropoly(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+// ---- standard atmosphere -------------------------------------------------
+
+#[test]
+fn isa_si_table_values_to_four_figures() {
+    // (h m, T K, p Pa, ρ kg/m³, a m/s), ICAO/ISA tables, geopotential altitude.
+    let table = [
+        (0.0, 288.15, 101_325.0, 1.225, 340.3),
+        (5_000.0, 255.65, 54_020.0, 0.7361, 320.5),
+        (11_000.0, 216.65, 22_630.0, 0.3639, 295.1),
+        (15_000.0, 216.65, 12_040.0, 0.1937, 295.1),
+        (20_000.0, 216.65, 5_475.0, 0.08803, 295.1),
+    ];
+    for (h, t, p, rho, a) in table {
+        let s = isa(h).unwrap();
+        assert!(sig(s.temperature, t, 4), "T at {h}: {}", s.temperature);
+        assert!(sig(s.pressure, p, 4), "p at {h}: {}", s.pressure);
+        assert!(sig(s.density, rho, 4), "ρ at {h}: {}", s.density);
+        assert!(sig(s.speed_of_sound, a, 4), "a at {h}: {}", s.speed_of_sound);
+    }
+}
+
+#[test]
+fn isa_us_table_values_and_limits() {
+    let sl = isa_ft(0.0).unwrap();
+    assert!(sig(sl.density_slug_ft3(), 2.377e-3, 4));
+    assert!(sig(sl.pressure_psf(), 2116.0, 4));
+    assert!(sig(sl.speed_of_sound_ft_s(), 1116.0, 4));
+    assert!(sig(sl.temperature_rankine(), 518.7, 4));
+    // 35 000 ft, the primer's values: ρ = 7.365e-4 slug/ft³, a = 973 ft/s.
+    let h = isa_ft(35_000.0).unwrap();
+    assert!(sig(h.density_slug_ft3(), 7.365e-4, 4), "{}", h.density_slug_ft3());
+    assert!(sig(h.speed_of_sound_ft_s(), 972.9, 4), "{}", h.speed_of_sound_ft_s());
+    assert!(sig(h.pressure_psf(), 498.0, 4), "{}", h.pressure_psf());
+    // The isothermal layer: T constant, p and ρ fall exponentially.
+    let (a, b) = (isa(12_000.0).unwrap(), isa(19_000.0).unwrap());
+    assert_eq!(a.temperature, b.temperature);
+    assert!((a.density / b.density - a.pressure / b.pressure).abs() < 1e-12);
+    // Continuity at the tropopause.
+    let (lo, hi) = (isa(11_000.0 - 1e-6).unwrap(), isa(11_000.0).unwrap());
+    assert!((lo.pressure - hi.pressure).abs() < 1e-3);
+    assert!(isa(-10.0).is_err() && isa(20_100.0).is_err() && isa(f64::NAN).is_err());
+}
+
+// ---- match point ---------------------------------------------------------
+
+#[test]
+fn three_segment_match_point_at_35000_ft() {
+    let m = example("three_segment_35000ft");
+    let r = m.reference.clone().expect("[reference]");
+    assert_eq!(r.qbar_to_q, int(3000));
+    assert_eq!(r.units, Units::Us);
+    let a = analyze(&m, &AnalysisOptions::default());
+    let roots = a.roots.unwrap();
+    let qd = roots.real[roots.divergence.unwrap()].root.value;
+    let fc = flight_condition(&r).unwrap().unwrap();
+    assert_eq!((fc.density, fc.speed_of_sound), (7.365e-4, 973.0));
+    let d = dimensional(qd, &r, Some(&fc));
+    let (v0, m0) = d.at_altitude.unwrap();
+    assert!((v0 - 1301.0).abs() < 1.0, "{v0}");
+    assert!((m0 - 1.34).abs() < 0.005, "{m0}");
+    let mp = d.match_point.unwrap();
+    assert!((mp.mach - 0.894).abs() < 5e-4, "{}", mp.mach);
+    assert!((mp.speed - 870.0).abs() < 1.0, "{}", mp.speed);
+    assert!(mp.beyond_prandtl_glauert, "M 0.894 > 0.8 is flagged");
+    // The match point satisfies both laws: q0 √(1 − M²) = ½ρa²M².
+    let flight = 0.5 * fc.density * (fc.speed_of_sound * mp.mach).powi(2);
+    assert!((d.q * (1.0 - mp.mach * mp.mach).sqrt() - flight).abs() < 1e-9 * flight);
+    // With the standard atmosphere instead of the printed values: same to 3 figures.
+    let mut isa_ref = r.clone();
+    isa_ref.density = None;
+    isa_ref.speed_of_sound = None;
+    let fc2 = flight_condition(&isa_ref).unwrap().unwrap();
+    let mp2 = dimensional(qd, &isa_ref, Some(&fc2)).match_point.unwrap();
+    assert!((mp2.mach - 0.894).abs() < 1e-3 && (mp2.speed - 870.0).abs() < 1.0);
+}
+
+#[test]
+fn match_point_is_below_one_and_monotone() {
+    let mut last = 0.0;
+    for k in 1..50 {
+        let q0 = k as f64 * 100.0;
+        let m = match_point(q0, 1.2, 340.0).unwrap();
+        assert!(m.mach > last && m.mach < 1.0);
+        assert!(m.mach < m.mach_incompressible || m.mach_incompressible >= 1.0);
+        last = m.mach;
+    }
+    assert!(match_point(-1.0, 1.2, 340.0).is_none() && match_point(1.0, 0.0, 340.0).is_none());
+}
+
+#[test]
+fn matchpoint_command_prints_the_match_point_and_warns() {
+    let o = aeropoly(&["matchpoint", "--example", "three_segment_35000ft"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("incompressible: V = 1301.4 ft/s, M = 1.3375"), "{s}");
+    assert!(
+        s.contains("compressible match point: M = 0.8944, V = 870.3 ft/s"),
+        "{s}"
+    );
+    assert!(s.contains("warning: match point above M = 0.8"), "{s}");
+    let o = aeropoly(&["matchpoint", "--example", "two_segment"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = aeropoly(&["matchpoint", "--example", "three_segment_35000ft", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let mach = v["roots"][0]["match_point"]["mach"].as_f64().unwrap();
+    assert!((mach - 0.894).abs() < 5e-4);
+}
+
+// ---- continuous wing -----------------------------------------------------
+
+#[test]
+fn transcendental_roots_clamped_and_spring() {
+    let (lo, hi) = transcendental_root(0.0);
+    let half_pi = std::f64::consts::FRAC_PI_2;
+    assert!(lo <= half_pi && half_pi <= hi && hi - lo < 1e-14);
+    let (lo, hi) = transcendental_root(0.25);
+    assert!(hi - lo < 1e-14);
+    assert!((lo - 1.2646).abs() < 5e-5);
+    // It solves β x tan x = 1.
+    assert!((0.25 * lo * lo.tan() - 1.0).abs() < 1e-12);
+    // ≈ 20 % lower divergence speed than clamped (speed ∝ λ).
+    let ratio = lo / half_pi;
+    assert!((1.0 - ratio - 0.195).abs() < 0.01, "{ratio}");
+}
+
+#[test]
+fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
+    let cases = [
+        (RootCondition::Clamped, std::f64::consts::FRAC_PI_2),
+        (RootCondition::Spring { beta: rat(1, 4) }, transcendental_root(0.25).0),
+    ];
+    for (root, lambda) in cases {
+        let rows = convergence(&[25, 50, 100, 200, 400], &root, 50);
+        let last = rows.last().unwrap();
+        assert_eq!(last.elements, 400);
+        // Plain N = 400 is within 1e-5 in λL, O(1/N²); extrapolated within 1e-9.
+        assert!((last.lambda_l - lambda).abs() < 1e-5, "{root:?}: {}", last.lambda_l);
+        let extrapolated = last.richardson.unwrap().sqrt();
+        assert!((extrapolated - lambda).abs() < 1e-9, "{root:?}: {extrapolated}");
+        assert!((extrapolated - 1.2646).abs() < 1e-4 || (extrapolated - 1.570_796).abs() < 1e-4);
+        // Second-order convergence: errors fall by ≈ 4 per doubling.
+        let e: Vec<f64> = rows.iter().map(|r| (r.lambda_l - lambda).abs()).collect();
+        for w in e.windows(2) {
+            assert!((w[0] / w[1] - 4.0).abs() < 0.1, "{root:?}: {e:?}");
+        }
+        // The chain approaches from below (its divergence pressure is lower).
+        assert!(rows.iter().all(|r| r.lambda_l < lambda));
+    }
+}
+
+#[test]
+fn chain_lowest_root_agrees_with_exact_polynomial_and_model_file() {
+    for root in [RootCondition::Clamped, RootCondition::Spring { beta: rat(1, 4) }] {
+        for n in [1, 2, 3, 8, 20] {
+            let p = chain_polynomial(n, &root);
+            assert_eq!(p.degree(), Some(n));
+            let roots = real_roots(&p);
+            assert_eq!(roots.len(), n, "a symmetric definite pencil has N real roots");
+            let low = lowest_chain_root(n, &root, 60);
+            let r0 = &roots[0];
+            // The certified brackets overlap.
+            assert!(low.lo < r0.hi && r0.lo <= low.hi, "{root:?} N = {n}");
+        }
+    }
+    // The model-file chain is the same polynomial (up to a constant factor).
+    let m = example("continuous_spring_root");
+    assert_eq!(m.size(), 8);
+    let spec = m.continuous.clone().unwrap();
+    assert_eq!(spec.root, RootCondition::Spring { beta: rat(1, 4) });
+    let a = analyze(&m, &AnalysisOptions::default());
+    let delta = a.numeric.clone().unwrap();
+    let p = chain_polynomial(8, &spec.root);
+    assert_eq!(delta.monic(), p.monic());
+}
+
+#[test]
+fn continuous_section_errors_are_located() {
+    let bad = parse_model("[continuous]\nelemnts = 4\n", &Default::default()).unwrap_err();
+    assert!(bad.to_string().contains("did you mean `elements`"), "{bad}");
+    let bad = parse_model("dofs = [\"a\"]\n[continuous]\nelements = 4\n", &Default::default()).unwrap_err();
+    assert!(bad.to_string().contains("remove `dofs`"), "{bad}");
+    let bad = parse_model("[continuous]\nroot = \"spring\"\n", &Default::default()).unwrap_err();
+    assert!(bad.to_string().contains("missing key `beta`"), "{bad}");
+    let bad = parse_model("[continuous]\nelements = 0\n", &Default::default()).unwrap_err();
+    assert!(bad.to_string().starts_with("2:12: continuous.elements"), "{bad}");
+    let ok = parse_model(
+        "[continuous]\nelements = 2\nlength = 10\nGJ = 1000\nchord = 2\ne = \"1/2\"\nlift_slope = 5\n",
+        &Default::default(),
+    )
+    .unwrap();
+    assert_eq!(ok.continuous.unwrap().qbar_to_q(), Some(int(2)));
+}
+
+#[test]
+fn continuous_command_prints_both_solutions() {
+    let o = aeropoly(&["continuous", "--example", "continuous_clamped"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("Direct: λL ∈ [1.5707963267"), "{s}");
+    assert!(s.contains("Extrapolated: q̄_D = 2.4674011"), "{s}");
+}
+
+// ---- flap theory ---------------------------------------------------------
+
+#[test]
+fn flap_coefficients() {
+    let f = flap(0.2).unwrap();
+    let s = (0.2f64 * 0.8).sqrt();
+    assert!((f.cl_delta - ((0.6f64).acos() + 2.0 * s) / std::f64::consts::PI).abs() < 1e-15);
+    assert!((f.cl_delta - 0.549_815).abs() < 1e-6);
+    assert!((f.cm_delta + 0.101_859).abs() < 1e-6);
+    assert!((f.centre_of_pressure - 0.185_261).abs() < 1e-6);
+    // q_R/q_D = e/d.
+    assert!((f.reversal_ratio(0.1) - 0.1 / 0.185_261).abs() < 1e-5);
+    // Half-chord flap: c_lδ = (π/2 + 1)/π, c_mδ = −1/(4π).
+    let h = flap(0.5).unwrap();
+    assert!((h.cl_delta - (0.5 + 1.0 / std::f64::consts::PI)).abs() < 1e-15);
+    assert!((h.cm_delta + 0.25 / std::f64::consts::PI).abs() < 1e-15);
+    assert!(flap(0.0).is_none() && flap(1.5).is_none());
+    assert_eq!(exact_decimal(0.549_815_14, 6), Some(rat(109_963, 200_000)));
+}
+
+// ---- frequencies ---------------------------------------------------------
+
+#[test]
+fn one_dof_frequency_is_sqrt_one_minus_qbar() {
+    let k = Matrix::from_rows(vec![vec![MPoly::constant(int(1)).sub(&MPoly::var(0))]]).unwrap();
+    let m = Matrix::from_rows(vec![vec![MPoly::constant(int(1))]]).unwrap();
+    let f = frequency_polynomial(&k, &m, 1).unwrap();
+    for i in 0..=10 {
+        let q = rat(i, 8);
+        let w2 = squared_frequencies(&f, 1, &q).unwrap();
+        assert_eq!(w2.len(), 1);
+        assert_eq!(w2[0].exact, Some(int(1) - &q), "ω² = 1 − q̄ exactly");
+    }
+    let grid: Vec<Q> = (0..=4).map(|i| rat(i, 4)).collect();
+    let (wref, rows) = sweep(&f, 1, &grid).unwrap();
+    assert_eq!(wref, 1.0);
+    for r in &rows {
+        let q = q_to_f64(&r.qbar);
+        assert!((r.ratio[0] - (1.0 - q).sqrt()).abs() < 1e-15);
+    }
+    assert_eq!(rows[4].omega2, vec![0.0], "falls to zero at divergence");
+}
+
+#[test]
+fn frequency_polynomial_at_zero_frequency_is_delta() {
+    let m = example("typical_section_dynamics");
+    let mass = m.mass.clone().unwrap();
+    let w = m.symbols.names().len();
+    let f = frequency_polynomial(&m.stiffness, &mass, w).unwrap();
+    let a = analyze(&m, &AnalysisOptions::default());
+    let delta = a.numeric.clone().unwrap();
+    assert_eq!(f.substitute(w, &int(0)).to_rational_upoly(0).unwrap(), delta);
+    // Pitch ω² = 4(1 − q̄), plunge ω² = 1/2.
+    let w2 = squared_frequencies(&f, w, &rat(1, 4)).unwrap();
+    let vals: Vec<Q> = w2.iter().map(|r| r.exact.clone().unwrap()).collect();
+    assert_eq!(vals, vec![rat(1, 2), int(3)]);
+    let at_div = squared_frequencies(&f, w, &int(1)).unwrap();
+    assert_eq!(at_div[0].exact, Some(int(0)));
+    // Mass matrix errors are located.
+    let bad = parse_model(
+        "dofs = [\"a\"]\nstiffness = [[\"1-qbar\"]]\nmass = [[1, 2]]\n",
+        &Default::default(),
+    );
+    assert!(bad.unwrap_err().to_string().contains("mass"));
+}
+
+// ---- nonlinear equilibria ------------------------------------------------
+
+#[test]
+fn softening_law_three_equilibria_middle_unstable() {
+    let law = CubicLaw::aerodynamic_softening();
+    let e = equilibria(&law, &rat(3, 2), &rat(1, 100));
+    assert_eq!(e.len(), 3);
+    let st: Vec<Stability> = e.iter().map(|x| x.stability).collect();
+    assert_eq!(st, [Stability::Stable, Stability::Unstable, Stability::Stable]);
+    // Each θ solves −θ/2 + 8θ³ = 1/100 and the middle one is near −P̄/(q̄ − 1).
+    for x in &e {
+        let t = x.value;
+        assert!((-0.5 * t + 8.0 * t.powi(3) - 0.01).abs() < 1e-14);
+        assert_eq!(x.tangent_stiffness > 0.0, x.stability == Stability::Stable);
+    }
+    assert!((e[1].value + 0.020_130_5).abs() < 1e-6);
+    assert!((e[0].value + 0.239_326).abs() < 1e-6 && (e[2].value - 0.259_457).abs() < 1e-6);
+}
+
+#[test]
+fn pitchfork_at_qbar_one() {
+    let law = CubicLaw::aerodynamic_softening();
+    // Below: θ = 0 only, stable. Above: 0 unstable, ±√((q̄−1)/(16/3 q̄)) stable.
+    let below = equilibria(&law, &rat(1, 2), &int(0));
+    assert_eq!(below.len(), 1);
+    assert_eq!(below[0].theta.exact, Some(int(0)));
+    assert_eq!(below[0].stability, Stability::Stable);
+    let above = equilibria(&law, &int(2), &int(0));
+    let st: Vec<Stability> = above.iter().map(|x| x.stability).collect();
+    assert_eq!(st, [Stability::Stable, Stability::Unstable, Stability::Stable]);
+    let branch = post_buckled_branch(&law, 2.0).unwrap();
+    assert!((above[2].value - branch).abs() < 1e-15 && (branch - (1.0f64 / 10.67).sqrt()).abs() < 1e-3);
+    // At q̄ = 1: a triple root θ = 0, neutral.
+    let at = equilibria(&law, &int(1), &int(0));
+    assert_eq!(at.len(), 1);
+    assert_eq!(at[0].stability, Stability::Neutral);
+    // Structural hardening K_T1 = K_T keeps one stable equilibrium below q̄ = 1.
+    let hard = CubicLaw {
+        kappa: int(1),
+        sigma: int(0),
+    };
+    let e = equilibria(&hard, &rat(1, 2), &rat(1, 10));
+    assert_eq!(e.len(), 1);
+    assert_eq!(e[0].stability, Stability::Stable);
+    // Structural softening with a load beyond the limit point: no equilibrium.
+    let soft = CubicLaw {
+        kappa: int(-1),
+        sigma: int(0),
+    };
+    assert!(equilibria(&soft, &int(0), &int(1)).len() == 1);
+    let e = equilibria(&soft, &int(0), &rat(1, 10));
+    assert_eq!(e.len(), 3);
+    assert_eq!(
+        e[1].stability,
+        Stability::Stable,
+        "the small-θ branch of a softening spring is stable"
+    );
+}
+
+#[test]
+fn equilibria_command() {
+    let o = aeropoly(&["equilibria", "--qbar", "1.5", "--load", "0.01"]);
+    assert!(o.status.success());
+    let s = String::from_utf8_lossy(&o.stdout);
+    let rows: Vec<&str> = s
+        .lines()
+        .filter(|l| l.trim_start().starts_with('-') || l.trim_start().starts_with('0'))
+        .collect();
+    assert_eq!(rows.len(), 3, "{s}");
+    assert!(
+        rows[1].ends_with("unstable") && rows[0].ends_with(" stable") && rows[2].ends_with(" stable"),
+        "{s}"
+    );
+}
