@@ -162,12 +162,17 @@ fn transcendental_roots_clamped_and_spring() {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 1.5708 is the printed value, compared on purpose
 fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
     let cases = [
-        (RootCondition::Clamped, std::f64::consts::FRAC_PI_2),
-        (RootCondition::Spring { beta: rat(1, 4) }, transcendental_root(0.25).0),
+        (RootCondition::Clamped, std::f64::consts::FRAC_PI_2, 1.5708),
+        (
+            RootCondition::Spring { beta: rat(1, 4) },
+            transcendental_root(0.25).0,
+            1.2646,
+        ),
     ];
-    for (root, lambda) in cases {
+    for (root, lambda, printed) in cases {
         let rows = convergence(&[25, 50, 100, 200, 400], &root, 50);
         let last = rows.last().unwrap();
         assert_eq!(last.elements, 400);
@@ -175,7 +180,7 @@ fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
         assert!((last.lambda_l - lambda).abs() < 1e-5, "{root:?}: {}", last.lambda_l);
         let extrapolated = last.richardson.unwrap().sqrt();
         assert!((extrapolated - lambda).abs() < 1e-9, "{root:?}: {extrapolated}");
-        assert!((extrapolated - 1.2646).abs() < 1e-4 || (extrapolated - 1.570_796).abs() < 1e-4);
+        assert!((extrapolated - printed).abs() < 1e-4 && (last.lambda_l - printed).abs() < 1e-4);
         // Second-order convergence: errors fall by ≈ 4 per doubling.
         let e: Vec<f64> = rows.iter().map(|r| (r.lambda_l - lambda).abs()).collect();
         for w in e.windows(2) {

@@ -104,7 +104,7 @@ pub fn run(args: FrequenciesArgs) -> Result<String, InputError> {
                 if r.complex_pairs > 0 {
                     w2.push(format!("{} complex pair(s)", r.complex_pairs));
                 }
-                let mut bar = vec![' '; 41];
+                let mut bar = [' '; 41];
                 for (i, &x) in r.ratio.iter().enumerate() {
                     let pos = if x.is_finite() {
                         (x / top * 40.0).round() as usize

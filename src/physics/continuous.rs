@@ -82,9 +82,9 @@ pub fn roots_below(diag: &[Q], off: &Q, aero: &[Q], q: &Q) -> Option<usize> {
     let mut prev = BigInt::one();
     let mut cur = to_int(&entries[0]);
     let mut sign_prev = 1i8;
-    for k in 0..entries.len() {
+    for (k, entry) in entries.iter().enumerate() {
         if k > 0 {
-            let next = to_int(&entries[k]) * &cur - &b2 * &prev;
+            let next = to_int(entry) * &cur - &b2 * &prev;
             prev = std::mem::replace(&mut cur, next);
         }
         if cur.is_zero() {
