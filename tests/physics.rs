@@ -383,3 +383,21 @@ fn equilibria_command() {
         "{s}"
     );
 }
+
+#[test]
+fn flap_section_feeds_exact_parameters_and_reversal_is_e_over_d() {
+    let m = example("typical_section_aileron");
+    let p: Vec<(&str, Q)> = m.parameters.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+    assert_eq!(p[0], ("cl_delta", rat(109_963, 200_000)));
+    assert_eq!(p[1], ("cm_delta", rat(-101_859, 1_000_000)));
+    let a = analyze(&m, &AnalysisOptions::default());
+    let rev = a.outputs[0].reversal.clone().unwrap();
+    let f = flap(0.2).unwrap();
+    // q̄_R/q̄_D = e/d with q̄_D = 1, up to the 6-digit rounding of the coefficients.
+    assert!((rev.value - f.reversal_ratio(0.1)).abs() < 1e-5, "{}", rev.value);
+    let bad = parse_model("[flap]\nE = 1.5\n", &Default::default()).unwrap_err();
+    assert!(bad.to_string().contains("(0, 1]"), "{bad}");
+    let clash = "dofs = [\"a\"]\nstiffness = [[1]]\n[flap]\nE = 0.2\n[parameters]\ncl_delta = 1\n";
+    let bad = parse_model(clash, &Default::default()).unwrap_err();
+    assert!(bad.to_string().contains("cl_delta"), "{bad}");
+}

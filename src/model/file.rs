@@ -215,6 +215,7 @@ const TOP_KEYS: &[&str] = &[
     "mass",
     "reference",
     "continuous",
+    "flap",
 ];
 const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -244,8 +245,10 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         location: e.span().map(|s| Location::of_offset(src, s.start)),
     })?;
     // A `[continuous]` wing becomes its chain model before the rest is read.
-    let expanded = super::continuous::expand(doc.as_table(), src)?;
-    let top = expanded.as_ref().map_or(doc.as_table(), |(t, _)| t);
+    let flapped = super::flap::expand_flap(doc.as_table(), src)?;
+    let first = flapped.as_ref().unwrap_or(doc.as_table());
+    let expanded = super::continuous::expand(first, src)?;
+    let top = expanded.as_ref().map_or(first, |(t, _)| t);
     let mut model = Loader {
         src,
         max_dofs: if options.max_dofs == 0 {

@@ -15,7 +15,8 @@
 //! a stated number of significant digits ([`exact_decimal`]); the exact analysis
 //! is then exact for those rounded coefficients.
 
-use crate::domain::{Q, parse_rational};
+use crate::domain::Q;
+use crate::model::{flap_coefficients, rounded_decimal};
 
 /// Flap coefficients for one E.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,10 +44,7 @@ pub fn flap(e: f64) -> Option<Flap> {
     if !(e > 0.0 && e <= 1.0) {
         return None;
     }
-    let s = (e * (1.0 - e)).sqrt();
-    let pi = std::f64::consts::PI;
-    let cl = ((1.0 - 2.0 * e).acos() + 2.0 * s) / pi;
-    let cm = -(1.0 - e) * s / pi;
+    let (cl, cm) = flap_coefficients(e);
     Some(Flap {
         e_ratio: e,
         cl_delta: cl,
@@ -70,8 +68,5 @@ impl Flap {
 /// assert_eq!(aeropoly::physics::flap::exact_decimal(0.549_797, 3), Some(rat(11, 20)));
 /// ```
 pub fn exact_decimal(x: f64, digits: usize) -> Option<Q> {
-    if !x.is_finite() {
-        return None;
-    }
-    parse_rational(&format!("{:.*e}", digits.max(1) - 1, x)).ok()
+    rounded_decimal(x, digits)
 }
