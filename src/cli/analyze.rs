@@ -82,10 +82,13 @@ pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
     analysis.timings.parse = parse_ms;
     analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
     Ok(match args.format {
-        Format::Text => report::text::report(&model, &analysis),
+        Format::Text => report::text::report(&model, &analysis) + &report::physics::text(&model, &analysis),
         Format::Json => {
-            let mut s = serde_json::to_string_pretty(&report::json::report(&model, &analysis))
-                .expect("a JSON value always serialises");
+            let mut value = report::json::report(&model, &analysis);
+            if let (Some(obj), Some(p)) = (value.as_object_mut(), report::physics::json(&model, &analysis)) {
+                obj.insert("physics".into(), p);
+            }
+            let mut s = serde_json::to_string_pretty(&value).expect("a JSON value always serialises");
             s.push('\n');
             s
         }

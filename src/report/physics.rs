@@ -1,0 +1,149 @@
+//! The "physical results" section of the report, for models with
+//! `[reference]`, `[continuous]` or a mass matrix: roots as dynamic pressures,
+//! speeds and match points, the continuous wing's exact value next to its
+//! chain's, and the natural frequencies at q̄ = 0.
+
+use std::fmt::Write;
+
+use serde_json::{Value, json};
+
+use crate::analysis::Analysis;
+use crate::domain::int;
+use crate::model::Model;
+use crate::numeric::q_to_f64;
+use crate::physics::continuous::analytic_qbar;
+use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition};
+use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
+
+/// The divergence and reversal roots: (what, q̄).
+fn critical(a: &Analysis) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    if let Some(r) = &a.roots
+        && let Ok(i) = r.divergence
+    {
+        out.push(("divergence".to_string(), r.real[i].root.value));
+    }
+    for o in &a.outputs {
+        if let Some(rev) = &o.reversal {
+            out.push((format!("reversal of `{}`", o.name), rev.value));
+        }
+    }
+    out
+}
+
+struct Physical {
+    dimensional: Vec<(String, DimensionalRoot)>,
+    condition_error: Option<String>,
+    continuous: Option<(usize, f64, f64)>,
+    omega2_at_zero: Option<Vec<f64>>,
+}
+
+fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
+    if model.reference.is_none() && model.continuous.is_none() && model.mass.is_none() {
+        return None;
+    }
+    let mut p = Physical {
+        dimensional: Vec::new(),
+        condition_error: None,
+        continuous: None,
+        omega2_at_zero: None,
+    };
+    if let Some(r) = &model.reference {
+        let fc = flight_condition(r).unwrap_or_else(|e| {
+            p.condition_error = Some(e);
+            None
+        });
+        p.dimensional = critical(a)
+            .into_iter()
+            .map(|(w, q)| (w, dimensional(q, r, fc.as_ref())))
+            .collect();
+    }
+    if let Some(c) = &model.continuous
+        && let Some(r) = &a.roots
+        && let Ok(i) = r.divergence
+    {
+        p.continuous = Some((c.elements, r.real[i].root.value, analytic_qbar(&c.root)));
+    }
+    if let Some(m) = &model.mass
+        && model.free_symbols().is_empty()
+    {
+        let w = model.symbols.names().len();
+        p.omega2_at_zero = frequency_polynomial(&model.stiffness, m, w)
+            .and_then(|f| squared_frequencies(&f, w, &int(0)))
+            .map(|roots| roots.iter().map(|r| q_to_f64(&r.midpoint())).collect());
+    }
+    Some(p)
+}
+
+/// The text section, empty for a model without physical data.
+pub fn text(model: &Model, a: &Analysis) -> String {
+    let Some(p) = compute(model, a) else {
+        return String::new();
+    };
+    let mut s = String::from("\nPhysical results:\n");
+    if let Some(r) = &model.reference {
+        let (pu, vu) = (r.units.pressure(), r.units.speed());
+        if let Some(e) = &p.condition_error {
+            let _ = writeln!(s, "  warning: {e}");
+        }
+        for (w, d) in &p.dimensional {
+            let _ = write!(s, "  {w}: q = {:.2} {pu}, EAS = {:.1} {vu}", d.q, d.eas);
+            if let Some((v, m)) = d.at_altitude {
+                let _ = write!(s, "; incompressible V = {v:.1} {vu}, M = {m:.3}");
+            }
+            s.push('\n');
+            if let Some(mp) = d.match_point {
+                let _ = writeln!(
+                    s,
+                    "    Prandtl–Glauert match point: M = {:.4}, V = {:.1} {vu}{}",
+                    mp.mach,
+                    mp.speed,
+                    if mp.beyond_prandtl_glauert {
+                        " (warning: above M 0.8, the correction is not trustworthy)"
+                    } else {
+                        ""
+                    }
+                );
+            }
+        }
+        s.push_str("  (table over altitude: `aeropoly matchpoint`)\n");
+    }
+    if let Some((n, chain, exact)) = p.continuous {
+        let _ = writeln!(
+            s,
+            "  continuous wing: this is its {n}-segment chain, q̄_D = {chain:.6} (λL = {:.6}); the continuous wing has q̄_D = {exact:.6} (λL = {:.6}), chain error {:.2} % (convergence: `aeropoly continuous`)",
+            chain.sqrt(),
+            exact.sqrt(),
+            100.0 * (chain - exact) / exact
+        );
+    }
+    if let Some(w2) = &p.omega2_at_zero {
+        let list: Vec<String> = w2.iter().map(|x| format!("{x:.6}")).collect();
+        let _ = writeln!(
+            s,
+            "  squared natural frequencies at q̄ = 0: {} (ω(q̄): `aeropoly frequencies`)",
+            list.join(", ")
+        );
+    }
+    s
+}
+
+/// The JSON section, `None` for a model without physical data.
+pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
+    let p = compute(model, a)?;
+    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    Some(json!({
+        "roots": p.dimensional.iter().map(|(w, d)| json!({
+            "what": w, "qbar": f(d.qbar), "q": f(d.q), "eas": f(d.eas),
+            "speed": d.at_altitude.map(|(v, _)| f(v)), "mach": d.at_altitude.map(|(_, m)| f(m)),
+            "match_point": d.match_point.map(|m| json!({
+                "mach": f(m.mach), "speed": f(m.speed), "beyond_prandtl_glauert": m.beyond_prandtl_glauert
+            })),
+        })).collect::<Vec<_>>(),
+        "units": model.reference.as_ref().map(|r| r.units.pressure()),
+        "continuous": p.continuous.map(|(n, chain, exact)| json!({
+            "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact)
+        })),
+        "omega2_at_zero": p.omega2_at_zero.map(|v| v.into_iter().map(f).collect::<Vec<_>>()),
+    }))
+}
