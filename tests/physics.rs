@@ -8,6 +8,7 @@ use aeropoly::algo::real_roots;
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::{Q, int, rat};
 use aeropoly::matrix::Matrix;
+use aeropoly::model::TipCondition::{self, Free};
 use aeropoly::model::{Model, RootCondition, Units, parse_model};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::physics::atmosphere::{isa, isa_ft};
@@ -148,10 +149,10 @@ fn matchpoint_command_prints_the_match_point_and_warns() {
 
 #[test]
 fn transcendental_roots_clamped_and_spring() {
-    let (lo, hi) = transcendental_root(0.0);
+    let (lo, hi) = transcendental_root(0.0, Free);
     let half_pi = std::f64::consts::FRAC_PI_2;
     assert!(lo <= half_pi && half_pi <= hi && hi - lo < 1e-14);
-    let (lo, hi) = transcendental_root(0.25);
+    let (lo, hi) = transcendental_root(0.25, Free);
     assert!(hi - lo < 1e-14);
     assert!((lo - 1.2646).abs() < 5e-5);
     // It solves β x tan x = 1.
@@ -168,12 +169,12 @@ fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
         (RootCondition::Clamped, std::f64::consts::FRAC_PI_2, 1.5708),
         (
             RootCondition::Spring { beta: rat(1, 4) },
-            transcendental_root(0.25).0,
+            transcendental_root(0.25, Free).0,
             1.2646,
         ),
     ];
     for (root, lambda, printed) in cases {
-        let rows = convergence(&[25, 50, 100, 200, 400], &root, 50);
+        let rows = convergence(&[25, 50, 100, 200, 400], &root, Free, 50);
         let last = rows.last().unwrap();
         assert_eq!(last.elements, 400);
         // Plain N = 400 is within 1e-5 in λL, O(1/N²); extrapolated within 1e-9.
@@ -195,11 +196,11 @@ fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
 fn chain_lowest_root_agrees_with_exact_polynomial_and_model_file() {
     for root in [RootCondition::Clamped, RootCondition::Spring { beta: rat(1, 4) }] {
         for n in [1, 2, 3, 8, 20] {
-            let p = chain_polynomial(n, &root);
+            let p = chain_polynomial(n, &root, Free);
             assert_eq!(p.degree(), Some(n));
             let roots = real_roots(&p);
             assert_eq!(roots.len(), n, "a symmetric definite pencil has N real roots");
-            let low = lowest_chain_root(n, &root, 60);
+            let low = lowest_chain_root(n, &root, Free, 60);
             let r0 = &roots[0];
             // The certified brackets overlap.
             assert!(low.lo < r0.hi && r0.lo <= low.hi, "{root:?} N = {n}");
@@ -212,7 +213,7 @@ fn chain_lowest_root_agrees_with_exact_polynomial_and_model_file() {
     assert_eq!(spec.root, RootCondition::Spring { beta: rat(1, 4) });
     let a = analyze(&m, &AnalysisOptions::default());
     let delta = a.numeric.clone().unwrap();
-    let p = chain_polynomial(8, &spec.root);
+    let p = chain_polynomial(8, &spec.root, spec.tip);
     assert_eq!(delta.monic(), p.monic());
 }
 
@@ -400,4 +401,25 @@ fn flap_section_feeds_exact_parameters_and_reversal_is_e_over_d() {
     let clash = "dofs = [\"a\"]\nstiffness = [[1]]\n[flap]\nE = 0.2\n[parameters]\ncl_delta = 1\n";
     let bad = parse_model(clash, &Default::default()).unwrap_err();
     assert!(bad.to_string().contains("cl_delta"), "{bad}");
+}
+
+#[test]
+fn second_support_at_the_tip() {
+    // Clamped–clamped: λL = π; spring root: sin x + β x cos x = 0.
+    let (lo, hi) = transcendental_root(0.0, TipCondition::Clamped);
+    assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi && hi - lo < 1e-13);
+    let (lo, _) = transcendental_root(0.25, TipCondition::Clamped);
+    assert!((lo.sin() + 0.25 * lo * lo.cos()).abs() < 1e-13 && lo > std::f64::consts::FRAC_PI_2);
+    for (root, beta) in [
+        (RootCondition::Clamped, 0.0),
+        (RootCondition::Spring { beta: rat(1, 4) }, 0.25),
+    ] {
+        let lambda = transcendental_root(beta, TipCondition::Clamped).0;
+        let rows = convergence(&[50, 100, 200, 400], &root, TipCondition::Clamped, 50);
+        let last = rows.last().unwrap();
+        assert!((last.lambda_l - lambda).abs() < 1e-4, "{root:?}: {}", last.lambda_l);
+        assert!((last.richardson.unwrap().sqrt() - lambda).abs() < 1e-8, "{root:?}");
+    }
+    let m = parse_model("[continuous]\nelements = 4\ntip = \"clamped\"\n", &Default::default()).unwrap();
+    assert_eq!(m.continuous.unwrap().tip, TipCondition::Clamped);
 }

@@ -9,7 +9,7 @@ use serde_json::json;
 use super::InputError;
 use super::model_args::{ModelArgs, PhysFormat, json_string, num};
 use aeropoly::domain::format_rational;
-use aeropoly::model::{MAX_ELEMENTS, RootCondition};
+use aeropoly::model::{MAX_ELEMENTS, RootCondition, TipCondition};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::physics::continuous::{analytic_mode, beta_of, convergence, transcendental_root};
 
@@ -48,20 +48,32 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
     if !(8..=200).contains(&args.bits) {
         return Err(InputError("--bits must be from 8 to 200".into()));
     }
-    let rows = convergence(&sizes, &spec.root, args.bits);
+    let rows = convergence(&sizes, &spec.root, spec.tip, args.bits);
     let beta = beta_of(&spec.root);
-    let (lo, hi) = transcendental_root(beta);
+    let (lo, hi) = transcendental_root(beta, spec.tip);
     let lambda = 0.5 * (lo + hi);
     let exact_qbar = lambda * lambda;
     let best = rows.last().map(|r| r.richardson.unwrap_or(r.root.value()));
     let to_q = spec.qbar_to_q().map(|k| q_to_f64(&k));
-    let condition = match &spec.root {
-        RootCondition::Clamped => "clamped root: cos λL = 0".to_string(),
-        RootCondition::Spring { beta } => format!("root spring, β = {}: β λL tan λL = 1", format_rational(beta)),
+    let condition = match (&spec.root, spec.tip) {
+        (RootCondition::Clamped, TipCondition::Free) => "clamped root, free tip: cos λL = 0".to_string(),
+        (RootCondition::Spring { beta }, TipCondition::Free) => {
+            format!("root spring, β = {}, free tip: β λL tan λL = 1", format_rational(beta))
+        }
+        (RootCondition::Clamped, TipCondition::Clamped) => "clamped root, supported tip: sin λL = 0".to_string(),
+        (RootCondition::Spring { beta }, TipCondition::Clamped) => format!(
+            "root spring, β = {}, supported tip: sin λL + β λL cos λL = 0",
+            format_rational(beta)
+        ),
+    };
+    let mode_formula = match spec.tip {
+        TipCondition::Free => "θ(x)/θ(tip) = cos(λL(1 − x/L))",
+        TipCondition::Clamped => "θ(x)/θ_max = sin(λL(1 − x/L))",
     };
     Ok(match args.format {
         PhysFormat::Json => json_string(&json!({
             "root": match &spec.root { RootCondition::Clamped => "clamped", RootCondition::Spring { .. } => "spring" },
+            "tip": match spec.tip { TipCondition::Free => "free", TipCondition::Clamped => "clamped" },
             "beta": num(beta),
             "transcendental": { "lambda_l_lo": num(lo), "lambda_l_hi": num(hi), "qbar": num(exact_qbar) },
             "chain": rows.iter().map(|r| json!({
@@ -76,10 +88,7 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
         })),
         PhysFormat::Text => {
             let mut s = format!("{}\n", model.title);
-            let _ = writeln!(
-                s,
-                "Uniform wing in torsion, free tip, q̄ = q c e c_lα L²/GJ = (λL)²; {condition}"
-            );
+            let _ = writeln!(s, "Uniform wing in torsion, q̄ = q c e c_lα L²/GJ = (λL)²; {condition}");
             let _ = writeln!(
                 s,
                 "\nDirect: λL ∈ [{lo:.15}, {hi:.15}] (bisection, float signs with margin), q̄_D = {exact_qbar:.10}"
@@ -120,8 +129,8 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
                     k * exact_qbar
                 );
             }
-            let _ = writeln!(s, "\nDivergence mode θ(x)/θ(tip) = cos(λL(1 − x/L)):");
-            for (x, t) in analytic_mode(&spec.root, 6) {
+            let _ = writeln!(s, "\nDivergence mode {mode_formula}:");
+            for (x, t) in analytic_mode(&spec.root, spec.tip, 6) {
                 let _ = writeln!(s, "  x/L = {x:.1}: {t:.4}");
             }
             s

@@ -7,6 +7,7 @@
 //! elements = 8          # N rigid segments joined by torsion springs
 //! root = "spring"       # "clamped" (default) or "spring"
 //! beta = 0.25           # β = GJ/(K_T b), for root = "spring"
+//! tip = "free"          # "free" (default) or "clamped" (a second support)
 //! length = 10           # optional physical data (any consistent units):
 //! GJ = 2.5e6            #   they give q = q̄·GJ/(c e c_lα L²)
 //! chord = 2
@@ -32,6 +33,7 @@ pub const CONTINUOUS_KEYS: &[&str] = &[
     "elements",
     "root",
     "beta",
+    "tip",
     "length",
     "GJ",
     "chord",
@@ -54,13 +56,24 @@ pub enum RootCondition {
     },
 }
 
-/// A uniform continuous wing in torsion with a free tip.
+/// How the tip of a continuous wing is held.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TipCondition {
+    /// Free: θ'(L) = 0 (the usual wing).
+    Free,
+    /// A second support, built in: θ(L) = 0.
+    Clamped,
+}
+
+/// A uniform continuous wing in torsion.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContinuousSpec {
     /// Number of chain segments in the model file's matrix model.
     pub elements: usize,
     /// The root condition.
     pub root: RootCondition,
+    /// The tip condition.
+    pub tip: TipCondition,
     /// Optional physical data `(L, GJ, c, e, c_lα)`, all given or none.
     pub physical: Option<[Q; 5]>,
 }
@@ -76,9 +89,10 @@ impl ContinuousSpec {
 /// K_S (per unit GJ/L) and the diagonal of K_A of the N-segment chain, with
 /// K(q̄) = K_S − q̄ K_A and q̄ = q c e c_lα L²/GJ: springs GJ/h between
 /// segment centres (h = L/N), a root spring 2GJ/h from the wall to the first
-/// centre (in series with K_T for a spring root), lift on each segment.
+/// centre (in series with K_T for a spring root), for a clamped tip likewise
+/// 2GJ/h from the last centre to the tip support, lift on each segment.
 /// Returns (diagonal of K_S, its off-diagonal (all −N), diagonal of K_A).
-pub fn chain_entries(n: usize, root: &RootCondition) -> (Vec<Q>, Q, Vec<Q>) {
+pub fn chain_entries(n: usize, root: &RootCondition, tip: TipCondition) -> (Vec<Q>, Q, Vec<Q>) {
     let nq = int(n as i64);
     let half_cell = int(2) * &nq;
     let root_spring = match root {
@@ -89,7 +103,11 @@ pub fn chain_entries(n: usize, root: &RootCondition) -> (Vec<Q>, Q, Vec<Q>) {
     let diag = (0..n)
         .map(|i| {
             let left = if i == 0 { root_spring.clone() } else { nq.clone() };
-            let right = if i + 1 < n { nq.clone() } else { int(0) };
+            let right = match (i + 1 < n, tip) {
+                (true, _) => nq.clone(),
+                (false, TipCondition::Free) => int(0),
+                (false, TipCondition::Clamped) => int(2) * &nq,
+            };
             left + right
         })
         .collect();
@@ -250,6 +268,21 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
             ));
         }
     };
+    let tip = match table.get("tip") {
+        None => TipCondition::Free,
+        Some(i) => match i.as_str() {
+            Some("free") => TipCondition::Free,
+            Some("clamped") => TipCondition::Clamped,
+            _ => {
+                return Err(invalid(
+                    src,
+                    "`tip` must be \"free\" or \"clamped\" (a second support)".into(),
+                    "continuous.tip",
+                    i,
+                ));
+            }
+        },
+    };
     let names = ["length", "GJ", "chord", "e", "lift_slope"];
     let given: Vec<Option<Q>> = names
         .iter()
@@ -286,10 +319,11 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
     let spec = ContinuousSpec {
         elements,
         root,
+        tip,
         physical,
     };
 
-    let (diag, off, aero) = chain_entries(elements, &spec.root);
+    let (diag, off, aero) = chain_entries(elements, &spec.root, spec.tip);
     let mut out = top.clone();
     let mut dofs = toml_edit::Array::new();
     for i in 1..=elements {

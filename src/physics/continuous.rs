@@ -1,7 +1,8 @@
 //! The uniform continuous wing in torsion, and its convergent chain models.
 //!
 //! **Continuous problem.** GJ θ'' + q c e c_lα θ = 0 on 0 < x < L, free tip
-//! θ'(L) = 0. With q̄ = q c e c_lα L²/GJ = (λL)² the solution is
+//! θ'(L) = 0 (or a second support θ(L) = 0: then θ = sin(λ(L − x)) and the
+//! conditions become sin λL = 0, λL = π, and sin λL + β λL cos λL = 0). With q̄ = q c e c_lα L²/GJ = (λL)² the solution is
 //! θ = cos(λ(L − x)); the root condition gives the divergence equation
 //!
 //! * clamped, θ(0) = 0: cos λL = 0, so λL = π/2 and q̄_D = π²/4;
@@ -37,7 +38,7 @@ use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 use crate::domain::{Q, int};
-use crate::model::{RootCondition, chain_entries};
+use crate::model::{RootCondition, TipCondition, chain_entries};
 use crate::numeric::q_to_f64;
 use crate::poly::UPoly;
 
@@ -45,14 +46,14 @@ use crate::poly::UPoly;
 /// chain, by the three-term recurrence.
 ///
 /// ```
-/// use aeropoly::model::RootCondition;
+/// use aeropoly::model::{RootCondition, TipCondition};
 /// use aeropoly::physics::continuous::chain_polynomial;
 /// use aeropoly::poly::UPoly;
 /// // One segment, clamped: K = 2 − q̄.
-/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped), UPoly::from_ints(&[2, -1]));
+/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped, TipCondition::Free), UPoly::from_ints(&[2, -1]));
 /// ```
-pub fn chain_polynomial(n: usize, root: &RootCondition) -> UPoly<Q> {
-    let (diag, off, aero) = chain_entries(n, root);
+pub fn chain_polynomial(n: usize, root: &RootCondition, tip: TipCondition) -> UPoly<Q> {
+    let (diag, off, aero) = chain_entries(n, root, tip);
     let b2 = UPoly::constant(&off * &off);
     let mut prev = UPoly::constant(int(1));
     let mut cur = UPoly::new(vec![diag[0].clone(), -aero[0].clone()]);
@@ -119,14 +120,14 @@ impl LowestRoot {
 /// `hi − lo ≤ 2^{−bits}·hi` by exact Sturm-type counts (see the module doc).
 ///
 /// ```
-/// use aeropoly::model::RootCondition;
+/// use aeropoly::model::{RootCondition, TipCondition};
 /// use aeropoly::physics::continuous::lowest_chain_root;
 /// // One clamped segment: 2 − q̄, root 2.
-/// let r = lowest_chain_root(1, &RootCondition::Clamped, 40);
+/// let r = lowest_chain_root(1, &RootCondition::Clamped, TipCondition::Free, 40);
 /// assert!(r.lo < aeropoly::domain::int(2) && aeropoly::domain::int(2) <= r.hi);
 /// ```
-pub fn lowest_chain_root(n: usize, root: &RootCondition, bits: u32) -> LowestRoot {
-    let (diag, off, aero) = chain_entries(n, root);
+pub fn lowest_chain_root(n: usize, root: &RootCondition, tip: TipCondition, bits: u32) -> LowestRoot {
+    let (diag, off, aero) = chain_entries(n, root, tip);
     // A zero minor at a test point: nudge the point (exact counts elsewhere).
     let count = |q: &Q| -> (Q, usize) {
         let mut q = q.clone();
@@ -179,10 +180,10 @@ pub struct ChainResult {
 
 /// Lowest chain roots for each N of `sizes` (each the double of the one
 /// before for the extrapolation to be Richardson's), with extrapolations.
-pub fn convergence(sizes: &[usize], root: &RootCondition, bits: u32) -> Vec<ChainResult> {
+pub fn convergence(sizes: &[usize], root: &RootCondition, tip: TipCondition, bits: u32) -> Vec<ChainResult> {
     let mut out: Vec<ChainResult> = Vec::new();
     for &n in sizes {
-        let r = lowest_chain_root(n, root, bits);
+        let r = lowest_chain_root(n, root, tip, bits);
         let v = r.value();
         let richardson = out.last().and_then(|p| {
             let ratio = n as f64 / p.elements as f64;
@@ -210,18 +211,31 @@ pub fn beta_of(root: &RootCondition) -> f64 {
     }
 }
 
-/// A bracket `(lo, hi)` of the root λL of β x sin x − cos x = 0 on (0, π)
-/// (see the module doc for what it certifies).
+/// A bracket `(lo, hi)` of the lowest root λL of the divergence condition:
+/// free tip g(x) = β x sin x − cos x on (0, π); clamped tip (a second support)
+/// g(x) = −(sin x + β x cos x) on (π/2, 3π/2) (β = 0: λL = π). See the module
+/// doc for what the bracket certifies.
 ///
 /// ```
-/// let (lo, hi) = aeropoly::physics::continuous::transcendental_root(0.0);
+/// use aeropoly::model::TipCondition;
+/// use aeropoly::physics::continuous::transcendental_root;
+/// let (lo, hi) = transcendental_root(0.0, TipCondition::Free);
 /// assert!(lo <= std::f64::consts::FRAC_PI_2 && std::f64::consts::FRAC_PI_2 <= hi && hi - lo < 1e-14);
-/// let (lo, _) = aeropoly::physics::continuous::transcendental_root(0.25);
+/// let (lo, _) = transcendental_root(0.25, TipCondition::Free);
 /// assert!((lo - 1.2646).abs() < 5e-5);
+/// let (lo, hi) = transcendental_root(0.0, TipCondition::Clamped);
+/// assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi);
 /// ```
-pub fn transcendental_root(beta: f64) -> (f64, f64) {
-    let g = |x: f64| beta * x * x.sin() - x.cos();
-    let (mut lo, mut hi) = (0.0_f64, std::f64::consts::PI);
+pub fn transcendental_root(beta: f64, tip: TipCondition) -> (f64, f64) {
+    let pi = std::f64::consts::PI;
+    let (g, mut lo, mut hi): (Box<dyn Fn(f64) -> f64>, f64, f64) = match tip {
+        TipCondition::Free => (Box::new(move |x: f64| beta * x * x.sin() - x.cos()), 0.0, pi),
+        TipCondition::Clamped => (
+            Box::new(move |x: f64| -(x.sin() + beta * x * x.cos())),
+            0.5 * pi,
+            1.5 * pi,
+        ),
+    };
     // g(lo) < 0 < g(hi) throughout.
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -230,7 +244,7 @@ pub fn transcendental_root(beta: f64) -> (f64, f64) {
         }
         let v = g(mid);
         // Below this, f64 rounding could flip the sign: stop, keep the bracket.
-        if v.abs() <= 4.0 * f64::EPSILON * (1.0 + beta * mid) {
+        if v.abs() <= 4.0 * f64::EPSILON * (1.0 + beta * mid) * mid.max(1.0) {
             // Shrink around mid only as far as the signs are sure.
             let margin = 8.0 * f64::EPSILON * mid.max(1.0);
             if g(mid - margin) < 0.0 && g(mid + margin) > 0.0 {
@@ -248,16 +262,17 @@ pub fn transcendental_root(beta: f64) -> (f64, f64) {
 }
 
 /// The analytic divergence value q̄_D = (λL)² of the continuous wing.
-pub fn analytic_qbar(root: &RootCondition) -> f64 {
-    let (lo, hi) = transcendental_root(beta_of(root));
+pub fn analytic_qbar(root: &RootCondition, tip: TipCondition) -> f64 {
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
     let x = 0.5 * (lo + hi);
     x * x
 }
 
-/// The continuous divergence mode θ(x/L) = cos(λL (1 − x/L)) at `points`
-/// stations, scaled to 1 at the tip.
-pub fn analytic_mode(root: &RootCondition, points: usize) -> Vec<(f64, f64)> {
-    let (lo, hi) = transcendental_root(beta_of(root));
+/// The continuous divergence mode at `points` stations x/L: cos(λL(1 − x/L))
+/// for a free tip (1 at the tip), sin(λL(1 − x/L)) for a clamped tip (largest
+/// value 1, as λL ≥ π/2).
+pub fn analytic_mode(root: &RootCondition, tip: TipCondition, points: usize) -> Vec<(f64, f64)> {
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
     let lam = 0.5 * (lo + hi);
     (0..points)
         .map(|i| {
@@ -266,7 +281,15 @@ pub fn analytic_mode(root: &RootCondition, points: usize) -> Vec<(f64, f64)> {
             } else {
                 1.0
             };
-            (x, (lam * (1.0 - x)).cos())
+            let arg = lam * (1.0 - x);
+            (
+                x,
+                if tip == TipCondition::Free {
+                    arg.cos()
+                } else {
+                    arg.sin()
+                },
+            )
         })
         .collect()
 }

@@ -3,8 +3,10 @@
 //! For a plain flap hinged at (1 − E)c, thin-aerofoil theory gives per unit
 //! lift slope (Glauert; the primer's §3):
 //!
-//!     c_lδ/c_lα = (acos(1 − 2E) + 2√(E(1 − E)))/π,
-//!     c_mδ/c_lα = −(1 − E)√(E(1 − E))/π        (about the aerodynamic centre).
+//! ```text
+//! c_lδ/c_lα = (acos(1 − 2E) + 2√(E(1 − E)))/π,
+//! c_mδ/c_lα = −(1 − E)√(E(1 − E))/π        (about the aerodynamic centre).
+//! ```
 //!
 //! The flap load acts at d = −c_mδ c/c_lδ behind the aerodynamic centre, and
 //! for the typical section (lift at e ahead of the shear centre) the ratio of

@@ -4,7 +4,9 @@
 //! vibration about equilibrium solves (K(q̄) − ω²M)θ = 0, so the squared
 //! frequencies are the roots in Ω = ω² of the two-variable polynomial
 //!
-//!     F(q̄, Ω) = det(K(q̄) − Ω M),
+//! ```text
+//! F(q̄, Ω) = det(K(q̄) − Ω M),
+//! ```
 //!
 //! expanded exactly by fraction-free Bareiss elimination over ℚ[q̄, Ω, …]
 //! (`matrix::determinant`). F(q̄, 0) = Δ(q̄), so where the structure diverges a
@@ -26,14 +28,15 @@ use crate::poly::{MPoly, UPoly};
 /// `None` if the matrices are not square of one size.
 ///
 /// ```
+/// use aeropoly::domain::int;
 /// use aeropoly::matrix::Matrix;
 /// use aeropoly::poly::MPoly;
 /// use aeropoly::physics::frequencies::frequency_polynomial;
-/// let k = Matrix::from_rows(vec![vec![MPoly::constant(1.into()).sub(&MPoly::var(0))]]).unwrap();
-/// let m = Matrix::from_rows(vec![vec![MPoly::constant(1.into())]]).unwrap();
+/// let k = Matrix::from_rows(vec![vec![MPoly::constant(int(1)).sub(&MPoly::var(0))]]).unwrap();
+/// let m = Matrix::from_rows(vec![vec![MPoly::constant(int(1))]]).unwrap();
 /// let f = frequency_polynomial(&k, &m, 1).unwrap();
 /// // 1 − q̄ − Ω
-/// assert_eq!(f, MPoly::constant(1.into()).sub(&MPoly::var(0)).sub(&MPoly::var(1)));
+/// assert_eq!(f, MPoly::constant(int(1)).sub(&MPoly::var(0)).sub(&MPoly::var(1)));
 /// ```
 pub fn frequency_polynomial(k: &Matrix<MPoly>, m: &Matrix<MPoly>, omega2_var: usize) -> Option<MPoly> {
     if !k.is_square() || k.rows() != m.rows() || !m.is_square() {

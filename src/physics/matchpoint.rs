@@ -6,7 +6,9 @@
 //! the two with r = q_D0/(½ρa²) gives r²(1 − M²) = M⁴, whose positive root is
 //! the closed form of the primer:
 //!
-//!     M_D² = (−r² + √(r⁴ + 4r²)) / 2.
+//! ```text
+//! M_D² = (−r² + √(r⁴ + 4r²)) / 2.
+//! ```
 //!
 //! It is always below 1, so a compressible match point always exists; the
 //! Prandtl–Glauert law is not trustworthy above M ≈ 0.8 (transonic flow), which

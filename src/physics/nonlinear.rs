@@ -1,6 +1,8 @@
 //! Equilibria of a nonlinear one-dof section: cubic laws
 //!
-//!     P̄ = a₁ θ + a₃ θ³,   a₁ = 1 − q̄,   a₃ = κ + σ q̄,
+//! ```text
+//! P̄ = a₁ θ + a₃ θ³,   a₁ = 1 − q̄,   a₃ = κ + σ q̄,
+//! ```
 //!
 //! with σ = 16/3 for the aerodynamic softening lift C_Lα(θ − 16/3 θ³) of the
 //! primer ((1 − q̄)θ + 16/3 q̄θ³ = P̄), and κ = K_T1/K_T for a structural spring

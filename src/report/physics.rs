@@ -62,7 +62,7 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
         && let Some(r) = &a.roots
         && let Ok(i) = r.divergence
     {
-        p.continuous = Some((c.elements, r.real[i].root.value, analytic_qbar(&c.root)));
+        p.continuous = Some((c.elements, r.real[i].root.value, analytic_qbar(&c.root, c.tip)));
     }
     if let Some(m) = &model.mass
         && model.free_symbols().is_empty()
