@@ -12,7 +12,9 @@ use aeropoly::model::TipCondition::{self, Free};
 use aeropoly::model::{Model, RootCondition, Units, parse_model};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::physics::atmosphere::{isa, isa_ft};
-use aeropoly::physics::continuous::{chain_polynomial, convergence, lowest_chain_root, transcendental_root};
+use aeropoly::physics::continuous::{
+    chain_mode, chain_polynomial, convergence, lowest_chain_root, transcendental_root,
+};
 use aeropoly::physics::dimensional::{dimensional, flight_condition};
 use aeropoly::physics::flap::{exact_decimal, flap};
 use aeropoly::physics::frequencies::{frequency_polynomial, squared_frequencies, sweep};
@@ -422,4 +424,24 @@ fn second_support_at_the_tip() {
     }
     let m = parse_model("[continuous]\nelements = 4\ntip = \"clamped\"\n", &Default::default()).unwrap();
     assert_eq!(m.continuous.unwrap().tip, TipCondition::Clamped);
+}
+
+#[test]
+fn chain_mode_approaches_the_continuous_mode() {
+    // Clamped root: the chain's mode is the cosine sampled at the segment
+    // centres (cell-centred differences have exact sinusoidal eigenvectors).
+    let m = chain_mode(8, &RootCondition::Clamped, Free);
+    let lam = std::f64::consts::FRAC_PI_2;
+    let tip = (lam * (1.0 - m[7].0)).cos();
+    for (x, t) in &m {
+        assert!((t - (lam * (1.0 - x)).cos() / tip).abs() < 1e-9, "{x}: {t}");
+    }
+    // Spring root: close, and closer for larger N (at the root end, x/L = 1/(2N)).
+    let lam = transcendental_root(0.25, Free).0;
+    let err = |n: usize| {
+        let m = chain_mode(n, &RootCondition::Spring { beta: rat(1, 4) }, Free);
+        let tip = (lam * (1.0 - m[n - 1].0)).cos();
+        (m[0].1 - (lam * (1.0 - m[0].0)).cos() / tip).abs()
+    };
+    assert!(err(8) < 1e-3 && err(32) < err(8) / 4.0, "{} {}", err(8), err(32));
 }

@@ -11,7 +11,7 @@ use super::model_args::{ModelArgs, PhysFormat, json_string, num};
 use aeropoly::domain::format_rational;
 use aeropoly::model::{MAX_ELEMENTS, RootCondition, TipCondition};
 use aeropoly::numeric::q_to_f64;
-use aeropoly::physics::continuous::{analytic_mode, beta_of, convergence, transcendental_root};
+use aeropoly::physics::continuous::{analytic_mode, beta_of, chain_mode, convergence, transcendental_root};
 
 /// Arguments of `continuous`.
 #[derive(clap::Args)]
@@ -85,6 +85,8 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             "extrapolated_qbar": best.map(num),
             "extrapolated_lambda_l": best.map(|b| num(b.sqrt())),
             "q_divergence": to_q.map(|k| num(k * exact_qbar)),
+            "chain_mode": chain_mode(spec.elements, &spec.root, spec.tip).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
+            "continuous_mode": analytic_mode(&spec.root, spec.tip, 11).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
         })),
         PhysFormat::Text => {
             let mut s = format!("{}\n", model.title);
@@ -129,9 +131,32 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
                     k * exact_qbar
                 );
             }
-            let _ = writeln!(s, "\nDivergence mode {mode_formula}:");
-            for (x, t) in analytic_mode(&spec.root, spec.tip, 6) {
-                let _ = writeln!(s, "  x/L = {x:.1}: {t:.4}");
+            let _ = writeln!(
+                s,
+                "\nDivergence mode: the {}-segment chain of the model file vs the continuous {mode_formula}:",
+                spec.elements
+            );
+            let _ = writeln!(s, "{:>8}  {:>10}  {:>10}", "x/L", "chain", "continuous");
+            let lam = 0.5 * (lo + hi);
+            let chain = chain_mode(spec.elements, &spec.root, spec.tip);
+            let exact: Vec<f64> = chain
+                .iter()
+                .map(|(x, _)| {
+                    let arg = lam * (1.0 - x);
+                    if spec.tip == TipCondition::Free {
+                        arg.cos()
+                    } else {
+                        arg.sin()
+                    }
+                })
+                .collect();
+            // Scaled like the chain's: at the last centre, or the largest sample.
+            let scale = match spec.tip {
+                TipCondition::Free => exact[exact.len() - 1],
+                TipCondition::Clamped => exact.iter().copied().fold(0.0, f64::max),
+            };
+            for ((x, t), e) in chain.iter().zip(&exact) {
+                let _ = writeln!(s, "{x:>8.4}  {t:>10.5}  {:>10.5}", e / scale);
             }
             s
         }

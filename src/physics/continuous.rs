@@ -293,3 +293,30 @@ pub fn analytic_mode(root: &RootCondition, tip: TipCondition, points: usize) -> 
         })
         .collect()
 }
+
+/// The chain's divergence mode at its segment centres x/L = (i − ½)/N, by
+/// the three-term recurrence at the certified lowest root (floats, for
+/// display), scaled like [`analytic_mode`]: 1 at the tip for a free tip,
+/// largest component 1 otherwise. Pairs (x/L, θᵢ).
+pub fn chain_mode(n: usize, root: &RootCondition, tip: TipCondition) -> Vec<(f64, f64)> {
+    let (diag, off, aero) = chain_entries(n, root, tip);
+    let q = lowest_chain_root(n, root, tip, 60).value();
+    let b = q_to_f64(&off);
+    let mut theta = vec![0.0; n];
+    theta[0] = 1.0;
+    for i in 0..n.saturating_sub(1) {
+        let d = q_to_f64(&diag[i]) - q * q_to_f64(&aero[i]);
+        let before = if i > 0 { theta[i - 1] } else { 0.0 };
+        theta[i + 1] = -(d * theta[i] + b * before) / b;
+    }
+    let scale = match tip {
+        TipCondition::Free => theta[n - 1],
+        TipCondition::Clamped => theta
+            .iter()
+            .copied()
+            .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
+    };
+    (0..n)
+        .map(|i| ((i as f64 + 0.5) / n as f64, theta[i] / scale))
+        .collect()
+}
