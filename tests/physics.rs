@@ -445,3 +445,61 @@ fn chain_mode_approaches_the_continuous_mode() {
     };
     assert!(err(8) < 1e-3 && err(32) < err(8) / 4.0, "{} {}", err(8), err(32));
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Every equilibrium solves the law; stability is the sign of dP̄/dθ;
+        /// stable and unstable equilibria alternate (a cubic with a positive
+        /// leading coefficient rises through its outer roots).
+        #[test]
+        fn equilibria_solve_the_law_and_alternate(q in 0i64..400, p in -200i64..200, k in -4i64..4) {
+            let law = CubicLaw { kappa: rat(k, 2), sigma: rat(16, 3) };
+            let (qbar, load) = (rat(q, 100), rat(p, 1000));
+            let e = equilibria(&law, &qbar, &load);
+            let a1 = 1.0 - q as f64 / 100.0;
+            let a3 = k as f64 / 2.0 + 16.0 / 3.0 * q as f64 / 100.0;
+            prop_assert!(e.len() <= 3);
+            for x in &e {
+                let t = x.value;
+                let resid = a1 * t + a3 * t.powi(3) - p as f64 / 1000.0;
+                prop_assert!(resid.abs() < 1e-9 * (1.0 + t.abs().powi(3) * a3.abs()));
+                if x.stability != Stability::Neutral && x.tangent_stiffness.abs() > 1e-9 {
+                    prop_assert_eq!(x.tangent_stiffness > 0.0, x.stability == Stability::Stable);
+                }
+            }
+            let simple: Vec<Stability> = e.iter().map(|x| x.stability).filter(|s| *s != Stability::Neutral).collect();
+            for w in simple.windows(2) {
+                prop_assert_ne!(w[0], w[1]);
+            }
+        }
+
+        /// The exact minor-count bracket of the chain's lowest root holds the
+        /// lowest root of the exact polynomial, for any spring stiffness.
+        #[test]
+        fn lowest_chain_root_is_the_lowest_root(n in 1usize..12, num in 1i64..40, tip in any::<bool>()) {
+            let root = RootCondition::Spring { beta: rat(num, 8) };
+            let tip = if tip { TipCondition::Clamped } else { Free };
+            let p = chain_polynomial(n, &root, tip);
+            let roots = real_roots(&p);
+            prop_assert_eq!(roots.len(), n);
+            let low = lowest_chain_root(n, &root, tip, 40);
+            prop_assert!(low.lo < roots[0].hi && roots[0].lo <= low.hi);
+            prop_assert!(roots[0].lo > int(0));
+        }
+
+        /// The match point satisfies q0 √(1 − M²) = ½ρa²M² and lies below the
+        /// incompressible Mach number and below 1.
+        #[test]
+        fn match_point_solves_both_laws(q0 in 1.0f64..1e5, rho in 0.05f64..1.3, a in 280.0f64..345.0) {
+            let m = match_point(q0, rho, a).unwrap();
+            let flight = 0.5 * rho * a * a * m.mach * m.mach;
+            prop_assert!((q0 * (1.0 - m.mach * m.mach).sqrt() - flight).abs() <= 1e-9 * q0);
+            prop_assert!(m.mach < 1.0 && m.mach <= m.mach_incompressible);
+        }
+    }
+}
