@@ -503,3 +503,77 @@ mod properties {
         }
     }
 }
+
+#[test]
+fn si_and_us_references_give_the_same_match_point() {
+    let us = parse_model(
+        "dofs = [\"t\"]\nstructural = [[1]]\naerodynamic = [[1]]\n[reference]\nqbar_to_q = 600\nunits = \"psf\"\naltitude = 35000\n",
+        &Default::default(),
+    )
+    .unwrap();
+    // 600 psf = 600 · 47.880259 Pa, 35 000 ft = 10 668 m.
+    let si = parse_model(
+        "dofs = [\"t\"]\nstructural = [[1]]\naerodynamic = [[1]]\n[reference]\nqbar_to_q = \"600*47.88025898\"\nunits = \"Pa\"\naltitude = 10668\n",
+        &Default::default(),
+    )
+    .unwrap();
+    let mp = |m: &Model| {
+        let r = m.reference.clone().unwrap();
+        let fc = flight_condition(&r).unwrap().unwrap();
+        dimensional(1.0, &r, Some(&fc))
+    };
+    let (a, b) = (mp(&us), mp(&si));
+    assert!((a.match_point.unwrap().mach - b.match_point.unwrap().mach).abs() < 1e-8);
+    assert!((a.eas * 0.3048 - b.eas).abs() < 1e-6 * b.eas);
+    let bad = parse_model(
+        "dofs = [\"t\"]\nstiffness = [[1]]\n[reference]\nqbar_to_q = 1\naltitude = 30000\n",
+        &Default::default(),
+    )
+    .unwrap();
+    assert!(
+        flight_condition(bad.reference.as_ref().unwrap()).is_err(),
+        "30 km is above the model"
+    );
+}
+
+#[test]
+fn physics_commands_reject_bad_input_with_status_2() {
+    for args in [
+        &["continuous", "--example", "two_segment"][..],
+        &["frequencies", "--example", "two_segment"],
+        &["frequencies", "--example", "twist_feedback"],
+        &["continuous", "--example", "continuous_clamped", "--elements", "0"],
+        &["continuous", "--example", "continuous_clamped", "--bits", "1000"],
+        &["flap", "1.5"],
+        &["flap", "nan"],
+        &["atmosphere", "30000"],
+        &["atmosphere", "--units", "us", "70000"],
+        &["equilibria", "--qbar", "1", "--load", "1", "--sigma", "0"],
+        &["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "-5"],
+    ] {
+        let o = aeropoly(args);
+        assert_eq!(
+            o.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        assert!(String::from_utf8_lossy(&o.stderr).starts_with("error: "), "{args:?}");
+    }
+}
+
+#[test]
+fn two_segment_lowest_frequency_vanishes_at_divergence() {
+    let m = example("two_segment");
+    let mass = Matrix::identity(2).map(|q: &Q| MPoly::constant(q.clone()));
+    let f = frequency_polynomial(&m.stiffness, &mass, 1).unwrap();
+    // F(q̄, Ω) = det([[5 − q̄ − Ω, −2], [−2, 2 − q̄ − Ω]]): Ω = λ(K_S) − q̄.
+    let w2 = squared_frequencies(&f, 1, &int(1)).unwrap();
+    assert_eq!(w2[0].exact, Some(int(0)));
+    assert_eq!(w2[1].exact, Some(int(5)));
+    let w2 = squared_frequencies(&f, 1, &int(0)).unwrap();
+    assert_eq!(
+        w2.iter().map(|r| r.exact.clone().unwrap()).collect::<Vec<_>>(),
+        vec![int(1), int(6)]
+    );
+}
