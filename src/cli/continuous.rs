@@ -9,7 +9,7 @@ use serde_json::json;
 use super::InputError;
 use super::model_args::{ModelArgs, PhysFormat, json_string, num};
 use aeropoly::domain::format_rational;
-use aeropoly::model::{MAX_ELEMENTS, RootCondition, TipCondition};
+use aeropoly::model::{MAX_CHAIN, RootCondition, TipCondition};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::physics::continuous::{analytic_mode, beta_of, chain_mode, convergence, transcendental_root};
 
@@ -40,10 +40,8 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
     } else {
         args.elements.clone()
     };
-    if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_ELEMENTS) {
-        return Err(InputError(format!(
-            "--elements {bad}: N must be from 1 to {MAX_ELEMENTS}"
-        )));
+    if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_CHAIN) {
+        return Err(InputError(format!("--elements {bad}: N must be from 1 to {MAX_CHAIN}")));
     }
     if !(8..=200).contains(&args.bits) {
         return Err(InputError("--bits must be from 8 to 200".into()));

@@ -41,8 +41,13 @@ pub const CONTINUOUS_KEYS: &[&str] = &[
     "lift_slope",
 ];
 
-/// Largest chain a model file may ask for (the analysis is exact and dense).
-pub const MAX_ELEMENTS: usize = 400;
+/// Largest chain a model file may ask for: `analyze` works on the dense
+/// matrix (N = 32 takes ~20 s today); `aeropoly continuous` goes to
+/// [`MAX_CHAIN`] with its O(N) tridiagonal counts.
+pub const MAX_ELEMENTS: usize = 64;
+
+/// Largest chain `physics::continuous` is asked to solve by the CLI.
+pub const MAX_CHAIN: usize = 2000;
 
 /// How the root of a continuous wing is held.
 #[derive(Clone, Debug, PartialEq)]

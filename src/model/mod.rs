@@ -9,7 +9,9 @@ mod flap;
 mod model;
 mod reference;
 
-pub use continuous::{CONTINUOUS_KEYS, ContinuousSpec, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries};
+pub use continuous::{
+    CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
+};
 pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
 pub use flap::{FLAP_KEYS, FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
