@@ -40,10 +40,7 @@ pub fn run(args: FrequenciesArgs) -> Result<String, InputError> {
             model.free_symbols().join(", ")
         )));
     }
-    if mass.rows() == 0
-        || mass.row(0).iter().any(|e| e.has_var(0))
-        || (0..mass.rows()).any(|i| mass.row(i).iter().any(|e| e.as_constant().is_none()))
-    {
+    if (0..mass.rows()).any(|i| mass.row(i).iter().any(|e| e.as_constant().is_none())) {
         return Err(InputError("the mass matrix must be constant".into()));
     }
     if args.steps == 0 || args.steps > 1000 {

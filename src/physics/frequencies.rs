@@ -8,10 +8,10 @@
 //! F(q̄, Ω) = det(K(q̄) − Ω M),
 //! ```
 //!
-//! expanded exactly by fraction-free Bareiss elimination over ℚ[q̄, Ω, …]
+//! expanded exactly by fraction-free Bareiss elimination over ℚ\[q̄, Ω, …\]
 //! (`matrix::determinant`). F(q̄, 0) = Δ(q̄), so where the structure diverges a
 //! squared frequency passes through zero: divergence is the static limit of
-//! a dynamic instability. For a rational q̄, F(q̄, ·) is a polynomial in ℚ[Ω]
+//! a dynamic instability. For a rational q̄, F(q̄, ·) is a polynomial in ℚ\[Ω\]
 //! whose real roots are isolated and certified by `algo::real_roots`; a
 //! negative Ω means an exponentially growing motion (statically unstable).
 //! For the one-dof section, K = 1 − q̄, M = 1: Ω = 1 − q̄ and

@@ -44,7 +44,7 @@ impl CubicLaw {
         }
     }
 
-    /// f(θ) = a₃θ³ + a₁θ − P̄ in ℚ[θ].
+    /// f(θ) = a₃θ³ + a₁θ − P̄ in ℚ\[θ\].
     pub fn polynomial(&self, qbar: &Q, load: &Q) -> UPoly<Q> {
         let a1 = int(1) - qbar;
         let a3 = &self.kappa + &self.sigma * qbar;
