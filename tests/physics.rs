@@ -577,3 +577,20 @@ fn two_segment_lowest_frequency_vanishes_at_divergence() {
         vec![int(1), int(6)]
     );
 }
+
+#[test]
+fn certified_transcendental_bracket_holds_half_pi_and_pi_to_100_bits() {
+    use aeropoly::domain::parse_rational;
+    use aeropoly::physics::continuous::certified_root;
+    let half_pi = parse_rational("1.5707963267948966192313216916397514").unwrap();
+    let (lo, hi) = certified_root(&int(0), Free, 100);
+    assert!(lo < half_pi && half_pi < hi, "{lo} {hi}");
+    assert!(&hi - &lo <= Q::new(1.into(), num_bigint::BigInt::from(1) << 100usize));
+    let pi = parse_rational("3.1415926535897932384626433832795029").unwrap();
+    let (lo, hi) = certified_root(&int(0), TipCondition::Clamped, 100);
+    assert!(lo < pi && pi < hi);
+    // β = 1/4: 1.264591571287...; both ends satisfy the sign condition in f64 too.
+    let (lo, hi) = certified_root(&rat(1, 4), Free, 60);
+    let (l, h) = (q_to_f64(&lo), q_to_f64(&hi));
+    assert!((l - 1.264_591_571_287_8).abs() < 1e-12 && h - l < 1e-15);
+}

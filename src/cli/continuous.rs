@@ -91,7 +91,7 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             let _ = writeln!(s, "Uniform wing in torsion, q̄ = q c e c_lα L²/GJ = (λL)²; {condition}");
             let _ = writeln!(
                 s,
-                "\nDirect: λL ∈ [{lo:.15}, {hi:.15}] (bisection, float signs with margin), q̄_D = {exact_qbar:.10}"
+                "\nDirect: λL ∈ [{lo:.15}, {hi:.15}] (certified: bisection, Taylor series with rigorous error bounds), q̄_D = {exact_qbar:.10}"
             );
             let _ = writeln!(
                 s,

@@ -1,8 +1,7 @@
 //! The uniform continuous wing in torsion, and its convergent chain models.
 //!
-//! **Continuous problem.** GJ θ'' + q c e c_lα θ = 0 on 0 < x < L, free tip
-//! θ'(L) = 0 (or a second support θ(L) = 0: then θ = sin(λ(L − x)) and the
-//! conditions become sin λL = 0, λL = π, and sin λL + β λL cos λL = 0). With q̄ = q c e c_lα L²/GJ = (λL)² the solution is
+//! **Continuous problem.** GJ θ'' + q c e c_lα θ = 0 on 0 < x < L. With
+//! q̄ = q c e c_lα L²/GJ = (λL)² and a free tip θ'(L) = 0 the solution is
 //! θ = cos(λ(L − x)); the root condition gives the divergence equation
 //!
 //! * clamped, θ(0) = 0: cos λL = 0, so λL = π/2 and q̄_D = π²/4;
@@ -10,11 +9,16 @@
 //!   (β = 1/4: λL = 1.2646).
 //!
 //! Both are g(x) = β x sin x − cos x = 0 (β = 0 clamped), with exactly one root
-//! on (0, π) (g(0) = −1, g(π) = 1, and x tan x < 0 on (π/2, π)). It is found by
-//! bisection keeping a bracket with opposite signs of g evaluated in `f64`;
-//! a step is taken only while |g(mid)| exceeds a rounding margin, so the final
-//! bracket (width ~1e-15) is a bracket of the true root up to that margin. This
-//! is floating-point bracketing, not interval arithmetic: g is transcendental.
+//! on (0, π) (g(0) = −1, g(π) = 1, and x tan x < 0 on (π/2, π)). With a second
+//! support at the tip, θ(L) = 0, θ = sin(λ(L − x)) and the condition is
+//! sin x + β x cos x = 0, one root on (π/2, 3π/2) (β = 0: λL = π).
+//!
+//! **Certified transcendental root.** g is evaluated at dyadic points from the
+//! Taylor series of sin and cos in fixed-point integers (bits + 48 fractional
+//! bits), with a rigorous bound that carries every truncation and the series
+//! remainder; a sign counts only when |g̃| exceeds the bound. Bisection from
+//! dyadic ends where the sign of g is known for every β ≥ 0 keeps certified
+//! g(lo) < 0 < g(hi), so the rational bracket provably holds the root.
 //!
 //! **Chain.** N rigid segments of length h = L/N joined at their centres by
 //! springs GJ/h, the first held by 2GJ/h (the half segment to the wall, in
@@ -37,7 +41,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use crate::domain::{Q, int};
+use crate::domain::{Q, int, rat};
 use crate::model::{RootCondition, TipCondition, chain_entries};
 use crate::numeric::q_to_f64;
 use crate::poly::UPoly;
@@ -211,10 +215,103 @@ pub fn beta_of(root: &RootCondition) -> f64 {
     }
 }
 
-/// A bracket `(lo, hi)` of the lowest root λL of the divergence condition:
-/// free tip g(x) = β x sin x − cos x on (0, π); clamped tip (a second support)
-/// g(x) = −(sin x + β x cos x) on (π/2, 3π/2) (β = 0: λL = π). See the module
-/// doc for what the bracket certifies.
+/// sin x and cos x for a dyadic x = X/2^p (|x| < 5), in fixed point with p
+/// fractional bits: `(S, C, E)` with |sin x − S/2^p| ≤ E/2^p and likewise for
+/// cos. Terms tₖ = xᵏ/k! are truncated integers; the bound E carries each
+/// truncation (one unit, amplified by later factors |x|/(k+1)) and the Lagrange
+/// remainder of the series.
+fn sin_cos_fixed(x_num: &BigInt, p: usize) -> (BigInt, BigInt, BigInt) {
+    let one = BigInt::one() << p;
+    let ax = x_num.abs();
+    let (mut s, mut c) = (BigInt::zero(), BigInt::zero());
+    let mut term = one.clone(); // ≈ xᵏ/k! · 2^p, with error ≤ err_k
+    let mut err_k = BigInt::zero();
+    let mut err = BigInt::zero();
+    let mut k: u64 = 0;
+    loop {
+        match k % 4 {
+            0 => c += &term,
+            1 => s += &term,
+            2 => c -= &term,
+            _ => s -= &term,
+        }
+        err += &err_k;
+        k += 1;
+        let div = &one * BigInt::from(k);
+        // term_{k} = term_{k−1}·x/k, truncated toward zero (error < 1 unit).
+        term = (&term * x_num) / &div;
+        err_k = (&err_k * &ax) / &div + 2;
+        // Once k > 2|x| later terms shrink by at least half each, so the omitted
+        // tail is at most twice the next term (with its error).
+        if BigInt::from(k) * &one > &ax * 2 && term.abs() + &err_k <= BigInt::from(4) {
+            err += (term.abs() + &err_k) * 2;
+            return (s, c, err);
+        }
+        if k > 10_000 {
+            // Unreachable for |x| < 5; keep a sound (huge) bound.
+            return (s, c, one);
+        }
+    }
+}
+
+/// The divergence condition g(x) at a dyadic x (negative below the root) and
+/// a bound on its error.
+fn condition(x: &Q, beta: &Q, tip: TipCondition, p: usize) -> (Q, Q) {
+    let scale = Q::from_integer(BigInt::one() << p);
+    let x_num = (x * &scale).to_integer(); // exact: x has denominator ≤ 2^p
+    let (s, c, e) = sin_cos_fixed(&x_num, p);
+    let (s, c, e) = (
+        Q::from_integer(s) / &scale,
+        Q::from_integer(c) / &scale,
+        Q::from_integer(e) / &scale,
+    );
+    let err = &e * (int(1) + (beta * x).abs());
+    match tip {
+        TipCondition::Free => (beta * x * &s - &c, err),
+        TipCondition::Clamped => (-(&s + beta * x * &c), err),
+    }
+}
+
+/// A rational bracket `(lo, hi)` of the lowest root λL of the divergence
+/// condition (see the module doc), certified by exact interval signs and
+/// refined to `hi − lo ≤ 2^{−bits}` (or until the signs can no longer be told
+/// apart, which happens only within ~2^{−bits−20} of the root). `beta ≥ 0`.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::model::TipCondition;
+/// use aeropoly::numeric::q_to_f64;
+/// use aeropoly::physics::continuous::certified_root;
+/// let (lo, hi) = certified_root(&rat(1, 4), TipCondition::Free, 50);
+/// assert!(q_to_f64(&lo) < 1.26459158 && 1.26459157 < q_to_f64(&hi));
+/// ```
+pub fn certified_root(beta: &Q, tip: TipCondition, bits: u32) -> (Q, Q) {
+    // Dyadic ends inside (0, π) and (π/2, 3π/2) where the sign of g is known for
+    // every β ≥ 0 (g < 0 on (0, π/2], g > 0 on [π/2, π) for a free tip;
+    // g < 0 on (0, π/2], g > 0 on (π, 3π/2) for a supported tip).
+    let (mut lo, mut hi) = match tip {
+        TipCondition::Free => (int(0), rat(201, 64)),
+        TipCondition::Clamped => (rat(201, 128), rat(301, 64)),
+    };
+    // Mid points have denominators ≤ 2^(bits+8); 40 guard bits for the series.
+    let p = bits as usize + 48;
+    let width = Q::new(BigInt::one(), BigInt::one() << bits as usize);
+    while &hi - &lo > width {
+        let mid = (&lo + &hi) / int(2);
+        let (g, err) = condition(&mid, beta, tip, p);
+        if g > err {
+            hi = mid;
+        } else if -&g > err {
+            lo = mid;
+        } else {
+            break; // |g| within its error bound: mid is within ~2^−p of the root.
+        }
+    }
+    (lo, hi)
+}
+
+/// [`certified_root`] as floats, rounded outwards, with β given as a float
+/// (converted exactly); a bracket of width ~1e-15.
 ///
 /// ```
 /// use aeropoly::model::TipCondition;
@@ -227,38 +324,9 @@ pub fn beta_of(root: &RootCondition) -> f64 {
 /// assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi);
 /// ```
 pub fn transcendental_root(beta: f64, tip: TipCondition) -> (f64, f64) {
-    let pi = std::f64::consts::PI;
-    let (g, mut lo, mut hi): (Box<dyn Fn(f64) -> f64>, f64, f64) = match tip {
-        TipCondition::Free => (Box::new(move |x: f64| beta * x * x.sin() - x.cos()), 0.0, pi),
-        TipCondition::Clamped => (
-            Box::new(move |x: f64| -(x.sin() + beta * x * x.cos())),
-            0.5 * pi,
-            1.5 * pi,
-        ),
-    };
-    // g(lo) < 0 < g(hi) throughout.
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        let v = g(mid);
-        // Below this, f64 rounding could flip the sign: stop, keep the bracket.
-        if v.abs() <= 4.0 * f64::EPSILON * (1.0 + beta * mid) * mid.max(1.0) {
-            // Shrink around mid only as far as the signs are sure.
-            let margin = 8.0 * f64::EPSILON * mid.max(1.0);
-            if g(mid - margin) < 0.0 && g(mid + margin) > 0.0 {
-                return (mid - margin, mid + margin);
-            }
-            break;
-        }
-        if v < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    (lo, hi)
+    let b = crate::numeric::f64_to_q(beta.max(0.0)).unwrap_or_else(|| int(0));
+    let (lo, hi) = certified_root(&b, tip, 56);
+    (q_to_f64(&lo).next_down(), q_to_f64(&hi).next_up())
 }
 
 /// The analytic divergence value q̄_D = (λL)² of the continuous wing.
