@@ -11,7 +11,7 @@ use super::model_args::{ModelArgs, PhysFormat, json_string, num};
 use aeropoly::domain::format_rational;
 use aeropoly::model::{MAX_CHAIN, RootCondition, TipCondition};
 use aeropoly::numeric::q_to_f64;
-use aeropoly::physics::continuous::{analytic_mode, beta_of, chain_mode, convergence, transcendental_root};
+use aeropoly::physics::continuous::{analytic_mode, beta_of, certified_root, chain_mode, convergence};
 
 /// Arguments of `continuous`.
 #[derive(clap::Args)]
@@ -48,7 +48,12 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
     }
     let rows = convergence(&sizes, &spec.root, spec.tip, args.bits);
     let beta = beta_of(&spec.root);
-    let (lo, hi) = transcendental_root(beta, spec.tip);
+    let beta_q = match &spec.root {
+        RootCondition::Clamped => aeropoly::domain::int(0),
+        RootCondition::Spring { beta } => beta.clone(),
+    };
+    let (lo_q, hi_q) = certified_root(&beta_q, spec.tip, 64);
+    let (lo, hi) = (q_to_f64(&lo_q).next_down(), q_to_f64(&hi_q).next_up());
     let lambda = 0.5 * (lo + hi);
     let exact_qbar = lambda * lambda;
     let best = rows.last().map(|r| r.richardson.unwrap_or(r.root.value()));
@@ -73,7 +78,10 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             "root": match &spec.root { RootCondition::Clamped => "clamped", RootCondition::Spring { .. } => "spring" },
             "tip": match spec.tip { TipCondition::Free => "free", TipCondition::Clamped => "clamped" },
             "beta": num(beta),
-            "transcendental": { "lambda_l_lo": num(lo), "lambda_l_hi": num(hi), "qbar": num(exact_qbar) },
+            "transcendental": {
+                "lambda_l_lo": num(lo), "lambda_l_hi": num(hi), "qbar": num(exact_qbar),
+                "lambda_l_bracket": [format_rational(&lo_q), format_rational(&hi_q)],
+            },
             "chain": rows.iter().map(|r| json!({
                 "elements": r.elements,
                 "qbar_lo": format_rational(&r.root.lo), "qbar_hi": format_rational(&r.root.hi),
