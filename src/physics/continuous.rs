@@ -1,0 +1,390 @@
+//! The uniform continuous wing in torsion, and its convergent chain models.
+//!
+//! **Continuous problem.** GJ θ'' + q c e c_lα θ = 0 on 0 < x < L. With
+//! q̄ = q c e c_lα L²/GJ = (λL)² and a free tip θ'(L) = 0 the solution is
+//! θ = cos(λ(L − x)); the root condition gives the divergence equation
+//!
+//! * clamped, θ(0) = 0: cos λL = 0, so λL = π/2 and q̄_D = π²/4;
+//! * spring K_T, GJ θ'(0) = K_T θ(0) with β = GJ/(K_T L): β λL tan λL = 1
+//!   (β = 1/4: λL = 1.2646).
+//!
+//! Both are g(x) = β x sin x − cos x = 0 (β = 0 clamped), with exactly one root
+//! on (0, π) (g(0) = −1, g(π) = 1, and x tan x < 0 on (π/2, π)). With a second
+//! support at the tip, θ(L) = 0, θ = sin(λ(L − x)) and the condition is
+//! sin x + β x cos x = 0, one root on (π/2, 3π/2) (β = 0: λL = π).
+//!
+//! **Certified transcendental root.** g is evaluated at dyadic points from the
+//! Taylor series of sin and cos in fixed-point integers (bits + 48 fractional
+//! bits), with a rigorous bound that carries every truncation and the series
+//! remainder; a sign counts only when |g̃| exceeds the bound. Bisection from
+//! dyadic ends where the sign of g is known for every β ≥ 0 keeps certified
+//! g(lo) < 0 < g(hi), so the rational bracket provably holds the root.
+//!
+//! **Chain.** N rigid segments of length h = L/N joined at their centres by
+//! springs GJ/h, the first held by 2GJ/h (the half segment to the wall, in
+//! series with K_T for a spring root), each with lift on its own twist:
+//! K(q̄) = K_S − q̄/N · I, a cell-centred finite-difference model of the same
+//! wing with error O(1/N²), hence Richardson extrapolation
+//! R = (4 q̄(2N) − q̄(N))/3.
+//!
+//! **Exact lowest root.** K(q̄) is symmetric tridiagonal with a positive
+//! diagonal K_A, so by Sylvester's law of inertia the number of roots of
+//! Δ_N = det K below a rational q̄ equals the number of sign changes in the
+//! leading principal minors p₀ = 1, p₁, …, p_N (the three-term recurrence
+//! p_k = (a_k − q̄ d_k) p_{k−1} − b²_{k−1} p_{k−2}), evaluated exactly in
+//! integers after clearing denominators. Bisection on these counts brackets
+//! the lowest root in O(N) exact operations per step, with no need to expand
+//! or isolate all N roots of Δ_N. A zero minor at a test point is avoided by
+//! moving the point by a tiny dyadic amount.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, Zero};
+
+use crate::domain::{Q, int, rat};
+use crate::model::{RootCondition, TipCondition, chain_entries};
+use crate::numeric::q_to_f64;
+use crate::poly::UPoly;
+
+/// The exact characteristic polynomial Δ_N(q̄) = det K(q̄) of the N-segment
+/// chain, by the three-term recurrence.
+///
+/// ```
+/// use aeropoly::model::{RootCondition, TipCondition};
+/// use aeropoly::physics::continuous::chain_polynomial;
+/// use aeropoly::poly::UPoly;
+/// // One segment, clamped: K = 2 − q̄.
+/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped, TipCondition::Free), UPoly::from_ints(&[2, -1]));
+/// ```
+pub fn chain_polynomial(n: usize, root: &RootCondition, tip: TipCondition) -> UPoly<Q> {
+    let (diag, off, aero) = chain_entries(n, root, tip);
+    let b2 = UPoly::constant(&off * &off);
+    let mut prev = UPoly::constant(int(1));
+    let mut cur = UPoly::new(vec![diag[0].clone(), -aero[0].clone()]);
+    for k in 1..n {
+        let entry = UPoly::new(vec![diag[k].clone(), -aero[k].clone()]);
+        let next = entry.mul(&cur).sub(&b2.mul(&prev));
+        prev = std::mem::replace(&mut cur, next);
+    }
+    cur
+}
+
+/// The number of roots of Δ_N below `q` (counted with multiplicity, all
+/// real), or `None` if a leading minor vanishes at `q`.
+pub fn roots_below(diag: &[Q], off: &Q, aero: &[Q], q: &Q) -> Option<usize> {
+    // Clear denominators: c·K(q) has integer entries and minors of the same signs.
+    let entries: Vec<Q> = diag.iter().zip(aero).map(|(a, d)| a - q * d).collect();
+    let mut l = off.denom().clone();
+    for e in &entries {
+        l = l.lcm(e.denom());
+    }
+    let to_int = |x: &Q| (x * Q::from_integer(l.clone())).to_integer();
+    let b2 = {
+        let b = to_int(off);
+        &b * &b
+    };
+    let mut changes = 0;
+    let mut prev = BigInt::one();
+    let mut cur = to_int(&entries[0]);
+    let mut sign_prev = 1i8;
+    for (k, entry) in entries.iter().enumerate() {
+        if k > 0 {
+            let next = to_int(entry) * &cur - &b2 * &prev;
+            prev = std::mem::replace(&mut cur, next);
+        }
+        if cur.is_zero() {
+            return None;
+        }
+        let s = if cur.is_positive() { 1 } else { -1 };
+        if s != sign_prev {
+            changes += 1;
+        }
+        sign_prev = s;
+    }
+    Some(changes)
+}
+
+/// A certified bracket of the lowest root of the chain's Δ_N.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LowestRoot {
+    /// No root of Δ_N is ≤ `lo` … (and `lo ≥ 0`)
+    pub lo: Q,
+    /// … and exactly the lowest one is in (`lo`, `hi`].
+    pub hi: Q,
+}
+
+impl LowestRoot {
+    /// The midpoint as a float.
+    pub fn value(&self) -> f64 {
+        q_to_f64(&((&self.lo + &self.hi) / int(2)))
+    }
+}
+
+/// The lowest divergence root q̄₁ of the N-segment chain, bracketed to
+/// `hi − lo ≤ 2^{−bits}·hi` by exact Sturm-type counts (see the module doc).
+///
+/// ```
+/// use aeropoly::model::{RootCondition, TipCondition};
+/// use aeropoly::physics::continuous::lowest_chain_root;
+/// // One clamped segment: 2 − q̄, root 2.
+/// let r = lowest_chain_root(1, &RootCondition::Clamped, TipCondition::Free, 40);
+/// assert!(r.lo < aeropoly::domain::int(2) && aeropoly::domain::int(2) <= r.hi);
+/// ```
+pub fn lowest_chain_root(n: usize, root: &RootCondition, tip: TipCondition, bits: u32) -> LowestRoot {
+    let (diag, off, aero) = chain_entries(n, root, tip);
+    // A zero minor at a test point: nudge the point (exact counts elsewhere).
+    let count = |q: &Q| -> (Q, usize) {
+        let mut q = q.clone();
+        let mut nudge = Q::new(BigInt::one(), BigInt::one() << (bits as usize + 64));
+        loop {
+            if let Some(c) = roots_below(&diag, &off, &aero, &q) {
+                return (q, c);
+            }
+            q += &nudge;
+            nudge = &nudge / int(2);
+        }
+    };
+    // K_S is positive definite, so no root is ≤ 0; double until one is below hi.
+    let mut lo = int(0);
+    let mut hi = int(1);
+    loop {
+        let (h, c) = count(&hi);
+        if c >= 1 {
+            hi = h;
+            break;
+        }
+        lo = h;
+        hi = &hi * int(2);
+    }
+    let tol = Q::new(BigInt::one(), BigInt::one() << bits as usize);
+    while &hi - &lo > &hi * &tol {
+        let mid = (&lo + &hi) / int(2);
+        let (m, c) = count(&mid);
+        if c == 0 {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    LowestRoot { lo, hi }
+}
+
+/// One row of a convergence study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainResult {
+    /// N.
+    pub elements: usize,
+    /// The lowest root q̄₁(N), certified.
+    pub root: LowestRoot,
+    /// √q̄₁ = λL.
+    pub lambda_l: f64,
+    /// Richardson extrapolation (4 q̄(N) − q̄(N/2))/3 from the previous row.
+    pub richardson: Option<f64>,
+}
+
+/// Lowest chain roots for each N of `sizes` (each the double of the one
+/// before for the extrapolation to be Richardson's), with extrapolations.
+pub fn convergence(sizes: &[usize], root: &RootCondition, tip: TipCondition, bits: u32) -> Vec<ChainResult> {
+    let mut out: Vec<ChainResult> = Vec::new();
+    for &n in sizes {
+        let r = lowest_chain_root(n, root, tip, bits);
+        let v = r.value();
+        let richardson = out.last().and_then(|p| {
+            let ratio = n as f64 / p.elements as f64;
+            // General ratio ρ: (ρ² q(N) − q(N/ρ))/(ρ² − 1).
+            (ratio > 1.0).then(|| {
+                let r2 = ratio * ratio;
+                (r2 * v - p.root.value()) / (r2 - 1.0)
+            })
+        });
+        out.push(ChainResult {
+            elements: n,
+            root: r,
+            lambda_l: v.sqrt(),
+            richardson,
+        });
+    }
+    out
+}
+
+/// β as a float (0 for a clamped root).
+pub fn beta_of(root: &RootCondition) -> f64 {
+    match root {
+        RootCondition::Clamped => 0.0,
+        RootCondition::Spring { beta } => q_to_f64(beta),
+    }
+}
+
+/// sin x and cos x for a dyadic x = X/2^p (|x| < 5), in fixed point with p
+/// fractional bits: `(S, C, E)` with |sin x − S/2^p| ≤ E/2^p and likewise for
+/// cos. Terms tₖ = xᵏ/k! are truncated integers; the bound E carries each
+/// truncation (one unit, amplified by later factors |x|/(k+1)) and the Lagrange
+/// remainder of the series.
+fn sin_cos_fixed(x_num: &BigInt, p: usize) -> (BigInt, BigInt, BigInt) {
+    let one = BigInt::one() << p;
+    let ax = x_num.abs();
+    let (mut s, mut c) = (BigInt::zero(), BigInt::zero());
+    let mut term = one.clone(); // ≈ xᵏ/k! · 2^p, with error ≤ err_k
+    let mut err_k = BigInt::zero();
+    let mut err = BigInt::zero();
+    let mut k: u64 = 0;
+    loop {
+        match k % 4 {
+            0 => c += &term,
+            1 => s += &term,
+            2 => c -= &term,
+            _ => s -= &term,
+        }
+        err += &err_k;
+        k += 1;
+        let div = &one * BigInt::from(k);
+        // term_{k} = term_{k−1}·x/k, truncated toward zero (error < 1 unit).
+        term = (&term * x_num) / &div;
+        err_k = (&err_k * &ax) / &div + 2;
+        // Once k > 2|x| later terms shrink by at least half each, so the omitted
+        // tail is at most twice the next term (with its error).
+        if BigInt::from(k) * &one > &ax * 2 && term.abs() + &err_k <= BigInt::from(4) {
+            err += (term.abs() + &err_k) * 2;
+            return (s, c, err);
+        }
+        if k > 10_000 {
+            // Unreachable for |x| < 5; keep a sound (huge) bound.
+            return (s, c, one);
+        }
+    }
+}
+
+/// The divergence condition g(x) at a dyadic x (negative below the root) and
+/// a bound on its error.
+fn condition(x: &Q, beta: &Q, tip: TipCondition, p: usize) -> (Q, Q) {
+    let scale = Q::from_integer(BigInt::one() << p);
+    let x_num = (x * &scale).to_integer(); // exact: x has denominator ≤ 2^p
+    let (s, c, e) = sin_cos_fixed(&x_num, p);
+    let (s, c, e) = (
+        Q::from_integer(s) / &scale,
+        Q::from_integer(c) / &scale,
+        Q::from_integer(e) / &scale,
+    );
+    let err = &e * (int(1) + (beta * x).abs());
+    match tip {
+        TipCondition::Free => (beta * x * &s - &c, err),
+        TipCondition::Clamped => (-(&s + beta * x * &c), err),
+    }
+}
+
+/// A rational bracket `(lo, hi)` of the lowest root λL of the divergence
+/// condition (see the module doc), certified by exact interval signs and
+/// refined to `hi − lo ≤ 2^{−bits}` (or until the signs can no longer be told
+/// apart, which happens only within ~2^{−bits−20} of the root). `beta ≥ 0`.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::model::TipCondition;
+/// use aeropoly::numeric::q_to_f64;
+/// use aeropoly::physics::continuous::certified_root;
+/// let (lo, hi) = certified_root(&rat(1, 4), TipCondition::Free, 50);
+/// assert!(q_to_f64(&lo) < 1.26459158 && 1.26459157 < q_to_f64(&hi));
+/// ```
+pub fn certified_root(beta: &Q, tip: TipCondition, bits: u32) -> (Q, Q) {
+    // Dyadic ends inside (0, π) and (π/2, 3π/2) where the sign of g is known for
+    // every β ≥ 0 (g < 0 on (0, π/2], g > 0 on [π/2, π) for a free tip;
+    // g < 0 on (0, π/2], g > 0 on (π, 3π/2) for a supported tip).
+    let (mut lo, mut hi) = match tip {
+        TipCondition::Free => (int(0), rat(201, 64)),
+        TipCondition::Clamped => (rat(201, 128), rat(301, 64)),
+    };
+    // Mid points have denominators ≤ 2^(bits+8); 40 guard bits for the series.
+    let p = bits as usize + 48;
+    let width = Q::new(BigInt::one(), BigInt::one() << bits as usize);
+    while &hi - &lo > width {
+        let mid = (&lo + &hi) / int(2);
+        let (g, err) = condition(&mid, beta, tip, p);
+        if g > err {
+            hi = mid;
+        } else if -&g > err {
+            lo = mid;
+        } else {
+            break; // |g| within its error bound: mid is within ~2^−p of the root.
+        }
+    }
+    (lo, hi)
+}
+
+/// [`certified_root`] as floats, rounded outwards, with β given as a float
+/// (converted exactly); a bracket of width ~1e-15.
+///
+/// ```
+/// use aeropoly::model::TipCondition;
+/// use aeropoly::physics::continuous::transcendental_root;
+/// let (lo, hi) = transcendental_root(0.0, TipCondition::Free);
+/// assert!(lo <= std::f64::consts::FRAC_PI_2 && std::f64::consts::FRAC_PI_2 <= hi && hi - lo < 1e-14);
+/// let (lo, _) = transcendental_root(0.25, TipCondition::Free);
+/// assert!((lo - 1.2646).abs() < 5e-5);
+/// let (lo, hi) = transcendental_root(0.0, TipCondition::Clamped);
+/// assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi);
+/// ```
+pub fn transcendental_root(beta: f64, tip: TipCondition) -> (f64, f64) {
+    let b = crate::numeric::f64_to_q(beta.max(0.0)).unwrap_or_else(|| int(0));
+    let (lo, hi) = certified_root(&b, tip, 56);
+    (q_to_f64(&lo).next_down(), q_to_f64(&hi).next_up())
+}
+
+/// The analytic divergence value q̄_D = (λL)² of the continuous wing.
+pub fn analytic_qbar(root: &RootCondition, tip: TipCondition) -> f64 {
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
+    let x = 0.5 * (lo + hi);
+    x * x
+}
+
+/// The continuous divergence mode at `points` stations x/L: cos(λL(1 − x/L))
+/// for a free tip (1 at the tip), sin(λL(1 − x/L)) for a clamped tip (largest
+/// value 1, as λL ≥ π/2).
+pub fn analytic_mode(root: &RootCondition, tip: TipCondition, points: usize) -> Vec<(f64, f64)> {
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
+    let lam = 0.5 * (lo + hi);
+    (0..points)
+        .map(|i| {
+            let x = if points > 1 {
+                i as f64 / (points - 1) as f64
+            } else {
+                1.0
+            };
+            let arg = lam * (1.0 - x);
+            (
+                x,
+                if tip == TipCondition::Free {
+                    arg.cos()
+                } else {
+                    arg.sin()
+                },
+            )
+        })
+        .collect()
+}
+
+/// The chain's divergence mode at its segment centres x/L = (i − ½)/N, by
+/// the three-term recurrence at the certified lowest root (floats, for
+/// display), scaled like [`analytic_mode`]: 1 at the tip for a free tip,
+/// largest component 1 otherwise. Pairs (x/L, θᵢ).
+pub fn chain_mode(n: usize, root: &RootCondition, tip: TipCondition) -> Vec<(f64, f64)> {
+    let (diag, off, aero) = chain_entries(n, root, tip);
+    let q = lowest_chain_root(n, root, tip, 60).value();
+    let b = q_to_f64(&off);
+    let mut theta = vec![0.0; n];
+    theta[0] = 1.0;
+    for i in 0..n.saturating_sub(1) {
+        let d = q_to_f64(&diag[i]) - q * q_to_f64(&aero[i]);
+        let before = if i > 0 { theta[i - 1] } else { 0.0 };
+        theta[i + 1] = -(d * theta[i] + b * before) / b;
+    }
+    let scale = match tip {
+        TipCondition::Free => theta[n - 1],
+        TipCondition::Clamped => theta
+            .iter()
+            .copied()
+            .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
+    };
+    (0..n)
+        .map(|i| ((i as f64 + 0.5) / n as f64, theta[i] / scale))
+        .collect()
+}
