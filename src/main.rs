@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
 use cli::analyze::AnalyzeArgs;
+use cli::sweep::{MapArgs, SweepArgs};
 
 #[derive(Parser)]
 #[command(
@@ -31,12 +32,18 @@ enum Command {
     Analyze(AnalyzeArgs),
     /// List the built-in example models.
     Examples,
+    /// Sweep one free parameter: roots, classes, divergence and reversal per value.
+    Sweep(SweepArgs),
+    /// Divergence on a grid of two free parameters, as CSV.
+    Map(MapArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
         None => cli::analyze::run(AnalyzeArgs::example(DEFAULT_EXAMPLE)),
         Some(Command::Analyze(args)) => cli::analyze::run(args),
+        Some(Command::Sweep(args)) => cli::sweep::run(args),
+        Some(Command::Map(args)) => cli::sweep::run_map(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

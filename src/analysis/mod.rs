@@ -8,15 +8,20 @@
 //! comes with the exact rational bracket that proves it.
 
 mod check;
+mod closed_form;
 mod modes;
+mod params;
 mod stability;
+pub mod sweep;
 
 use std::time::Instant;
 
 use num_traits::{Signed, Zero};
 
 pub use check::{Check, CheckStatus, check_expected};
+pub use closed_form::{ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor};
 pub use modes::{Mode, Normalization, strain_energy};
+pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
 
 use crate::algo::{RealRoot, real_roots, real_roots_with_precision};
@@ -48,6 +53,11 @@ pub struct AnalysisOptions {
     /// Mode shapes are computed for every real root up to this many dofs
     /// (always for the divergence root).
     pub all_modes_up_to: usize,
+    /// A free parameter that is the tangent of an angle (t = tan Λ): its
+    /// critical values are also reported as angles.
+    pub angle_of: Option<String>,
+    /// Whether to compute closed forms and critical values (off in sweeps).
+    pub symbolic: bool,
 }
 
 impl Default for AnalysisOptions {
@@ -55,6 +65,8 @@ impl Default for AnalysisOptions {
         AnalysisOptions {
             normalization: Normalization::Largest,
             all_modes_up_to: 12,
+            angle_of: None,
+            symbolic: true,
         }
     }
 }
@@ -263,6 +275,8 @@ pub struct Analysis {
     pub warnings: Vec<String>,
     /// Stage timings.
     pub timings: Timings,
+    /// Closed forms and critical parameter values.
+    pub symbolic: SymbolicAnalysis,
 }
 
 fn certified(p: &UPoly<Q>) -> Vec<CertifiedRoot> {
@@ -462,7 +476,11 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             roots: roots_ms,
             total: start.elapsed().as_secs_f64() * 1e3,
         },
+        symbolic: SymbolicAnalysis::default(),
     };
+    if options.symbolic {
+        analysis.symbolic = symbolic_analysis(model, &analysis, options);
+    }
     analysis.checks = check_expected(model, &analysis);
     for c in analysis.checks.iter().filter(|c| c.status.is_disagreement()) {
         analysis.warnings.push(format!(

@@ -29,6 +29,10 @@ pub struct AnalyzeArgs {
     /// How mode shapes are scaled: largest component +1, or last component +1.
     #[arg(long, value_enum, default_value_t = Norm::Largest)]
     pub normalize: Norm,
+    /// The free parameter NAME is the tangent of an angle (t = tan Λ):
+    /// report its critical values also as angles in degrees.
+    #[arg(long, value_name = "NAME")]
+    pub angle_of: Option<String>,
 }
 
 impl AnalyzeArgs {
@@ -40,6 +44,7 @@ impl AnalyzeArgs {
             format: Format::Text,
             set: Vec::new(),
             normalize: Norm::Largest,
+            angle_of: None,
         }
     }
 }
@@ -76,6 +81,7 @@ pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
             Norm::Largest => Normalization::Largest,
             Norm::Last => Normalization::Last,
         },
+        angle_of: args.angle_of.clone(),
         ..Default::default()
     };
     let mut analysis = analyze(&model, &analysis_options);

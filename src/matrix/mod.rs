@@ -6,11 +6,13 @@ mod bareiss;
 mod charpoly;
 mod inertia;
 mod nullspace;
+mod resultant;
 
 pub use bareiss::{determinant, solve};
 pub use charpoly::charpoly;
 pub use inertia::{Inertia, symmetric_inertia};
 pub use nullspace::null_space;
+pub use resultant::{discriminant, resultant};
 
 use crate::domain::Ring;
 

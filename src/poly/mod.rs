@@ -10,10 +10,14 @@
 //! [`Ring`]: crate::domain::Ring
 
 mod dense;
+mod gcd;
 mod print;
 mod rational;
 mod sparse;
+mod sqrt;
 
 pub use dense::UPoly;
+pub use gcd::{content_and_primitive, gcd, normalize, reduce_fraction};
 pub use print::{Symbols, latex_symbol};
 pub use sparse::{MPoly, Monomial};
+pub use sqrt::{rational_sqrt, sqrt};

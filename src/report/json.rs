@@ -211,6 +211,9 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                 .collect(),
         ),
     );
+    let (closed_form, critical) = super::symbolic::json(model, a);
+    out.insert("closed_form".into(), closed_form);
+    out.insert("critical".into(), critical);
     out.insert("warnings".into(), json!(a.warnings));
     out.insert(
         "timings_ms".into(),

@@ -2,6 +2,7 @@
 //! Reports build strings; only the CLI writes them anywhere.
 
 pub mod json;
+pub mod symbolic;
 pub mod text;
 
 use num_bigint::BigInt;

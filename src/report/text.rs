@@ -130,6 +130,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         let _ = writeln!(o, "    = {} · ({})", format_rational(&content), prim.to_text(var, syms));
     }
     let _ = writeln!(o);
+    o.push_str(&super::symbolic::text(model, a));
 
     if let Some(r) = &a.roots {
         let _ = writeln!(o, "Real roots of Δ (certified by exact brackets):");

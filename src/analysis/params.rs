@@ -1,0 +1,181 @@
+//! Free parameters: closed forms of the characteristic and output
+//! polynomials, and the critical values of a single free parameter p.
+//!
+//! For Δ(q̄; p) = Σ cᵢ(p) q̄ⁱ of degree n ≥ 1 in q̄, the real roots can change
+//! in number or sign only where
+//!
+//! * **merge**: disc_q̄ Δ(p) = 0 — two roots coincide (a real pair is born or
+//!   turns complex; divergence may appear or disappear). The discriminant is
+//!   (−1)^{n(n−1)/2} Res(Δ, ∂Δ/∂q̄)/cₙ, a polynomial in p
+//!   ([`crate::matrix::discriminant`]); the merged root is the common root of
+//!   Δ and ∂Δ/∂q̄ at that p, found exactly at a 120-bit rational approximation
+//!   of p (the real root of ∂Δ/∂q̄ where |Δ| is least);
+//! * **leading**: cₙ(p) = 0 — a root escapes to infinity;
+//! * **constant**: c₀(p) = 0 — a root passes through q̄ = 0.
+//!
+//! Each polynomial's real roots are certified by [`real_roots_with_precision`].
+
+use num_traits::Zero;
+
+use super::closed_form::{ClosedForm, closed_form};
+use super::{Analysis, AnalysisOptions, CertifiedRoot, ParamPoly, to_param};
+use crate::algo::{real_roots, real_roots_with_precision};
+use crate::domain::Q;
+use crate::matrix::discriminant;
+use crate::model::Model;
+use crate::numeric::q_to_f64;
+use crate::poly::{MPoly, UPoly};
+
+/// What happens at a critical parameter value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CriticalKind {
+    /// Two roots of Δ merge (the discriminant vanishes).
+    Merge,
+    /// The leading coefficient vanishes: a root escapes to infinity.
+    Leading,
+    /// The constant term vanishes: a root passes through q̄ = 0.
+    Constant,
+}
+
+impl CriticalKind {
+    /// The name used in reports and JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            CriticalKind::Merge => "merge",
+            CriticalKind::Leading => "leading",
+            CriticalKind::Constant => "constant",
+        }
+    }
+
+    /// A phrase for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            CriticalKind::Merge => "discriminant: two roots merge (divergence appears or disappears)",
+            CriticalKind::Leading => "leading coefficient: a root escapes to infinity",
+            CriticalKind::Constant => "constant term: a root passes through the origin",
+        }
+    }
+}
+
+/// One real root of a critical polynomial.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalValue {
+    /// The parameter value, certified.
+    pub root: CertifiedRoot,
+    /// The q̄ of the root concerned (merged root; 0 for `constant`; `None`
+    /// for `leading` or when the merged root is not real).
+    pub qbar: Option<f64>,
+    /// atan(value) in degrees, when the parameter is declared a tangent.
+    pub angle_deg: Option<f64>,
+}
+
+/// A critical polynomial in the parameter and its real roots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Critical {
+    /// The parameter's name.
+    pub parameter: String,
+    /// What vanishes.
+    pub kind: CriticalKind,
+    /// The polynomial in the parameter, exact.
+    pub polynomial: UPoly<Q>,
+    /// Its factorisation and closed-form roots.
+    pub closed_form: Option<ClosedForm>,
+    /// Its real roots, ascending.
+    pub values: Vec<CriticalValue>,
+}
+
+/// Closed forms and critical values, for reports.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct SymbolicAnalysis {
+    /// Δ factored, with its roots in closed form.
+    pub characteristic: Option<ClosedForm>,
+    /// Per output: its numerator factored, with roots in closed form.
+    pub outputs: Vec<(String, ClosedForm)>,
+    /// Critical values of the single free parameter (empty otherwise).
+    pub critical: Vec<Critical>,
+}
+
+fn in_parameter(c: &MPoly) -> Option<UPoly<Q>> {
+    c.to_rational_upoly(1)
+}
+
+fn merged_root(delta: &ParamPoly, p: &Q) -> Option<f64> {
+    let d: UPoly<Q> = delta.map(|c| c.substitute(1, p).as_constant().unwrap_or_else(Q::zero));
+    let dd = d.derivative();
+    real_roots(&dd)
+        .iter()
+        .map(|r| r.midpoint())
+        .min_by(|a, b| {
+            let (fa, fb) = (q_to_f64(&d.eval(a)).abs(), q_to_f64(&d.eval(b)).abs());
+            fa.total_cmp(&fb)
+        })
+        .map(|r| q_to_f64(&r))
+}
+
+/// The critical polynomials of Δ in its single free parameter (variable 1).
+pub fn critical_values(delta: &ParamPoly, parameter: &str, angle: bool) -> Vec<Critical> {
+    let Some(n) = delta.degree().filter(|&n| n >= 1) else {
+        return Vec::new();
+    };
+    let mut polys = Vec::new();
+    if n >= 2
+        && let Some(d) = discriminant(delta)
+    {
+        polys.push((CriticalKind::Merge, d));
+    }
+    polys.push((CriticalKind::Leading, delta.lead()));
+    polys.push((CriticalKind::Constant, delta.coeff(0)));
+    let mut out = Vec::new();
+    for (kind, c) in polys {
+        let Some(poly) = in_parameter(&c) else { continue };
+        let values = if poly.is_zero() {
+            Vec::new()
+        } else {
+            real_roots_with_precision(&poly, 120)
+                .iter()
+                .map(|r| {
+                    let root = CertifiedRoot::from_real(r);
+                    let qbar = match kind {
+                        CriticalKind::Merge => merged_root(delta, &r.midpoint()),
+                        CriticalKind::Leading => None,
+                        CriticalKind::Constant => Some(0.0),
+                    };
+                    let angle_deg = angle.then(|| root.value.atan().to_degrees());
+                    CriticalValue { root, qbar, angle_deg }
+                })
+                .collect()
+        };
+        out.push(Critical {
+            parameter: parameter.to_string(),
+            kind,
+            closed_form: closed_form(&to_param(&poly)),
+            polynomial: poly,
+            values,
+        });
+    }
+    out
+}
+
+/// Closed forms of Δ and the output numerators, and critical values when
+/// exactly one symbol is free.
+pub fn symbolic_analysis(model: &Model, a: &Analysis, options: &AnalysisOptions) -> SymbolicAnalysis {
+    let free = model.free_symbols();
+    let critical = if free.len() == 1 {
+        critical_values(
+            &a.characteristic,
+            &free[0],
+            options.angle_of.as_deref() == Some(free[0].as_str()),
+        )
+    } else {
+        Vec::new()
+    };
+    SymbolicAnalysis {
+        characteristic: closed_form(&a.characteristic),
+        outputs: a
+            .outputs
+            .iter()
+            .filter_map(|o| Some((o.name.clone(), closed_form(&o.numerator)?)))
+            .collect(),
+        critical,
+    }
+}

@@ -1,0 +1,427 @@
+//! Parameter sweeps and two-parameter maps: the real roots of Δ(q̄) with
+//! their stability classes, the divergence q̄ and each output's reversal, at
+//! many values of the free symbols, in parallel (`rayon`).
+//!
+//! Δ and the output numerators are computed once, symbolically. At each
+//! point a **fast path** evaluates their coefficients in `f64` and, when
+//! the degree in q̄ is at most 2, solves by the cancellation-free quadratic
+//! formula (Press et al., *Numerical Recipes*, §5.6). The stability index
+//! just below and just above each root is counted in `f64` twice: in the
+//! limit (K(r) has one zero eigenvalue, of the sign of Δ(q̄)/Π(others)
+//! beside r) and at r ∓ (0.4 and 1)·2⁻²⁰·max(1, |r|), around where the exact
+//! path counts it
+//! (negative real eigenvalues of K(s): closed form for n ≤ 2, Schur via
+//! `nalgebra` beyond); the two must agree. Whenever the answer is
+//! not clear-cut — a leading coefficient or discriminant near zero (roots
+//! close together or escaping), a root near q̄ = 0, an eigenvalue near zero
+//! or near the real/complex boundary, a parity mismatch, degree > 2 — the
+//! point falls back to the **exact path**: the values are substituted
+//! exactly and [`analyze`] gives certified roots and classes.
+
+use rayon::prelude::*;
+
+use super::{AnalysisOptions, RootClass, analyze};
+use crate::domain::Q;
+use crate::model::Model;
+use crate::numeric::q_to_f64;
+use crate::poly::{MPoly, Symbols};
+
+/// The result at one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The values of the free symbols, in model order.
+    pub values: Vec<f64>,
+    /// Real roots of Δ, ascending, with their classes.
+    pub roots: Vec<(f64, RootClass)>,
+    /// Number of complex-conjugate root pairs.
+    pub complex_pairs: usize,
+    /// The divergence q̄ (lowest entry at q̄ ≥ 0), if any.
+    pub divergence: Option<f64>,
+    /// Per output, the reversal (lowest positive root of its numerator).
+    pub reversals: Vec<Option<f64>>,
+    /// Whether the exact path was used.
+    pub exact: bool,
+}
+
+/// A polynomial compiled for fast `f64` evaluation.
+#[derive(Clone, Debug)]
+struct FPoly(Vec<(f64, Vec<(usize, i32)>)>);
+
+impl FPoly {
+    fn new(p: &MPoly) -> Self {
+        FPoly(
+            p.terms()
+                .map(|(m, c)| {
+                    let powers = m
+                        .exps()
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, e)| **e > 0)
+                        .map(|(v, e)| (v, *e as i32))
+                        .collect();
+                    (q_to_f64(c), powers)
+                })
+                .collect(),
+        )
+    }
+
+    fn eval(&self, x: &[f64]) -> f64 {
+        self.0
+            .iter()
+            .map(|(c, ps)| ps.iter().fold(*c, |acc, (v, e)| acc * x[*v].powi(*e)))
+            .sum()
+    }
+}
+
+/// A model prepared for sweeping: every free symbol must be given a value
+/// at each point.
+pub struct Sweeper<'m> {
+    model: &'m Model,
+    delta: Vec<FPoly>,
+    /// Δ(0) is identically zero: always take the exact path.
+    delta_zero_root: bool,
+    numerators: Vec<(usize, Vec<FPoly>)>,
+    k: Vec<FPoly>,
+    output_names: Vec<String>,
+    force_exact: bool,
+}
+
+const TINY: f64 = 1e-9;
+
+/// Real roots of `c₀ + c₁x + c₂x²` and the number of complex pairs, `None`
+/// when not clear-cut (degree > 2, near-zero leading coefficient or
+/// discriminant, a root near zero).
+fn low_degree_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
+    let scale = c.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return None;
+    }
+    let d = c.iter().rposition(|x| *x != 0.0)?;
+    if d > 2 || (d > 0 && c[d].abs() < TINY * scale) || (d > 0 && c[0].abs() < TINY * scale) {
+        return None;
+    }
+    let roots = match d {
+        0 => return Some((Vec::new(), 0)),
+        1 => vec![-c[0] / c[1]],
+        _ => {
+            let (a, b, cc) = (c[2], c[1], c[0]);
+            let disc = b * b - 4.0 * a * cc;
+            if disc.abs() <= TINY * (b * b + (4.0 * a * cc).abs()) {
+                return None;
+            }
+            if disc < 0.0 {
+                return Some((Vec::new(), 1));
+            }
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            let (r1, r2) = (q / a, cc / q);
+            if r1 < r2 { vec![r1, r2] } else { vec![r2, r1] }
+        }
+    };
+    Some((roots, 0))
+}
+
+/// The stability index just below and just above a simple root r of
+/// Δ = det K, from K(r) (row-major, n×n) and Δ′(r): K(r) has one eigenvalue
+/// at zero; as q̄ → r± it is ≈ sign(Δ(q̄))/Π(other eigenvalues), real, while
+/// the others stay put. `None` when not clear-cut (another eigenvalue near
+/// zero or near the real/complex boundary).
+fn near_root_indices(n: usize, a: &[f64], dprime: f64) -> Option<(usize, usize)> {
+    let norm = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if !norm.is_finite() || dprime == 0.0 {
+        return None;
+    }
+    let tol = TINY * norm.max(f64::MIN_POSITIVE);
+    let negative_others = match n {
+        1 => 0,
+        2 => {
+            let tr = a[0] + a[3];
+            if tr.abs() <= tol {
+                return None;
+            }
+            usize::from(tr < 0.0)
+        }
+        _ => {
+            let m = nalgebra::DMatrix::from_row_slice(n, n, a);
+            let mut z: Vec<_> = m.complex_eigenvalues().iter().copied().collect();
+            z.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
+            if z[0].norm() > 1e-6 * norm || z[1].norm() <= 1e-6 * norm {
+                return None;
+            }
+            let mut count = 0;
+            for w in &z[1..] {
+                if w.im != 0.0 && w.im.abs() <= 1e-7 * norm {
+                    return None;
+                }
+                if w.im == 0.0 && w.re < 0.0 {
+                    count += 1;
+                }
+            }
+            count
+        }
+    };
+    // The small eigenvalue has the sign of Δ times that of Π(others).
+    let others_negative_product = negative_others % 2 == 1;
+    let small_negative = |delta_negative: bool| usize::from(delta_negative != others_negative_product);
+    Some((
+        negative_others + small_negative(dprime > 0.0),
+        negative_others + small_negative(dprime < 0.0),
+    ))
+}
+
+/// Negative real eigenvalues of a real n×n matrix (row-major), `None` when
+/// an eigenvalue is near zero or near the real/complex boundary.
+fn negative_real_eigenvalues(n: usize, a: &[f64]) -> Option<usize> {
+    let norm = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if norm == 0.0 || !norm.is_finite() {
+        return None;
+    }
+    let tol = TINY * norm;
+    match n {
+        1 => (a[0].abs() > tol).then_some(usize::from(a[0] < 0.0)),
+        2 => {
+            // det < 0: one negative eigenvalue; det > 0 and tr > 0: none;
+            // det > 0, tr < 0: two unless they form a complex pair.
+            let (tr, det) = (a[0] + a[3], a[0] * a[3] - a[1] * a[2]);
+            let disc = (a[0] - a[3]).powi(2) + 4.0 * a[1] * a[2];
+            if det.abs() <= 1e-12 * norm * norm {
+                return None;
+            }
+            if det < 0.0 {
+                return Some(1);
+            }
+            if tr > tol {
+                return Some(0);
+            }
+            if tr.abs() <= tol || disc.abs() <= 1e-12 * norm * norm {
+                return None;
+            }
+            Some(if disc < 0.0 { 0 } else { 2 })
+        }
+        _ => {
+            let m = nalgebra::DMatrix::from_row_slice(n, n, a);
+            let mut count = 0;
+            for z in m.complex_eigenvalues().iter() {
+                if z.norm() <= 1e-12 * norm || (z.im != 0.0 && z.im.abs() <= 1e-7 * norm) {
+                    return None;
+                }
+                if z.im == 0.0 && z.re < 0.0 {
+                    count += 1;
+                }
+            }
+            Some(count)
+        }
+    }
+}
+
+/// Values of the free symbols at every point of `from..=to` in `steps`
+/// equal steps (exact rationals; one point when `steps` ≤ 1).
+pub fn linspace(from: &Q, to: &Q, steps: usize) -> Vec<Q> {
+    if steps <= 1 {
+        return vec![from.clone()];
+    }
+    let h = (to - from) / Q::from_integer(((steps - 1) as i64).into());
+    (0..steps)
+        .map(|i| from + &h * Q::from_integer((i as i64).into()))
+        .collect()
+}
+
+/// The model with every free symbol replaced by its exact value.
+pub fn substitute_model(model: &Model, values: &[Q]) -> Model {
+    let sub = |p: &MPoly| {
+        values
+            .iter()
+            .enumerate()
+            .fold(p.clone(), |acc, (i, v)| acc.substitute(i + 1, v))
+    };
+    let mut m = model.clone();
+    m.stiffness = model.stiffness.map(sub);
+    m.parts = model.parts.as_ref().map(|(a, b)| (a.map(sub), b.map(sub)));
+    for i in m.inputs.iter_mut() {
+        i.rhs = i.rhs.iter().map(sub).collect();
+    }
+    for o in m.outputs.iter_mut() {
+        o.weights = o.weights.iter().map(sub).collect();
+        o.rigid = sub(&o.rigid);
+    }
+    for (name, v) in model.free_symbols().iter().zip(values) {
+        m.parameters.push((name.clone(), v.clone()));
+    }
+    m.symbols = Symbols::new(vec![model.variable.clone()]);
+    m.expected = None;
+    m
+}
+
+impl<'m> Sweeper<'m> {
+    /// Prepares `model`; `force_exact` disables the fast path.
+    pub fn new(model: &'m Model, force_exact: bool) -> Self {
+        let options = AnalysisOptions {
+            all_modes_up_to: 0,
+            symbolic: false,
+            ..Default::default()
+        };
+        let a = analyze(model, &options);
+        let delta: Vec<FPoly> = a.characteristic.coeffs().iter().map(FPoly::new).collect();
+        let numerators = a
+            .outputs
+            .iter()
+            .map(|o| {
+                // A factor q̄^j of N is exact and gives no positive root: drop it.
+                let low = o.numerator.coeffs().iter().position(|c| !c.is_zero()).unwrap_or(0);
+                (low, o.numerator.coeffs()[low..].iter().map(FPoly::new).collect())
+            })
+            .collect();
+        let n = model.size();
+        let k = (0..n * n)
+            .map(|i| FPoly::new(model.stiffness.get(i / n, i % n)))
+            .collect();
+        Sweeper {
+            model,
+            delta_zero_root: a.characteristic.coeff(0).is_zero(),
+            delta,
+            numerators,
+            k,
+            output_names: a.outputs.iter().map(|o| o.name.clone()).collect(),
+            force_exact,
+        }
+    }
+
+    /// The output names, in the order of [`SweepPoint::reversals`].
+    pub fn output_names(&self) -> &[String] {
+        &self.output_names
+    }
+
+    fn fast(&self, x: &[f64]) -> Option<SweepPoint> {
+        if self.delta_zero_root {
+            return None;
+        }
+        let c: Vec<f64> = self.delta.iter().map(|p| p.eval(x)).collect();
+        let (roots, complex_pairs) = low_degree_roots(&c)?;
+        // Indices just below and above each root, in the limit (as the exact
+        // path counts them): for a non-symmetric K the index may change
+        // inside an interval, so no interval sample point would do.
+        let n = self.model.size();
+        let mut xs = x.to_vec();
+        let mut classified = Vec::with_capacity(roots.len());
+        for (i, r) in roots.iter().enumerate() {
+            xs[0] = *r;
+            let kv: Vec<f64> = self.k.iter().map(|p| p.eval(&xs)).collect();
+            let dprime = c
+                .iter()
+                .enumerate()
+                .skip(1)
+                .rev()
+                .fold(0.0, |acc, (i, ci)| acc * r + i as f64 * ci);
+            let limit = near_root_indices(n, &kv, dprime)?;
+            // The exact path counts at ~2⁻²⁰ (relative) from the root: the
+            // same counts there, or the point is not clear-cut.
+            let mut delta = r.abs().max(1.0) / (1u64 << 20) as f64;
+            if i > 0 {
+                delta = delta.min(0.25 * (r - roots[i - 1]));
+            }
+            if i + 1 < roots.len() {
+                delta = delta.min(0.25 * (roots[i + 1] - r));
+            }
+            let mut count = |s: f64| {
+                xs[0] = s;
+                let kv: Vec<f64> = self.k.iter().map(|p| p.eval(&xs)).collect();
+                negative_real_eigenvalues(n, &kv)
+            };
+            // Both ends of the range the exact point may lie in.
+            let near = (count(r - delta)?, count(r + delta)?);
+            if near != limit || (count(r - 0.4 * delta)?, count(r + 0.4 * delta)?) != limit {
+                return None;
+            }
+            classified.push((*r, RootClass::of(near.0, near.1)));
+        }
+        let roots = classified;
+        let divergence = roots
+            .iter()
+            .find(|(r, c)| *c == RootClass::Entry && *r >= 0.0)
+            .map(|(r, _)| *r);
+        let mut reversals = Vec::with_capacity(self.numerators.len());
+        for (_, num) in &self.numerators {
+            let cn: Vec<f64> = num.iter().map(|p| p.eval(x)).collect();
+            let (rs, _) = low_degree_roots(&cn)?;
+            reversals.push(rs.into_iter().find(|r| *r > 0.0));
+        }
+        Some(SweepPoint {
+            values: x[1..].to_vec(),
+            roots,
+            complex_pairs,
+            divergence,
+            reversals,
+            exact: false,
+        })
+    }
+
+    /// The exact path at one point.
+    pub fn exact(&self, values: &[Q]) -> SweepPoint {
+        let m = substitute_model(self.model, values);
+        let options = AnalysisOptions {
+            all_modes_up_to: 0,
+            symbolic: false,
+            ..Default::default()
+        };
+        let a = analyze(&m, &options);
+        let (roots, complex_pairs, divergence) = match &a.roots {
+            Some(r) => (
+                r.real.iter().map(|c| (c.root.value, c.class)).collect(),
+                r.complex.iter().map(|z| z.multiplicity).sum(),
+                r.divergence.ok().map(|i| r.real[i].root.value),
+            ),
+            None => (Vec::new(), 0, None),
+        };
+        SweepPoint {
+            values: values.iter().map(q_to_f64).collect(),
+            roots,
+            complex_pairs,
+            divergence,
+            reversals: a.outputs.iter().map(|o| o.reversal.as_ref().map(|r| r.value)).collect(),
+            exact: true,
+        }
+    }
+
+    /// The result at one point (values of the free symbols in model order).
+    pub fn point(&self, values: &[Q]) -> SweepPoint {
+        if !self.force_exact {
+            let mut x = Vec::with_capacity(values.len() + 1);
+            x.push(0.0);
+            x.extend(values.iter().map(q_to_f64));
+            if let Some(p) = self.fast(&x) {
+                return p;
+            }
+        }
+        self.exact(values)
+    }
+
+    /// Every point, in parallel, in order.
+    pub fn run(&self, points: &[Vec<Q>]) -> Vec<SweepPoint> {
+        points.par_iter().map(|v| self.point(v)).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quadratic_roots_are_clear_cut_or_refused() {
+        assert_eq!(low_degree_roots(&[6.0, -7.0, 1.0]), Some((vec![1.0, 6.0], 0)));
+        assert_eq!(low_degree_roots(&[1.0, 0.0, 1.0]), Some((vec![], 1)));
+        assert_eq!(low_degree_roots(&[1.0, -2.0, 1.0]), None); // double root
+        assert_eq!(low_degree_roots(&[0.0, -2.0, 1.0]), None); // root at 0
+        assert_eq!(low_degree_roots(&[1.0, 1.0, 1.0, 1.0]), None); // cubic
+    }
+
+    #[test]
+    fn near_root_counts() {
+        // K = diag(1 − q̄, 2 − q̄) at q̄ = 1: Δ′ = −1; index 0 below, 1 above.
+        assert_eq!(near_root_indices(2, &[0.0, 0.0, 0.0, 1.0], -1.0), Some((0, 1)));
+        // diag(·, −3): the other eigenvalue is negative.
+        assert_eq!(near_root_indices(2, &[0.0, 0.0, 0.0, -3.0], 3.0), Some((1, 2)));
+        assert_eq!(near_root_indices(1, &[0.0], 2.0), Some((1, 0)));
+        let k3 = [0.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, -3.0];
+        assert_eq!(near_root_indices(3, &k3, 6.0), Some((1, 2)));
+        assert_eq!(near_root_indices(2, &[0.0, 0.0, 0.0, 0.0], 1.0), None);
+    }
+}
