@@ -122,7 +122,7 @@ fn unit_and_primitive(p: &ParamPoly) -> (Q, ParamPoly) {
 /// The linear factor `d·x − n` for the root `n/d` (reduced, `d` normalised).
 fn linear_factor(num: &MPoly, den: &MPoly) -> Option<ParamPoly> {
     let (n, d) = reduce_fraction(num, den)?;
-    Some(UPoly::new(vec![n.neg(), d]))
+    Some(unit_and_primitive(&UPoly::new(vec![n.neg(), d])).1)
 }
 
 /// Linear factors of a primitive polynomial found from exact roots.

@@ -79,6 +79,6 @@ mod tests {
         assert_eq!(sqrt(&MPoly::constant(rat(9, 4))), Some(MPoly::constant(rat(3, 2))));
         assert_eq!(sqrt(&MPoly::constant(int(-4))), None);
         assert_eq!(sqrt(&MPoly::constant(int(2))), None);
-        assert!(rational_sqrt(&Q::zero()).is_some());
+        assert!(rational_sqrt(&int(0)).is_some());
     }
 }
