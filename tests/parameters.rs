@@ -173,7 +173,15 @@ fn bar_on_three_springs_divergence_in_lowest_terms() {
         cf.roots_text("q", &m.symbols),
         ["q = 2*K*(a^2 + a*b + b^2)/(S*C*(a - b + 3*d))"]
     );
-    assert_eq!(format!("{}", cf.factorization.content.to_text(&m.symbols)), "K");
+    assert_eq!(cf.factorization.content.to_text(&m.symbols), "K");
+    assert_eq!(
+        cf.factorization.to_text("q", &m.symbols),
+        "-K*(S*C*(a - b + 3*d)*q - 2*K*(a^2 + a*b + b^2))"
+    );
+    assert_eq!(
+        cf.factorization.to_latex("q", &m.symbols),
+        "-K \\left(S C \\left(a - b + 3 d\\right) q - 2 K \\left(a^{2} + a b + b^{2}\\right)\\right)"
+    );
     assert!(cf.roots_latex("q", &m.symbols)[0].starts_with("q = \\frac{2 K \\left(a^{2} + a b + b^{2}\\right)}"));
     let text = aeropoly::report::text::report(&m, &a);
     assert!(text.contains("q = 2*K*(a^2 + a*b + b^2)/(S*C*(a - b + 3*d))"), "{text}");

@@ -479,23 +479,57 @@ impl RootExpr {
     }
 }
 
-/// A factor's text with its constant term unbracketed: `R*qbar - R + 1`.
+/// A factor's text with each coefficient shown factored (rational and
+/// monomial content pulled out) and the constant term unbracketed:
+/// `S*C*(a - b + 3*d)*q - 2*K*(a^2 + a*b + b^2)`, `R*qbar - R + 1`.
 fn factor_body(p: &ParamPoly, var: &str, syms: &Symbols, style: Style) -> String {
-    let mut coeffs = p.coeffs().to_vec();
-    let c0 = std::mem::take(&mut coeffs[0]);
-    let head = UPoly::new(coeffs);
-    let head = match style {
-        Style::Text => head.to_text(var, syms),
-        Style::Latex => head.to_latex(var, syms),
+    let v = match style {
+        Style::Text => var.to_string(),
+        Style::Latex => latex_symbol(var),
     };
-    if c0.is_zero() {
-        return head;
+    let mut pieces: Vec<String> = Vec::new();
+    for (i, c) in p.coeffs().iter().enumerate().rev() {
+        if c.is_zero() {
+            continue;
+        }
+        let power = match (i, style) {
+            (0, _) => String::new(),
+            (1, _) => v.clone(),
+            (_, Style::Text) => format!("{v}^{i}"),
+            (_, Style::Latex) => format!("{v}^{{{i}}}"),
+        };
+        let (text, product) = factored_mpoly(c, syms, style);
+        // A constant term that only factors as −(sum) reads better expanded.
+        let (text, product) = if i == 0 && (!product || text.starts_with("-(") || text.starts_with("-\\left(")) {
+            (mpoly(c, syms, style), true)
+        } else {
+            (text, product)
+        };
+        pieces.push(if i == 0 {
+            text
+        } else if c.len() == 1 && (text == "1" || text == "-1") {
+            format!("{}{power}", if text == "-1" { "-" } else { "" })
+        } else if product {
+            format!("{text}{}{power}", times(style))
+        } else {
+            format!("{}{}{power}", paren(&text, style), times(style))
+        });
     }
-    let tail = mpoly(&c0, syms, style);
-    match tail.strip_prefix('-') {
-        Some(t) => format!("{head} - {t}"),
-        None => format!("{head} + {tail}"),
+    let mut out = String::new();
+    for (k, piece) in pieces.iter().enumerate() {
+        match (k, piece.strip_prefix('-')) {
+            (0, _) => out.push_str(piece),
+            (_, Some(rest)) => {
+                out.push_str(" - ");
+                out.push_str(rest);
+            }
+            (_, None) => {
+                out.push_str(" + ");
+                out.push_str(piece);
+            }
+        }
     }
+    out
 }
 
 impl Factorization {
