@@ -267,6 +267,20 @@ fn cli_reports_critical_values_in_json_and_sweeps_and_maps() {
     // Outputs' reversal: the aileron with the (otherwise fixed) model made free.
     let o = aeropoly(&["sweep", "--example", "twist_feedback", "--param", "x=0..1"]);
     assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`x` is not a free symbol of the model (free: k)"));
+    let o = aeropoly(&["sweep", "--example", "bar_three_springs", "--param", "a=0..1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("bind them with --set"));
+    let o = aeropoly(&[
+        "sweep",
+        "--example",
+        "twist_feedback",
+        "--param",
+        "k=0..1",
+        "--steps",
+        "0",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
     let o = aeropoly(&[
         "map",
         "--example",
@@ -342,6 +356,27 @@ proptest! {
         prop_assert!(a.exact_div(&d).is_some_and(|q| q.mul(&d) == a));
         prop_assert!(b.exact_div(&d).is_some_and(|q| q.mul(&d) == b));
         prop_assert!(d.exact_div(&f).is_some_and(|q| q.mul(&f) == d));
+    }
+
+    #[test]
+    fn fast_path_agrees_with_the_exact_path(e in proptest::collection::vec(-3i64..=3, 16), p in -20i64..=20) {
+        // K = K0 + p·K1 − q̄·(A0 + p·A1), small integer matrices; p = value/4.
+        let entry = |i: usize| format!("\"{} + ({})*p - ({})*qbar - ({})*p*qbar\"", e[i], e[4 + i], e[8 + i] + i64::from(i % 3 == 0), e[12 + i]);
+        let src = format!(
+            "dofs = [\"a\", \"b\"]\nfree = [\"p\"]\nstiffness = [[{}, {}], [{}, {}]]\n",
+            entry(0), entry(1), entry(2), entry(3)
+        );
+        let m = parse_model(&src, &Default::default()).unwrap();
+        let s = Sweeper::new(&m, false);
+        let v = vec![rat(p, 4)];
+        let (fast, exact) = (s.point(&v), s.exact(&v));
+        prop_assert_eq!(fast.complex_pairs, exact.complex_pairs, "{}", src);
+        prop_assert_eq!(fast.roots.len(), exact.roots.len(), "{}", src);
+        for ((a, ca), (b, cb)) in fast.roots.iter().zip(&exact.roots) {
+            prop_assert_eq!(ca, cb, "{}", src);
+            prop_assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0));
+        }
+        prop_assert_eq!(fast.divergence.is_some(), exact.divergence.is_some());
     }
 
     #[test]

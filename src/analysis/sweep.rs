@@ -117,7 +117,7 @@ fn low_degree_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
             if r1 < r2 { vec![r1, r2] } else { vec![r2, r1] }
         }
     };
-    Some((roots, 0))
+    roots.iter().all(|r| r.is_finite()).then_some((roots, 0))
 }
 
 /// The stability index just below and just above a simple root r of

@@ -30,7 +30,7 @@ pub fn parse_range(s: &str) -> Result<(String, Q, Q), String> {
 }
 
 /// The most points one run may ask for.
-const MAX_POINTS: usize = 10_000_000;
+const MAX_POINTS: usize = 2_000_000;
 
 /// Sweep output formats.
 #[derive(Clone, Copy, ValueEnum)]
