@@ -361,7 +361,7 @@ proptest! {
     #[test]
     fn fast_path_agrees_with_the_exact_path(e in proptest::collection::vec(-3i64..=3, 16), p in -20i64..=20) {
         // K = K0 + p·K1 − q̄·(A0 + p·A1), small integer matrices; p = value/4.
-        let entry = |i: usize| format!("\"{} + ({})*p - ({})*qbar - ({})*p*qbar\"", e[i], e[4 + i], e[8 + i] + i64::from(i % 3 == 0), e[12 + i]);
+        let entry = |i: usize| format!("\"{} + ({})*p - ({})*qbar - ({})*p*qbar\"", e[i], e[4 + i], e[8 + i] + i64::from(i.is_multiple_of(3)), e[12 + i]);
         let src = format!(
             "dofs = [\"a\", \"b\"]\nfree = [\"p\"]\nstiffness = [[{}, {}], [{}, {}]]\n",
             entry(0), entry(1), entry(2), entry(3)
