@@ -156,6 +156,19 @@ pub fn critical_values(delta: &ParamPoly, parameter: &str, angle: bool) -> Vec<C
     out
 }
 
+/// Polynomials with more terms than this (over all coefficients) get no
+/// closed form: the multivariate gcd's cost grows quickly and the result
+/// would not be readable anyway.
+const MAX_CLOSED_FORM_TERMS: usize = 300;
+
+fn bounded_closed_form(p: &ParamPoly) -> Option<ClosedForm> {
+    let terms: usize = p.coeffs().iter().map(MPoly::len).sum();
+    if terms > MAX_CLOSED_FORM_TERMS {
+        return None;
+    }
+    closed_form(p)
+}
+
 /// Closed forms of Δ and the output numerators, and critical values when
 /// exactly one symbol is free.
 pub fn symbolic_analysis(model: &Model, a: &Analysis, options: &AnalysisOptions) -> SymbolicAnalysis {
@@ -170,11 +183,11 @@ pub fn symbolic_analysis(model: &Model, a: &Analysis, options: &AnalysisOptions)
         Vec::new()
     };
     SymbolicAnalysis {
-        characteristic: closed_form(&a.characteristic),
+        characteristic: bounded_closed_form(&a.characteristic),
         outputs: a
             .outputs
             .iter()
-            .filter_map(|o| Some((o.name.clone(), closed_form(&o.numerator)?)))
+            .filter_map(|o| Some((o.name.clone(), bounded_closed_form(&o.numerator)?)))
             .collect(),
         critical,
     }

@@ -56,7 +56,10 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             let factored = c
                 .closed_form
                 .as_ref()
-                .filter(|cf| cf.factorization.is_informative())
+                .filter(|cf| {
+                    let unit = cf.factorization.unit.clone();
+                    cf.factorization.is_informative() || (unit.clone() * unit) != num_traits::One::one()
+                })
                 .map(|cf| format!(" = {}", cf.factorization.to_text(p, &psyms)))
                 .unwrap_or_default();
             let _ = writeln!(o, "  {} — {}{factored}", c.kind.describe(), pp.to_text(p, &psyms));
