@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
 use cli::analyze::AnalyzeArgs;
+use cli::sweep::{MapArgs, SweepArgs};
 
 #[derive(Parser)]
 #[command(
@@ -43,6 +44,10 @@ enum Command {
     Equilibria(cli::equilibria::EquilibriaArgs),
     /// Thin-aerofoil flap coefficients for a flap-to-chord ratio.
     Flap(cli::flap::FlapArgs),
+    /// Sweep one free parameter: roots, classes, divergence and reversal per value.
+    Sweep(SweepArgs),
+    /// Divergence on a grid of two free parameters, as CSV.
+    Map(MapArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
@@ -55,6 +60,8 @@ fn run(cli: Cli) -> Result<String, InputError> {
         Some(Command::Frequencies(a)) => cli::frequencies::run(a),
         Some(Command::Equilibria(a)) => cli::equilibria::run(a),
         Some(Command::Flap(a)) => cli::flap::run(a),
+        Some(Command::Sweep(args)) => cli::sweep::run(args),
+        Some(Command::Map(args)) => cli::sweep::run_map(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

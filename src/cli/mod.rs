@@ -9,6 +9,7 @@ pub mod flap;
 pub mod frequencies;
 pub mod matchpoint;
 pub mod model_args;
+pub mod sweep;
 
 use std::path::Path;
 

@@ -3,6 +3,7 @@
 
 pub mod json;
 pub mod physics;
+pub mod symbolic;
 pub mod text;
 
 use num_bigint::BigInt;
