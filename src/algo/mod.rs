@@ -3,9 +3,11 @@
 
 pub mod bounds;
 pub mod descartes;
+mod fixed_eval;
 pub mod rational_roots;
 pub mod real_roots;
 pub mod refine;
+pub mod separators;
 pub mod squarefree;
 pub mod sturm;
 
@@ -13,6 +15,7 @@ pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
 pub use descartes::{Isolated, isolate_real_roots};
 pub use rational_roots::simplest_rational_between;
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
-pub use refine::{DEFAULT_BITS, refine_root, sign_at};
+pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};
+pub use separators::real_roots_from_approximations;
 pub use squarefree::{SquareFreeFactor, square_free_decomposition, square_free_part};
 pub use sturm::{sturm_count, sturm_count_all};

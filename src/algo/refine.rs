@@ -56,6 +56,28 @@ pub fn sign_at(p: &UPoly<Q>, x: &Q) -> Ordering {
     if p.lead().is_negative() { s.reverse() } else { s }
 }
 
+/// The exact signs of `p` at each point (the primitive part is taken once).
+///
+/// ```
+/// use std::cmp::Ordering;
+/// use aeropoly::{algo::signs_at, domain::int, poly::UPoly};
+/// let p = UPoly::from_ints(&[-2, 0, 1]);
+/// assert_eq!(signs_at(&p, &[int(0), int(2)]), vec![Ordering::Less, Ordering::Greater]);
+/// ```
+pub fn signs_at(p: &UPoly<Q>, xs: &[Q]) -> Vec<Ordering> {
+    if p.is_zero() {
+        return vec![Ordering::Equal; xs.len()];
+    }
+    let a = p.primitive_ints();
+    let flip = p.lead().is_negative();
+    xs.iter()
+        .map(|x| {
+            let s = sign_at_ints(&a, x);
+            if flip { s.reverse() } else { s }
+        })
+        .collect()
+}
+
 /// Refines an isolating interval of `p` until
 /// `hi − lo ≤ 2^{−bits}·min(|lo|, |hi|)` with `lo`, `hi` of one strict sign.
 ///
@@ -294,8 +316,25 @@ fn stopped(ml: &BigInt, mh: &BigInt, s: u64, stop: Stop) -> bool {
     }
 }
 
-/// `2^{sn}·f(m/2^s) = Σ aᵢ mⁱ 2^{s(n−i)}`, which has the sign of `f(m/2^s)`.
+/// `2^{sn}·f(m/2^s)` with its exact sign and its magnitude to a few bits (the
+/// secant guesses of QIR need no more): by certified fixed-point evaluation
+/// ([`super::fixed_eval`]) when that is much cheaper, else exactly.
 pub(crate) fn eval_dyadic(a: &[BigInt], m: &BigInt, s: u64) -> BigInt {
+    let n = (a.len().saturating_sub(1)) as u64;
+    let coeff_bits = a.iter().map(BigInt::bits).max().unwrap_or(0);
+    let l = (m.bits() as i64 - s as i64).max(0) as u64;
+    let mut w = coeff_bits + n * l + 96;
+    while 2 * (w + coeff_bits) < s * n {
+        if let Some(v) = super::fixed_eval::fixed_point_value(a, m, s, w) {
+            return v << (s * n - w) as usize;
+        }
+        w *= 4;
+    }
+    eval_dyadic_exact(a, m, s)
+}
+
+/// `2^{sn}·f(m/2^s) = Σ aᵢ mⁱ 2^{s(n−i)}`, exactly.
+pub(crate) fn eval_dyadic_exact(a: &[BigInt], m: &BigInt, s: u64) -> BigInt {
     let Some(n) = a.len().checked_sub(1) else {
         return BigInt::zero();
     };

@@ -8,6 +8,7 @@
 //! comes with the exact rational bracket that proves it.
 
 mod check;
+mod fast;
 mod modes;
 mod stability;
 
@@ -19,9 +20,9 @@ pub use check::{Check, CheckStatus, check_expected};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
 
-use crate::algo::{RealRoot, real_roots, real_roots_with_precision};
+use crate::algo::{Isolated, RealRoot, real_roots, real_roots_with_precision, refine_root};
 use crate::domain::Q;
-use crate::matrix::{Matrix, determinant, solve};
+use crate::matrix::{Matrix, determinant, determinant_auto, solve};
 use crate::model::Model;
 use crate::numeric::{ComplexRoot, complex_roots, q_to_f64};
 use crate::poly::{MPoly, UPoly};
@@ -332,7 +333,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
                 })
                 .collect();
             if rhs.is_empty() {
-                (to_param(&determinant(k)), Some(Vec::new()))
+                (to_param(&determinant_auto(k)), Some(Vec::new()))
             } else {
                 match solve(k, &rhs) {
                     Some((d, nums)) => (
@@ -376,9 +377,10 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     };
 
     // K_S singular: a rigid-body freedom.
+    // With K = K_S − q̄ K_A, det K_S = Δ(0) unless Δ ≡ 0.
     if let Some((ks, _)) = &model.parts
         && let Some(ksq) = constant_matrix(ks)
-        && determinant(&ksq).is_zero()
+        && (if singular { determinant_auto(&ksq.map(|c| UPoly::constant(c.clone()))).is_zero() } else { characteristic.coeff(0).is_zero() })
     {
         warnings.push(
             "the structural matrix K_S is singular (a rigid-body freedom: the structure is not restrained)".to_string(),
@@ -480,11 +482,11 @@ fn characteristic_roots(
     options: &AnalysisOptions,
     warnings: &mut Vec<String>,
 ) -> RootAnalysis {
-    let raw = real_roots(delta);
     let parts: Option<(Matrix<Q>, Matrix<Q>)> = model
         .parts
         .as_ref()
         .and_then(|(ks, ka)| Some((constant_matrix(ks)?, constant_matrix(ka)?)));
+    let raw = fast::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta));
     let ix = stability_indices(k, parts.as_ref().map(|(a, b)| (a, b)), delta, &raw);
     if !stability::check_signs(delta, &ix.samples, &ix.intervals) {
         warnings.push("internal check failed: sign Δ ≠ (−1)^index on some interval; please report this model".into());
@@ -536,10 +538,21 @@ fn characteristic_roots(
         .collect();
     if !wanted.is_empty() {
         // A second, much tighter refinement for the modes of irrational roots.
-        let tight = if raw.iter().any(|r| r.exact.is_none()) {
-            real_roots_with_precision(delta, 200)
-        } else {
+        // Large models refine only the wanted (simple) roots' brackets.
+        let tight = if raw.iter().all(|r| r.exact.is_some()) {
             raw.clone()
+        } else if n > options.all_modes_up_to && wanted.iter().all(|&i| raw[i].multiplicity == 1) {
+            let mut t = raw.clone();
+            for &i in &wanted {
+                match refine_root(delta, &raw[i].lo, &raw[i].hi, 200) {
+                    Some(Isolated::Open(lo, hi)) => (t[i].lo, t[i].hi) = (lo, hi),
+                    Some(Isolated::Exact(x)) => (t[i].lo, t[i].hi) = (x.clone(), x),
+                    None => {}
+                }
+            }
+            t
+        } else {
+            real_roots_with_precision(delta, 200)
         };
         for i in wanted {
             let mode = match &raw[i].exact {
@@ -579,7 +592,12 @@ fn characteristic_roots(
         .collect();
     RootAnalysis {
         real,
-        complex: complex_roots(delta),
+        // The exact count says when every root is real: no float search then.
+        complex: if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
+            Vec::new()
+        } else {
+            complex_roots(delta)
+        },
         intervals,
         index_method,
         divergence,

@@ -25,7 +25,8 @@ use std::cmp::Ordering;
 use num_traits::{Signed, Zero};
 
 use crate::algo::{
-    RealRoot, count_real_roots_in, root_bound_log2, sign_at, simplest_rational_between, square_free_decomposition,
+    RealRoot, count_real_roots_in, root_bound_log2, sign_at, signs_at, simplest_rational_between,
+    square_free_decomposition,
 };
 use crate::domain::Q;
 use crate::matrix::{Matrix, charpoly, symmetric_inertia};
@@ -236,8 +237,8 @@ pub fn stability_indices(
 
 /// sign Δ(s) = (−1)^index at every sample point.
 pub fn check_signs(delta: &UPoly<Q>, samples: &[Q], idx: &[usize]) -> bool {
-    samples.iter().zip(idx).all(|(s, &i)| {
+    signs_at(delta, samples).into_iter().zip(idx).all(|(s, &i)| {
         let expect = if i % 2 == 0 { Ordering::Greater } else { Ordering::Less };
-        sign_at(delta, s) == expect
+        s == expect
     })
 }

@@ -2,13 +2,21 @@
 //! the exact algorithms on them: Bareiss determinant, fraction-free solve,
 //! characteristic polynomial, inertia and null space over ℚ.
 
+mod banded;
 mod bareiss;
 mod charpoly;
+mod dispatch;
 mod inertia;
+mod intpoly;
+mod modular;
 mod nullspace;
+mod zp;
 
 pub use bareiss::{determinant, solve};
+pub use banded::{determinant_tridiagonal, is_tridiagonal};
 pub use charpoly::charpoly;
+pub use dispatch::{BAREISS_MAX, DetMethod, determinant_auto, determinant_with};
+pub use modular::{PerPrime, determinant_modular};
 pub use inertia::{Inertia, symmetric_inertia};
 pub use nullspace::null_space;
 

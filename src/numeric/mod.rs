@@ -4,6 +4,8 @@
 
 pub mod complex_roots;
 pub mod float;
+pub mod pencil;
 
 pub use complex_roots::{ComplexRoot, complex_roots};
 pub use float::{f64_to_q, q_to_f64};
+pub use pencil::pencil_real_eigenvalues;

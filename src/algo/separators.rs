@@ -1,0 +1,113 @@
+//! Real-root isolation from approximate roots, certified by exact signs.
+//!
+//! Given a polynomial `p` of degree d and d ascending approximations
+//! `r₁ < … < r_d` (from anywhere: floating-point eigenvalues, say), take the
+//! separating points `s₀ < r₁ < s₁ < … < r_d < s_d` (midpoints, and points
+//! beyond the ends). If the exact signs of `p` at the `sᵢ` are non-zero and
+//! alternate, each `(s_{i−1}, sᵢ)` holds a root by the intermediate value
+//! theorem; d intervals, d roots at most: each holds exactly one, all roots
+//! are real and simple. This is the certificate; the approximations only
+//! suggest where to look, so wrong ones make it fail (`None`), never lie.
+//!
+//! Each bracket is then shrunk to `r ± 2^{−k}|r|` when exact signs confirm
+//! that, tested for a rational root (the rational root theorem, as in
+//! [`super::real_roots`]), and refined by quadratic interval refinement ([`super::refine`]).
+//! O(d) exact evaluations instead of a Descartes bisection tree; the caller
+//! falls back to Descartes when certification fails.
+
+use std::cmp::Ordering;
+
+use num_bigint::BigInt;
+use num_traits::{Signed, Zero};
+
+use super::descartes::Isolated;
+use super::rational_roots::exact_if_rational;
+use super::real_roots::RealRoot;
+use super::refine::{Stop, refine_ints, sign_at_ints};
+use crate::domain::Q;
+use crate::poly::UPoly;
+
+/// All real roots of `p` from `approx` (ascending, as many as the degree),
+/// certified and refined to `bits` relative; `None` when the signs do not
+/// certify them (then use [`super::real_roots_with_precision`]).
+///
+/// ```
+/// use aeropoly::algo::real_roots_from_approximations;
+/// use aeropoly::domain::{int, rat};
+/// use aeropoly::poly::UPoly;
+/// let p = UPoly::from_ints(&[-3, 18, -18, 4]); // roots ≈ 0.2079, 1.1471, 3.1450
+/// let r = real_roots_from_approximations(&p, &[rat(2, 10), rat(115, 100), rat(314, 100)], 60).unwrap();
+/// assert_eq!(r.len(), 3);
+/// assert!(r[0].lo < rat(2079, 10000) + rat(1, 10000) && r[0].hi > rat(2079, 10000) - rat(1, 10000));
+/// // Approximations that do not separate the roots are refused.
+/// assert!(real_roots_from_approximations(&p, &[int(0), int(1), int(2)], 60).is_none());
+/// ```
+pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> Option<Vec<RealRoot>> {
+    let d = p.degree()?;
+    if d == 0 || approx.len() != d || approx.windows(2).any(|w| w[0] >= w[1]) {
+        return None;
+    }
+    let a = p.primitive_ints();
+    let one = Q::from_integer(BigInt::from(1));
+    let mut seps = Vec::with_capacity(d + 1);
+    let first_gap = if d > 1 { &approx[1] - &approx[0] } else { one.clone() };
+    let last_gap = if d > 1 { &approx[d - 1] - &approx[d - 2] } else { one };
+    seps.push(&approx[0] - first_gap);
+    for w in approx.windows(2) {
+        seps.push(dyadic_between(&w[0], &w[1]));
+    }
+    seps.push(&approx[d - 1] + last_gap);
+    let signs: Vec<Ordering> = seps.iter().map(|s| sign_at_ints(&a, s)).collect();
+    if signs.iter().any(|s| s.is_eq()) || signs.windows(2).any(|w| w[0] == w[1]) {
+        return None;
+    }
+    let mut out = Vec::with_capacity(d);
+    for i in 0..d {
+        let (mut lo, mut hi) = (seps[i].clone(), seps[i + 1].clone());
+        let r = &approx[i];
+        // Tighten around the approximation: relative widths 2⁻⁴⁴, 2⁻³⁰, 2⁻¹⁶.
+        for k in [44u32, 30, 16] {
+            if r.is_zero() {
+                break;
+            }
+            let w = r.abs() / Q::from_integer(BigInt::from(1u64) << k);
+            let (l, h) = (r - &w, r + &w);
+            if l > lo && h < hi && sign_at_ints(&a, &l) == signs[i] && sign_at_ints(&a, &h) == signs[i + 1] {
+                (lo, hi) = (l, h);
+                break;
+            }
+        }
+        let iso = match exact_if_rational(&a, &lo, &hi) {
+            Isolated::Open(l, h) => refine_ints(&a, &l, &h, Stop::Relative(bits)),
+            exact => Some(exact),
+        };
+        let root = match iso {
+            Some(Isolated::Exact(x)) => RealRoot {
+                lo: x.clone(),
+                hi: x.clone(),
+                exact: Some(x),
+                multiplicity: 1,
+            },
+            Some(Isolated::Open(l, h)) => RealRoot {
+                lo: l,
+                hi: h,
+                exact: None,
+                multiplicity: 1,
+            },
+            None => return None,
+        };
+        out.push(root);
+    }
+    Some(out)
+}
+
+/// A short dyadic rational strictly between `a < b` (the midpoint if none shorter).
+fn dyadic_between(a: &Q, b: &Q) -> Q {
+    let w = b - a;
+    // 2^{−s} ≤ w/4: round the midpoint to a multiple of 2^{−s}.
+    let s = (w.denom().bits() as i64 - w.numer().bits() as i64 + 3).max(0) as usize;
+    let scale = Q::from_integer(BigInt::from(1) << s);
+    let mid = (a + b) / Q::from_integer(BigInt::from(2));
+    let m = (&mid * &scale).round() / scale;
+    if &m > a && &m < b { m } else { mid }
+}

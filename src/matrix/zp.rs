@@ -1,0 +1,193 @@
+//! Arithmetic in ℤ/pℤ for word-size primes p < 2⁶², in Montgomery form
+//! (P. L. Montgomery, *Modular multiplication without trial division*,
+//! Math. Comp. 44, 1985): a residue `a` is stored as `aR mod p` with
+//! `R = 2⁶⁴`, and `REDC(T) = T·R⁻¹ mod p` replaces the division of a
+//! 128-bit product by two multiplications. Primes come from a deterministic
+//! Miller–Rabin test (the first twelve prime bases are exact below 3.3·10²⁴).
+
+use num_bigint::{BigInt, Sign};
+
+/// The prime field ℤ/pℤ with residues in Montgomery form.
+#[derive(Clone, Copy, Debug)]
+pub struct Zp {
+    /// The prime.
+    pub p: u64,
+    /// −p⁻¹ mod 2⁶⁴.
+    ninv: u64,
+    /// R² mod p.
+    r2: u64,
+}
+
+impl Zp {
+    /// The field for an odd prime `p < 2⁶²`.
+    pub fn new(p: u64) -> Self {
+        debug_assert!(p % 2 == 1 && p < 1 << 62);
+        // Newton iteration for p⁻¹ mod 2⁶⁴ (each step doubles the correct bits).
+        let mut inv: u64 = 1;
+        for _ in 0..6 {
+            inv = inv.wrapping_mul(2u64.wrapping_sub(p.wrapping_mul(inv)));
+        }
+        let r = (u128::from(u64::MAX) % u128::from(p) + 1) % u128::from(p);
+        let r2 = ((r * r) % u128::from(p)) as u64;
+        Zp {
+            p,
+            ninv: inv.wrapping_neg(),
+            r2,
+        }
+    }
+
+    #[inline]
+    fn redc(&self, t: u128) -> u64 {
+        let m = (t as u64).wrapping_mul(self.ninv);
+        let s = ((t + u128::from(m) * u128::from(self.p)) >> 64) as u64;
+        if s >= self.p { s - self.p } else { s }
+    }
+
+    /// `a·b` (both in Montgomery form).
+    #[inline]
+    pub fn mul(&self, a: u64, b: u64) -> u64 {
+        self.redc(u128::from(a) * u128::from(b))
+    }
+
+    /// `a + b`.
+    #[inline]
+    pub fn add(&self, a: u64, b: u64) -> u64 {
+        let s = a + b;
+        if s >= self.p { s - self.p } else { s }
+    }
+
+    /// `a − b`.
+    #[inline]
+    pub fn sub(&self, a: u64, b: u64) -> u64 {
+        if a >= b { a - b } else { a + self.p - b }
+    }
+
+    /// `−a`.
+    #[inline]
+    pub fn neg(&self, a: u64) -> u64 {
+        if a == 0 { 0 } else { self.p - a }
+    }
+
+    /// The Montgomery form of the ordinary residue `a < p`.
+    #[inline]
+    pub fn to_mont(&self, a: u64) -> u64 {
+        self.mul(a, self.r2)
+    }
+
+    /// The ordinary residue of a Montgomery form.
+    #[inline]
+    pub fn from_mont(&self, a: u64) -> u64 {
+        self.redc(u128::from(a))
+    }
+
+    /// The Montgomery form of the integer `x mod p`.
+    pub fn from_bigint(&self, x: &BigInt) -> u64 {
+        let p = u128::from(self.p);
+        let (sign, digits) = x.to_u64_digits();
+        let r = digits.iter().rev().fold(0u128, |r, &d| ((r << 64) | u128::from(d)) % p) as u64;
+        let r = if sign == Sign::Minus && r != 0 { self.p - r } else { r };
+        self.to_mont(r)
+    }
+
+    /// The Montgomery form of the small integer `k` (|k| < p).
+    pub fn from_i64(&self, k: i64) -> u64 {
+        let r = k.unsigned_abs() % self.p;
+        let r = if k < 0 && r != 0 { self.p - r } else { r };
+        self.to_mont(r)
+    }
+
+    /// `a^e`.
+    pub fn pow(&self, a: u64, mut e: u64) -> u64 {
+        let mut base = a;
+        let mut acc = self.to_mont(1);
+        while e > 0 {
+            if e & 1 == 1 {
+                acc = self.mul(acc, base);
+            }
+            base = self.mul(base, base);
+            e >>= 1;
+        }
+        acc
+    }
+
+    /// `a⁻¹` for `a ≠ 0` (Fermat).
+    pub fn inv(&self, a: u64) -> u64 {
+        self.pow(a, self.p - 2)
+    }
+
+    /// The Montgomery form of one.
+    pub fn one(&self) -> u64 {
+        self.to_mont(1)
+    }
+}
+
+fn mul_mod(a: u64, b: u64, m: u64) -> u64 {
+    ((u128::from(a) * u128::from(b)) % u128::from(m)) as u64
+}
+
+fn pow_mod(mut a: u64, mut e: u64, m: u64) -> u64 {
+    let mut r = 1u64;
+    while e > 0 {
+        if e & 1 == 1 {
+            r = mul_mod(r, a, m);
+        }
+        a = mul_mod(a, a, m);
+        e >>= 1;
+    }
+    r
+}
+
+/// Deterministic primality for 64-bit integers (Miller–Rabin, first twelve prime bases).
+pub fn is_prime(n: u64) -> bool {
+    if n < 2 {
+        return false;
+    }
+    const BASES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
+    for &b in &BASES {
+        if n % b == 0 {
+            return n == b;
+        }
+    }
+    let s = (n - 1).trailing_zeros();
+    let d = (n - 1) >> s;
+    'bases: for &a in &BASES {
+        let mut x = pow_mod(a, d, n);
+        if x == 1 || x == n - 1 {
+            continue;
+        }
+        for _ in 1..s {
+            x = mul_mod(x, x, n);
+            if x == n - 1 {
+                continue 'bases;
+            }
+        }
+        return false;
+    }
+    true
+}
+
+/// The primes below 2⁶², largest first.
+pub fn primes() -> impl Iterator<Item = u64> {
+    ((1u64 << 61)..(1u64 << 62)).rev().filter(|&n| n % 2 == 1 && is_prime(n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn field_laws_at_a_large_prime() {
+        let p = primes().next().unwrap();
+        assert_eq!(p, (1u64 << 62) - 57);
+        let f = Zp::new(p);
+        let a = f.from_i64(-12345);
+        let b = f.from_bigint(&(BigInt::from(10).pow(40u32)));
+        assert_eq!(f.mul(a, f.inv(a)), f.one());
+        let ab = f.from_mont(f.mul(a, b));
+        let expect = ((BigInt::from(-12345) * BigInt::from(10).pow(40u32)) % BigInt::from(p) + BigInt::from(p))
+            % BigInt::from(p);
+        assert_eq!(BigInt::from(ab), expect);
+        assert_eq!(f.add(a, f.neg(a)), 0);
+        assert!(is_prime(1_000_000_007) && !is_prime(1_000_000_007 * 3));
+    }
+}
