@@ -8,3 +8,4 @@ pub mod model;
 pub mod numeric;
 pub mod poly;
 pub mod report;
+pub mod workloads;

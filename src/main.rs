@@ -31,12 +31,15 @@ enum Command {
     Analyze(AnalyzeArgs),
     /// List the built-in example models.
     Examples,
+    /// Time the benchmark workloads (chain, dense, textbook suite) against the reference figures.
+    Bench(cli::bench::BenchArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
         None => cli::analyze::run(AnalyzeArgs::example(DEFAULT_EXAMPLE)),
         Some(Command::Analyze(args)) => cli::analyze::run(args),
+        Some(Command::Bench(args)) => cli::bench::run(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

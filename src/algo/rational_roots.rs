@@ -3,12 +3,12 @@
 //! If `u/v` (lowest terms) is a root of the primitive integer polynomial
 //! `aₙxⁿ + … + a₀`, then `v | aₙ` (and `u | a₀`) — the rational root theorem.
 //! Two distinct rationals with denominators at most `|aₙ|` differ by at least
-//! `1/aₙ²`, so once an isolating interval is narrower than `1/aₙ²` it contains
-//! at most one candidate, and that candidate is the *simplest* rational in the
-//! interval (the one of least denominator): it is found from the continued
-//! fraction expansions of the ends, i.e. by descending the Stern–Brocot tree
-//! (Graham, Knuth & Patashnik, *Concrete Mathematics*, §4.5), and tested
-//! exactly.
+//! `1/aₙ²`; better, every candidate is `k/|aₙ|` for an integer `k`, so once an
+//! isolating interval is narrower than `1/|aₙ|` it contains at most one
+//! candidate, `⌈lo·|aₙ|⌉/|aₙ|`, tested exactly. [`simplest_rational_between`]
+//! (the simplest rational of an interval, from the continued fraction
+//! expansions of the ends, i.e. the Stern–Brocot tree: Graham, Knuth &
+//! Patashnik, *Concrete Mathematics*, §4.5) serves sample points.
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -90,12 +90,19 @@ pub(crate) fn exact_if_rational(a: &[BigInt], lo: &Q, hi: &Q) -> Isolated {
     let Some(lead) = a.last() else {
         return Isolated::Open(lo.clone(), hi.clone());
     };
-    // |aₙ| < 2^ℓ, so a width ≤ 2^{−2ℓ−1} is below 1/aₙ².
-    let t = 2 * lead.bits() as i64 + 1;
-    let narrowed = refine_ints(a, lo, hi, Stop::Absolute(t)).unwrap_or_else(|| Isolated::Open(lo.clone(), hi.clone()));
+    // A rational root u/v has v | aₙ, so it is k/|aₙ| for an integer k; once the
+    // width is below 1/|aₙ| (|aₙ| < 2^ℓ: width ≤ 2^{−ℓ−1}) only k = ⌈lo·|aₙ|⌉ can be.
+    let t = lead.bits() as i64 + 1;
+    let narrow = (hi - lo) * Q::from_integer(BigInt::one() << t as usize) <= Q::one();
+    let narrowed = if narrow {
+        Isolated::Open(lo.clone(), hi.clone())
+    } else {
+        refine_ints(a, lo, hi, Stop::Absolute(t)).unwrap_or_else(|| Isolated::Open(lo.clone(), hi.clone()))
+    };
     match narrowed {
         Isolated::Open(l, h) => {
-            let r = simplest_rational_between(&l, &h);
+            let an = Q::from_integer(lead.abs());
+            let r = (&l * &an).ceil() / &an;
             if r > l && r < h && is_rational_root(a, &r) {
                 Isolated::Exact(r)
             } else {

@@ -10,7 +10,8 @@
 //! suggest where to look, so wrong ones make it fail (`None`), never lie.
 //!
 //! Each bracket is then shrunk to `r ± 2^{−k}|r|` when exact signs confirm
-//! that, tested for a rational root (the rational root theorem, as in
+//! that, shrunk again around one Newton step from `r` (the approximation has
+//! ~50 good bits, the step ~100; exact signs confirm or it is skipped), tested for a rational root (the rational root theorem, as in
 //! [`super::real_roots`]), and refined by quadratic interval refinement ([`super::refine`]).
 //! O(d) exact evaluations instead of a Descartes bisection tree; the caller
 //! falls back to Descartes when certification fails.
@@ -23,7 +24,7 @@ use num_traits::{Signed, Zero};
 use super::descartes::Isolated;
 use super::rational_roots::exact_if_rational;
 use super::real_roots::RealRoot;
-use super::refine::{Stop, refine_ints, sign_at_ints};
+use super::refine::{Stop, eval_dyadic, refine_ints, sign_at_ints};
 use crate::domain::Q;
 use crate::poly::UPoly;
 
@@ -48,6 +49,7 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
         return None;
     }
     let a = p.primitive_ints();
+    let da: Vec<BigInt> = a.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect();
     let one = Q::from_integer(BigInt::from(1));
     let mut seps = Vec::with_capacity(d + 1);
     let first_gap = if d > 1 { &approx[1] - &approx[0] } else { one.clone() };
@@ -77,7 +79,11 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
                 break;
             }
         }
+        if let Some((l, h)) = newton_bracket(&a, &da, r, bits, (&lo, &hi), (signs[i], signs[i + 1])) {
+            (lo, hi) = (l, h);
+        }
         let iso = match exact_if_rational(&a, &lo, &hi) {
+            Isolated::Open(l, h) if meets(&l, &h, bits) => Some(Isolated::Open(l, h)),
             Isolated::Open(l, h) => refine_ints(&a, &l, &h, Stop::Relative(bits)),
             exact => Some(exact),
         };
@@ -99,6 +105,52 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
         out.push(root);
     }
     Some(out)
+}
+
+/// One Newton step `r − f(r)/f′(r)` from the approximation (values by
+/// [`eval_dyadic`], exact in sign, a few bits short in magnitude — enough
+/// for a guess), then the bracket `r′ ± 2^{−bits−3}|r′|` if exact signs at its
+/// ends match the separators' and it lies inside `(lo, hi)`.
+fn newton_bracket(
+    a: &[BigInt],
+    da: &[BigInt],
+    r: &Q,
+    bits: u32,
+    (lo, hi): (&Q, &Q),
+    (slo, shi): (Ordering, Ordering),
+) -> Option<(Q, Q)> {
+    let s = r.denom().bits().saturating_sub(1);
+    if r.is_zero() || r.denom().trailing_zeros() != Some(s) {
+        return None;
+    }
+    let m = r.numer();
+    let v = eval_dyadic(a, m, s); // 2^{sn} f(r)
+    let dv = eval_dyadic(da, m, s); // 2^{s(n−1)} f′(r)
+    if dv.is_zero() {
+        return None;
+    }
+    let step = Q::new(v, dv << s as usize);
+    let r1 = r - step;
+    // Round r′ to a dyadic with bits + 8 significant bits beyond |r′|.
+    let k = (r1.denom().bits() as i64 - r1.numer().bits() as i64) + bits as i64 + 8;
+    let scale = Q::from_integer(BigInt::from(1) << k.max(0) as usize);
+    let r1 = (&r1 * &scale).round() / &scale;
+    let w = r1.abs() / Q::from_integer(BigInt::from(1) << (bits as usize + 3));
+    let (l, h) = (&r1 - &w, &r1 + &w);
+    (l.is_positive() == h.is_positive()
+        && &l > lo
+        && &h < hi
+        && sign_at_ints(a, &l) == slo
+        && sign_at_ints(a, &h) == shi)
+        .then_some((l, h))
+}
+
+/// The stopping rule of [`Stop::Relative`]: one strict sign, `h − l ≤ 2^{−bits}·min(|l|, |h|)`.
+fn meets(l: &Q, h: &Q, bits: u32) -> bool {
+    !l.is_zero()
+        && !h.is_zero()
+        && l.is_positive() == h.is_positive()
+        && (h - l) * Q::from_integer(BigInt::from(1) << bits as usize) <= l.abs().min(h.abs())
 }
 
 /// A short dyadic rational strictly between `a < b` (the midpoint if none shorter).

@@ -14,7 +14,7 @@ mod stability;
 
 use std::time::Instant;
 
-use num_traits::{Signed, Zero};
+use num_traits::Signed;
 
 pub use check::{Check, CheckStatus, check_expected};
 pub use modes::{Mode, Normalization, strain_energy};
@@ -380,7 +380,11 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     // With K = K_S − q̄ K_A, det K_S = Δ(0) unless Δ ≡ 0.
     if let Some((ks, _)) = &model.parts
         && let Some(ksq) = constant_matrix(ks)
-        && (if singular { determinant_auto(&ksq.map(|c| UPoly::constant(c.clone()))).is_zero() } else { characteristic.coeff(0).is_zero() })
+        && (if singular {
+            determinant_auto(&ksq.map(|c| UPoly::constant(c.clone()))).is_zero()
+        } else {
+            characteristic.coeff(0).is_zero()
+        })
     {
         warnings.push(
             "the structural matrix K_S is singular (a rigid-body freedom: the structure is not restrained)".to_string(),

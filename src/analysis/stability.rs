@@ -25,8 +25,7 @@ use std::cmp::Ordering;
 use num_traits::{Signed, Zero};
 
 use crate::algo::{
-    RealRoot, count_real_roots_in, root_bound_log2, sign_at, signs_at, simplest_rational_between,
-    square_free_decomposition,
+    RealRoot, count_real_roots_in, root_bound_log2, signs_at, simplest_rational_between, square_free_decomposition,
 };
 use crate::domain::Q;
 use crate::matrix::{Matrix, charpoly, symmetric_inertia};

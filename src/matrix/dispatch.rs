@@ -69,9 +69,7 @@ pub fn determinant_with(m: &Matrix<UPoly<Q>>, method: DetMethod) -> UPoly<Q> {
     match method {
         DetMethod::Auto => determinant_with(m, DetMethod::choose(m)),
         DetMethod::Bareiss => determinant(m),
-        DetMethod::Tridiagonal => {
-            determinant_tridiagonal(m).unwrap_or_else(|| determinant_modular(m, PerPrime::Auto))
-        }
+        DetMethod::Tridiagonal => determinant_tridiagonal(m).unwrap_or_else(|| determinant_modular(m, PerPrime::Auto)),
         DetMethod::Modular => determinant_modular(m, PerPrime::Auto),
         DetMethod::ModularEvaluation => determinant_modular(m, PerPrime::Evaluation),
     }

@@ -46,7 +46,11 @@ impl IntPolyMatrix {
 
     /// The largest entry degree (0 for a zero matrix).
     pub fn max_degree(&self) -> usize {
-        self.entries.iter().map(|e| e.len().saturating_sub(1)).max().unwrap_or(0)
+        self.entries
+            .iter()
+            .map(|e| e.len().saturating_sub(1))
+            .max()
+            .unwrap_or(0)
     }
 
     /// `Σᵢ maxⱼ deg Kᵢⱼ`: a bound on the degree of the determinant.

@@ -12,12 +12,12 @@ mod modular;
 mod nullspace;
 mod zp;
 
-pub use bareiss::{determinant, solve};
 pub use banded::{determinant_tridiagonal, is_tridiagonal};
+pub use bareiss::{determinant, solve};
 pub use charpoly::charpoly;
 pub use dispatch::{BAREISS_MAX, DetMethod, determinant_auto, determinant_with};
-pub use modular::{PerPrime, determinant_modular};
 pub use inertia::{Inertia, symmetric_inertia};
+pub use modular::{PerPrime, determinant_modular};
 pub use nullspace::null_space;
 
 use crate::domain::Ring;

@@ -74,7 +74,10 @@ pub fn determinant_modular(m: &Matrix<UPoly<Q>>, method: PerPrime) -> UPoly<Q> {
         modulus *= p;
     }
     let half = &modulus >> 1u32;
-    let coeffs = acc.into_iter().map(|c| if c > half { c - &modulus } else { c }).collect();
+    let coeffs = acc
+        .into_iter()
+        .map(|c| if c > half { c - &modulus } else { c })
+        .collect();
     k.unscale(coeffs)
 }
 
@@ -338,7 +341,11 @@ mod tests {
     #[test]
     fn singular_aerodynamic_matrix_and_shifts() {
         // K_A with a zero column, K_S singular at 0 too (forces a shift).
-        let k = lin(&[&[(0, -1), (2, 0), (1, -3)], &[(2, 0), (0, 0), (1, -1)], &[(1, 0), (1, 0), (0, 0)]]);
+        let k = lin(&[
+            &[(0, -1), (2, 0), (1, -3)],
+            &[(2, 0), (0, 0), (1, -1)],
+            &[(1, 0), (1, 0), (0, 0)],
+        ]);
         let b = determinant(&k);
         assert_eq!(determinant_modular(&k, PerPrime::Auto), b);
         assert_eq!(determinant_modular(&k, PerPrime::Evaluation), b);

@@ -168,7 +168,9 @@ pub fn is_prime(n: u64) -> bool {
 
 /// The primes below 2⁶², largest first.
 pub fn primes() -> impl Iterator<Item = u64> {
-    ((1u64 << 61)..(1u64 << 62)).rev().filter(|&n| n % 2 == 1 && is_prime(n))
+    ((1u64 << 61)..(1u64 << 62))
+        .rev()
+        .filter(|&n| n % 2 == 1 && is_prime(n))
 }
 
 #[cfg(test)]

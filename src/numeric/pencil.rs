@@ -42,10 +42,15 @@ fn congruence(a: &DMatrix<f64>, b: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 pub fn pencil_real_eigenvalues(ks: &Matrix<Q>, ka: &Matrix<Q>, count: usize) -> Option<Vec<f64>> {
     let (s, a) = (to_f64(ks), to_f64(ka));
     let sym = |m: &DMatrix<f64>| m.relative_eq(&m.transpose(), 0.0, 0.0);
-    let mut q: Vec<f64> = if sym(&s) && sym(&a) && let Some(c) = congruence(&a, &s) {
+    let mut q: Vec<f64> = if sym(&s)
+        && sym(&a)
+        && let Some(c) = congruence(&a, &s)
+    {
         let c = (&c + c.transpose()) * 0.5;
         c.symmetric_eigenvalues().iter().copied().collect()
-    } else if sym(&s) && let Some(c) = congruence(&s, &a) {
+    } else if sym(&s)
+        && let Some(c) = congruence(&s, &a)
+    {
         let mu: Vec<f64> = if sym(&a) {
             let c = (&c + c.transpose()) * 0.5;
             c.symmetric_eigenvalues().iter().copied().collect()
