@@ -37,8 +37,9 @@ pub struct Mode {
     pub nullity: usize,
 }
 
-/// Above this size the adjugate is too costly and f64 inverse iteration is used.
-const EXACT_MODE_LIMIT: usize = 40;
+/// Above this size the adjugate is too costly (a 30 × 30 fraction-free solve with
+/// 200-bit entries takes seconds) and f64 inverse iteration is used.
+const EXACT_MODE_LIMIT: usize = 12;
 
 fn normalise_exact(v: &[Q], how: Normalization) -> Option<Vec<Q>> {
     let pivot = match how {
