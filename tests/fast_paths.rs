@@ -21,11 +21,12 @@ fn random_poly_matrix(n: usize, deg: usize, rng: &mut SplitMix64, den: i64) -> M
 
 /// det K(t) over ℚ at d + 1 points determines Δ: the simple exact path for large n.
 fn check_by_evaluation(k: &Matrix<UPoly<Q>>, delta: &UPoly<Q>) {
-    let d = k.rows() * (0..k.rows())
-        .flat_map(|i| (0..k.rows()).map(move |j| (i, j)))
-        .map(|(i, j)| k.get(i, j).degree().unwrap_or(0))
-        .max()
-        .unwrap_or(0);
+    let d = k.rows()
+        * (0..k.rows())
+            .flat_map(|i| (0..k.rows()).map(move |j| (i, j)))
+            .map(|(i, j)| k.get(i, j).degree().unwrap_or(0))
+            .max()
+            .unwrap_or(0);
     for t in 0..=d as i64 {
         let x = rat(2 * t - d as i64, 3);
         let kt = k.map(|p| p.eval(&x));
@@ -128,7 +129,11 @@ fn chain_roots_match_the_closed_form() {
     for (k, r) in roots.real.iter().enumerate() {
         let s = ((2 * k + 1) as f64 * std::f64::consts::PI / (4 * n + 2) as f64).sin();
         let exact = 4.0 * s * s;
-        assert!(((r.root.value - exact) / exact).abs() < 1e-14, "root {k}: {} vs {exact}", r.root.value);
+        assert!(
+            ((r.root.value - exact) / exact).abs() < 1e-14,
+            "root {k}: {} vs {exact}",
+            r.root.value
+        );
     }
     let low = roots.real[0].root.value;
     assert!(((low - workloads::chain_lowest_root(n)) / low).abs() < 1e-14);
@@ -148,7 +153,13 @@ fn approximations_are_certified_or_refused() {
         .mul(&UPoly::from_ints(&[-1, 3]))
         .mul(&UPoly::from_ints(&[5, 2]))
         .mul(&UPoly::from_ints(&[-2, 0, 1]));
-    let approx = [rat(-5, 2), rat(-1414, 1000), rat(333, 1000), rat(1001, 1000), rat(1414, 1000)];
+    let approx = [
+        rat(-5, 2),
+        rat(-1414, 1000),
+        rat(333, 1000),
+        rat(1001, 1000),
+        rat(1414, 1000),
+    ];
     let r = real_roots_from_approximations(&p, &approx, 60).expect("certified");
     let slow = real_roots(&p);
     assert_eq!(r.len(), 5);
@@ -173,7 +184,10 @@ fn bench_command_runs_small_sizes_without_peers() {
         .expect("runs");
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("chain N=20") && text.contains("20/20 real roots"), "{text}");
+    assert!(
+        text.contains("chain N=20") && text.contains("20/20 real roots"),
+        "{text}"
+    );
     assert!(text.contains("dense n=10") && text.contains("textbook suite"));
     assert!(text.contains("peers not run"));
 }

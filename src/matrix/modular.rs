@@ -84,11 +84,11 @@ pub fn determinant_modular(m: &Matrix<UPoly<Q>>, method: PerPrime) -> UPoly<Q> {
 /// `x ← x + M·((r − x)·M⁻¹ mod p)` for each coefficient: then `x ≡ r (mod p)`
 /// and `x` is unchanged modulo `M`, with `0 ≤ x < M·p`.
 fn crt_step(acc: &mut [BigInt], modulus: &BigInt, r: &[u64], f: &Zp) {
-    let m_mod = f.from_bigint(modulus);
+    let m_mod = f.reduce(modulus);
     let m_inv = f.inv(m_mod);
     for (x, &ri) in acc.iter_mut().zip(r) {
-        let xm = f.from_bigint(x);
-        let t = f.from_mont(f.mul(f.sub(f.to_mont(ri), xm), m_inv));
+        let xm = f.reduce(x);
+        let t = f.leave(f.mul(f.sub(f.enter(ri), xm), m_inv));
         if t != 0 {
             *x += modulus * t;
         }
@@ -99,7 +99,7 @@ fn crt_step(acc: &mut [BigInt], modulus: &BigInt, r: &[u64], f: &Zp) {
 fn coefficient_matrix(k: &IntPolyMatrix, f: &Zp, deg: usize) -> Vec<u64> {
     k.entries
         .iter()
-        .map(|e| e.get(deg).map_or(0, |c| f.from_bigint(c)))
+        .map(|e| e.get(deg).map_or(0, |c| f.reduce(c)))
         .collect()
 }
 
@@ -257,7 +257,7 @@ fn pencil_det(k: &IntPolyMatrix, f: &Zp, d: usize) -> Option<Vec<u64>> {
     let a = coefficient_matrix(k, f, 0);
     let c = coefficient_matrix(k, f, 1);
     for s in 0..4u64 {
-        let sm = f.from_i64(s as i64);
+        let sm = f.small(s as i64);
         let mut as_ = a.clone();
         if s > 0 {
             for (x, &y) in as_.iter_mut().zip(&c) {
@@ -280,7 +280,7 @@ fn pencil_det(k: &IntPolyMatrix, f: &Zp, d: usize) -> Option<Vec<u64>> {
             .collect();
         taylor_shift_mod(&mut q, f.neg(sm), f);
         q.resize(d + 1, 0);
-        return Some(q.into_iter().map(|v| f.from_mont(v)).collect());
+        return Some(q.into_iter().map(|v| f.leave(v)).collect());
     }
     None
 }
@@ -291,9 +291,9 @@ fn eval_det(k: &IntPolyMatrix, f: &Zp, d: usize) -> Vec<u64> {
     let coeffs: Vec<Vec<u64>> = k
         .entries
         .iter()
-        .map(|e| e.iter().map(|c| f.from_bigint(c)).collect())
+        .map(|e| e.iter().map(|c| f.reduce(c)).collect())
         .collect();
-    let xs: Vec<u64> = (0..=d).map(|t| f.from_i64(t as i64)).collect();
+    let xs: Vec<u64> = (0..=d).map(|t| f.small(t as i64)).collect();
     let ys: Vec<u64> = xs
         .iter()
         .map(|&t| {
@@ -320,7 +320,7 @@ fn eval_det(k: &IntPolyMatrix, f: &Zp, d: usize) -> Vec<u64> {
         }
         poly[0] = f.add(f.neg(f.mul(xs[i], poly[0])), dd[i]);
     }
-    poly.into_iter().map(|v| f.from_mont(v)).collect()
+    poly.into_iter().map(|v| f.leave(v)).collect()
 }
 
 #[cfg(test)]
@@ -367,9 +367,9 @@ mod tests {
     #[test]
     fn taylor_shift_mod_p() {
         let f = Zp::new(primes().next().unwrap());
-        let mut q: Vec<u64> = [1, 2, 1].iter().map(|&x| f.from_i64(x)).collect();
-        taylor_shift_mod(&mut q, f.from_i64(1), &f);
-        let back: Vec<u64> = q.iter().map(|&x| f.from_mont(x)).collect();
+        let mut q: Vec<u64> = [1, 2, 1].iter().map(|&x| f.small(x)).collect();
+        taylor_shift_mod(&mut q, f.small(1), &f);
+        let back: Vec<u64> = q.iter().map(|&x| f.leave(x)).collect();
         assert_eq!(back, vec![4, 4, 1]);
     }
 }

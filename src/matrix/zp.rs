@@ -70,36 +70,36 @@ impl Zp {
 
     /// The Montgomery form of the ordinary residue `a < p`.
     #[inline]
-    pub fn to_mont(&self, a: u64) -> u64 {
+    pub fn enter(&self, a: u64) -> u64 {
         self.mul(a, self.r2)
     }
 
     /// The ordinary residue of a Montgomery form.
     #[inline]
-    pub fn from_mont(&self, a: u64) -> u64 {
+    pub fn leave(&self, a: u64) -> u64 {
         self.redc(u128::from(a))
     }
 
     /// The Montgomery form of the integer `x mod p`.
-    pub fn from_bigint(&self, x: &BigInt) -> u64 {
+    pub fn reduce(&self, x: &BigInt) -> u64 {
         let p = u128::from(self.p);
         let (sign, digits) = x.to_u64_digits();
         let r = digits.iter().rev().fold(0u128, |r, &d| ((r << 64) | u128::from(d)) % p) as u64;
         let r = if sign == Sign::Minus && r != 0 { self.p - r } else { r };
-        self.to_mont(r)
+        self.enter(r)
     }
 
     /// The Montgomery form of the small integer `k` (|k| < p).
-    pub fn from_i64(&self, k: i64) -> u64 {
+    pub fn small(&self, k: i64) -> u64 {
         let r = k.unsigned_abs() % self.p;
         let r = if k < 0 && r != 0 { self.p - r } else { r };
-        self.to_mont(r)
+        self.enter(r)
     }
 
     /// `a^e`.
     pub fn pow(&self, a: u64, mut e: u64) -> u64 {
         let mut base = a;
-        let mut acc = self.to_mont(1);
+        let mut acc = self.enter(1);
         while e > 0 {
             if e & 1 == 1 {
                 acc = self.mul(acc, base);
@@ -117,7 +117,7 @@ impl Zp {
 
     /// The Montgomery form of one.
     pub fn one(&self) -> u64 {
-        self.to_mont(1)
+        self.enter(1)
     }
 }
 
@@ -144,7 +144,7 @@ pub fn is_prime(n: u64) -> bool {
     }
     const BASES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
     for &b in &BASES {
-        if n % b == 0 {
+        if n.is_multiple_of(b) {
             return n == b;
         }
     }
@@ -182,10 +182,10 @@ mod tests {
         let p = primes().next().unwrap();
         assert_eq!(p, (1u64 << 62) - 57);
         let f = Zp::new(p);
-        let a = f.from_i64(-12345);
-        let b = f.from_bigint(&(BigInt::from(10).pow(40u32)));
+        let a = f.small(-12345);
+        let b = f.reduce(&(BigInt::from(10).pow(40u32)));
         assert_eq!(f.mul(a, f.inv(a)), f.one());
-        let ab = f.from_mont(f.mul(a, b));
+        let ab = f.leave(f.mul(a, b));
         let expect = ((BigInt::from(-12345) * BigInt::from(10).pow(40u32)) % BigInt::from(p) + BigInt::from(p))
             % BigInt::from(p);
         assert_eq!(BigInt::from(ab), expect);
