@@ -39,8 +39,8 @@ mod tests {
 
     #[test]
     fn agrees_with_exact_signs() {
-        // (x − 1/3)(x − 3)(x + 2)·5 at many dyadic points, including near roots.
-        let a: Vec<BigInt> = [30, -25, -40, 15].iter().map(|&x| BigInt::from(x)).collect();
+        // (3x − 1)(x − 3)(x + 2) at many dyadic points, including near roots.
+        let a: Vec<BigInt> = [6, -17, -4, 3].iter().map(|&x| BigInt::from(x)).collect();
         for k in -300i64..300 {
             let m = BigInt::from(k * 7 + 1);
             let s = 6;
@@ -48,7 +48,7 @@ mod tests {
                 assert_eq!(v.sign(), eval_dyadic_exact(&a, &m, s).sign(), "{k}");
             }
         }
-        // Undecided near a root with too few bits.
+        // Undecided next to the root 1/3 with too few bits.
         assert!(fixed_point_value(&a, &BigInt::from(21845), 16, 4).is_none());
     }
 }
