@@ -9,9 +9,9 @@
 //! are real and simple. This is the certificate; the approximations only
 //! suggest where to look, so wrong ones make it fail (`None`), never lie.
 //!
-//! Each bracket is then shrunk to `r ± 2^{−k}|r|` when exact signs confirm
-//! that, shrunk again around one Newton step from `r` (the approximation has
-//! ~50 good bits, the step ~100; exact signs confirm or it is skipped), tested for a rational root (the rational root theorem, as in
+//! Each bracket is then shrunk around one Newton step from `r` (the
+//! approximation has up to ~50 good bits, the step twice as many; exact signs
+//! confirm or it is skipped, and then `r ± 2^{−k}|r|` is tried), tested for a rational root (the rational root theorem, as in
 //! [`super::real_roots`]), and refined by quadratic interval refinement ([`super::refine`]).
 //! O(d) exact evaluations instead of a Descartes bisection tree; the caller
 //! falls back to Descartes when certification fails.
@@ -67,20 +67,23 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
     for i in 0..d {
         let (mut lo, mut hi) = (seps[i].clone(), seps[i + 1].clone());
         let r = &approx[i];
-        // Tighten around the approximation: relative widths 2⁻⁴⁴, 2⁻³⁰, 2⁻¹⁶.
-        for k in [44u32, 30, 16] {
-            if r.is_zero() {
-                break;
-            }
-            let w = r.abs() / Q::from_integer(BigInt::from(1u64) << k);
-            let (l, h) = (r - &w, r + &w);
-            if l > lo && h < hi && sign_at_ints(&a, &l) == signs[i] && sign_at_ints(&a, &h) == signs[i + 1] {
-                (lo, hi) = (l, h);
-                break;
-            }
-        }
+        // One Newton step from the approximation usually lands within 2^{−bits}; if
+        // signs refuse it, tighten around the approximation (relative widths
+        // 2⁻⁴⁴, 2⁻³⁰, 2⁻¹⁶) and let QIR finish.
         if let Some((l, h)) = newton_bracket(&a, &da, r, bits, (&lo, &hi), (signs[i], signs[i + 1])) {
             (lo, hi) = (l, h);
+        } else {
+            for k in [44u32, 30, 16] {
+                if r.is_zero() {
+                    break;
+                }
+                let w = r.abs() / Q::from_integer(BigInt::from(1u64) << k);
+                let (l, h) = (r - &w, r + &w);
+                if l > lo && h < hi && sign_at_ints(&a, &l) == signs[i] && sign_at_ints(&a, &h) == signs[i + 1] {
+                    (lo, hi) = (l, h);
+                    break;
+                }
+            }
         }
         let iso = match exact_if_rational(&a, &lo, &hi) {
             Isolated::Open(l, h) if meets(&l, &h, bits) => Some(Isolated::Open(l, h)),
