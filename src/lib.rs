@@ -40,3 +40,4 @@ pub mod numeric;
 pub mod physics;
 pub mod poly;
 pub mod report;
+pub mod workloads;

@@ -48,6 +48,8 @@ enum Command {
     Sweep(SweepArgs),
     /// Divergence on a grid of two free parameters, as CSV.
     Map(MapArgs),
+    /// Time the benchmark workloads (chain, dense, textbook suite) against the reference figures.
+    Bench(cli::bench::BenchArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
@@ -62,6 +64,7 @@ fn run(cli: Cli) -> Result<String, InputError> {
         Some(Command::Flap(a)) => cli::flap::run(a),
         Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Map(args)) => cli::sweep::run_map(args),
+        Some(Command::Bench(args)) => cli::bench::run(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

@@ -10,6 +10,7 @@ pub mod frequencies;
 pub mod matchpoint;
 pub mod model_args;
 pub mod sweep;
+pub mod bench;
 
 use std::path::Path;
 

@@ -2,15 +2,23 @@
 //! the exact algorithms on them: Bareiss determinant, fraction-free solve,
 //! characteristic polynomial, inertia and null space over ℚ.
 
+mod banded;
 mod bareiss;
 mod charpoly;
+mod dispatch;
 mod inertia;
+mod intpoly;
+mod modular;
 mod nullspace;
 mod resultant;
+mod zp;
 
+pub use banded::{determinant_tridiagonal, is_tridiagonal};
 pub use bareiss::{determinant, solve};
 pub use charpoly::charpoly;
+pub use dispatch::{BAREISS_MAX, DetMethod, determinant_auto, determinant_with};
 pub use inertia::{Inertia, symmetric_inertia};
+pub use modular::{PerPrime, determinant_modular};
 pub use nullspace::null_space;
 pub use resultant::{discriminant, resultant};
 
