@@ -6,5 +6,6 @@ pub mod domain;
 pub mod matrix;
 pub mod model;
 pub mod numeric;
+pub mod plot;
 pub mod poly;
 pub mod report;

@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
 use cli::analyze::AnalyzeArgs;
+use cli::plot::PlotArgs;
 
 #[derive(Parser)]
 #[command(
@@ -31,12 +32,15 @@ enum Command {
     Analyze(AnalyzeArgs),
     /// List the built-in example models.
     Examples,
+    /// Plot Δ(q̄), output effectiveness or the root locus as SVG.
+    Plot(PlotArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
     match cli.command {
         None => cli::analyze::run(AnalyzeArgs::example(DEFAULT_EXAMPLE)),
         Some(Command::Analyze(args)) => cli::analyze::run(args),
+        Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

@@ -29,6 +29,9 @@ pub struct AnalyzeArgs {
     /// How mode shapes are scaled: largest component +1, or last component +1.
     #[arg(long, value_enum, default_value_t = Norm::Largest)]
     pub normalize: Norm,
+    /// With `--format latex`: the body only, for pasting into a document that loads amsmath.
+    #[arg(long)]
+    pub fragment: bool,
 }
 
 impl AnalyzeArgs {
@@ -40,6 +43,7 @@ impl AnalyzeArgs {
             format: Format::Text,
             set: Vec::new(),
             normalize: Norm::Largest,
+            fragment: false,
         }
     }
 }
@@ -51,6 +55,10 @@ pub enum Format {
     Text,
     /// JSON for programs.
     Json,
+    /// The derivation as Markdown with LaTeX maths.
+    Markdown,
+    /// The derivation as a LaTeX document (pdflatex, amsmath).
+    Latex,
 }
 
 /// Mode-shape normalisations.
@@ -83,6 +91,8 @@ pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
     analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
     Ok(match args.format {
         Format::Text => report::text::report(&model, &analysis),
+        Format::Markdown => report::markdown::report(&model, &analysis),
+        Format::Latex => report::latex::report(&model, &analysis, args.fragment),
         Format::Json => {
             let mut s = serde_json::to_string_pretty(&report::json::report(&model, &analysis))
                 .expect("a JSON value always serialises");

@@ -2,6 +2,7 @@
 //! built-in example, `--set` bindings, and user-facing errors.
 
 pub mod analyze;
+pub mod plot;
 
 use std::path::Path;
 

@@ -1,7 +1,11 @@
 //! Reports: the analysis written for people (text) and for programs (JSON).
 //! Reports build strings; only the CLI writes them anywhere.
 
+pub mod derivation;
+pub mod factor;
 pub mod json;
+pub mod latex;
+pub mod markdown;
 pub mod text;
 
 use num_bigint::BigInt;

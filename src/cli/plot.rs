@@ -1,0 +1,146 @@
+//! `aeropoly plot`: draw Δ(q̄), the effectiveness of the outputs, or the root
+//! locus against a parameter, as SVG.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::ValueEnum;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::{InputError, describe, parse_binding, read_source};
+use aeropoly::analysis::{AnalysisOptions, analyze};
+use aeropoly::domain::Q;
+use aeropoly::model::{LoadOptions, parse_model};
+use aeropoly::plot::{PlotError, determinant_chart, effectiveness_chart, locus_chart};
+
+/// Arguments of `plot`.
+#[derive(clap::Args)]
+pub struct PlotArgs {
+    /// The model file (TOML).
+    #[arg(required_unless_present = "example", conflicts_with = "example")]
+    pub file: Option<PathBuf>,
+    /// Plot a built-in example instead (see `aeropoly examples`).
+    #[arg(long, value_name = "NAME")]
+    pub example: Option<String>,
+    /// What to draw.
+    #[arg(long, value_enum, default_value_t = What::Det)]
+    pub what: What,
+    /// The range of the model variable (q̄), LO..HI.
+    #[arg(long, value_name = "LO..HI", default_value = "0..8", value_parser = parse_range)]
+    pub range: (f64, f64),
+    /// For the locus: the free symbol or parameter to sweep (default: the only free symbol).
+    #[arg(long, value_name = "NAME")]
+    pub param: Option<String>,
+    /// For the locus: the parameter's range, LO..HI.
+    #[arg(long, value_name = "LO..HI", default_value = "-5..5", value_parser = parse_range, allow_hyphen_values = true)]
+    pub param_range: (f64, f64),
+    /// For the locus: number of steps across the parameter range.
+    #[arg(long, default_value_t = 200)]
+    pub steps: usize,
+    /// Bind a parameter or free symbol to an exact value (decimal or fraction).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_binding)]
+    pub set: Vec<(String, Q)>,
+    /// Write the SVG here (default: standard output).
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// The kinds of plot.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum What {
+    /// Δ(q̄) with its roots and the unstable intervals shaded.
+    Det,
+    /// y/y_rigid of each output, with reversal points and the divergence asymptote.
+    Effectiveness,
+    /// Real roots of Δ against a parameter, by stability class.
+    Locus,
+}
+
+/// Parses `LO..HI` (decimals, possibly negative).
+pub fn parse_range(s: &str) -> Result<(f64, f64), String> {
+    let (a, b) = s.split_once("..").ok_or_else(|| format!("`{s}` is not LO..HI"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("`{t}` is not a number"))
+    };
+    let (lo, hi) = (num(a)?, num(b)?);
+    if lo >= hi {
+        return Err(format!("the range {s} is empty: LO must be below HI"));
+    }
+    Ok((lo, hi))
+}
+
+/// A progress bar on stderr when it is a terminal and `--quiet` is not given.
+pub fn progress_bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
+    }
+    let bar = ProgressBar::new(len);
+    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+fn plot_error(e: PlotError) -> InputError {
+    match e {
+        PlotError::Sample { name, value, error } => {
+            InputError(format!("at {name} = {value}: {}", describe("model", &error)))
+        }
+        other => InputError(other.to_string()),
+    }
+}
+
+/// Runs `plot`, returning the SVG (or an empty string once written to `--output`).
+pub fn run(args: PlotArgs) -> Result<String, InputError> {
+    let (origin, source) = read_source(args.file.as_deref(), args.example.as_deref())?;
+    let options = LoadOptions {
+        overrides: args.set.clone(),
+        ..Default::default()
+    };
+    let chart = match args.what {
+        What::Locus => {
+            let bar = progress_bar(args.steps as u64 + 1, args.quiet, "root locus");
+            let chart = locus_chart(
+                &source,
+                &options,
+                args.param.as_deref(),
+                args.param_range,
+                args.range,
+                args.steps,
+                &mut |done, _| bar.set_position(done as u64),
+            );
+            bar.finish_and_clear();
+            chart.map_err(|e| match e {
+                PlotError::Sample {
+                    ref value, ref error, ..
+                } if value == "(as given)" => InputError(describe(&origin, error)),
+                other => plot_error(other),
+            })?
+        }
+        what => {
+            let model = parse_model(&source, &options).map_err(|e| InputError(describe(&origin, &e)))?;
+            let a = analyze(&model, &AnalysisOptions::default());
+            match what {
+                What::Det => determinant_chart(&model, &a, args.range),
+                _ => effectiveness_chart(&model, &a, args.range),
+            }
+            .map_err(plot_error)?
+        }
+    };
+    let svg = chart.to_svg();
+    match &args.output {
+        Some(path) => {
+            std::fs::write(path, &svg).map_err(|e| InputError(format!("{}: cannot write: {e}", path.display())))?;
+            Ok(String::new())
+        }
+        None => Ok(svg),
+    }
+}

@@ -1,0 +1,489 @@
+//! Plots of an analysis as SVG: the characteristic polynomial Δ(q̄) with its
+//! roots and the unstable intervals shaded, each output's effectiveness
+//! y/y_rigid with reversal points and the divergence asymptote, and the root
+//! locus (real roots of Δ against a parameter, coloured by class).
+//!
+//! The shading comes from the stability index of the analysis, never from
+//! the sign of Δ (Δ > 0 on an interval with index 2). Curves are sampled in
+//! `f64` for drawing only; the marked roots are the certified ones.
+
+pub mod svg;
+
+use thiserror::Error;
+
+use crate::analysis::{Analysis, AnalysisOptions, CertifiedRoot, ParamPoly, RootClass, analyze};
+use crate::domain::Q;
+use crate::model::{LoadOptions, Model, ModelError, parse_model};
+use crate::numeric::{f64_to_q, q_to_f64};
+use svg::{Band, Chart, Markers, Series, Shape, Stroke, VLine, robust_range};
+
+/// Why a plot cannot be drawn.
+#[derive(Debug, Error)]
+pub enum PlotError {
+    /// Free symbols are left and the plot needs numbers.
+    #[error("free symbols {0} are left symbolic: bind them with --set NAME=VALUE (or plot --what locus)")]
+    NotNumeric(String),
+    /// Δ ≡ 0.
+    #[error("det K(q̄) ≡ 0: there is nothing to plot")]
+    Singular,
+    /// No output to plot.
+    #[error("the model has no outputs with a non-zero rigid value: add [outputs.NAME] to plot effectiveness")]
+    NoOutputs,
+    /// The locus needs one parameter.
+    #[error("{0}")]
+    Parameter(String),
+    /// A bad range.
+    #[error("the range {0}..{1} is empty: give LO..HI with LO < HI")]
+    Range(f64, f64),
+    /// A sample of the locus failed to load.
+    #[error("at {name} = {value}: {error}")]
+    Sample {
+        /// The parameter.
+        name: String,
+        /// Its value.
+        value: String,
+        /// The error.
+        error: ModelError,
+    },
+}
+
+/// Number of sample points along q̄ for the curves.
+const SAMPLES: usize = 800;
+
+const ENTRY: &str = "#d62728";
+const EXIT: &str = "#2ca02c";
+const TRANSITION: &str = "#ff7f0e";
+const TOUCH: &str = "#7f7f7f";
+const CURVES: &[&str] = &["#1f77b4", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"];
+
+/// The marker style of a root class.
+pub fn class_style(c: RootClass) -> (Shape, &'static str, &'static str) {
+    match c {
+        RootClass::Entry => (Shape::Up, ENTRY, "entry (stable → unstable)"),
+        RootClass::Exit => (Shape::Down, EXIT, "exit (unstable → stable)"),
+        RootClass::Transition => (Shape::Diamond, TRANSITION, "transition (index changes, still unstable)"),
+        RootClass::Touch => (Shape::Ring, TOUCH, "touch (index unchanged)"),
+    }
+}
+
+/// Evaluates a polynomial with numeric coefficients at `x` (Horner, `f64`).
+fn eval(p: &ParamPoly, x: f64) -> f64 {
+    p.coeffs().iter().rev().fold(0.0, |acc, c| {
+        acc * x + c.as_constant().map_or(f64::NAN, |q| q_to_f64(&q))
+    })
+}
+
+fn check_range(r: (f64, f64)) -> Result<(), PlotError> {
+    if r.0 < r.1 && r.0.is_finite() && r.1.is_finite() {
+        Ok(())
+    } else {
+        Err(PlotError::Range(r.0, r.1))
+    }
+}
+
+fn numeric_roots<'a>(model: &Model, a: &'a Analysis) -> Result<&'a crate::analysis::RootAnalysis, PlotError> {
+    if !model.free_symbols().is_empty() {
+        return Err(PlotError::NotNumeric(model.free_symbols().join(", ")));
+    }
+    a.roots.as_ref().ok_or(PlotError::Singular)
+}
+
+fn grid(range: (f64, f64)) -> impl Iterator<Item = f64> {
+    (0..=SAMPLES).map(move |i| range.0 + (range.1 - range.0) * i as f64 / SAMPLES as f64)
+}
+
+fn var_label(model: &Model) -> String {
+    if model.variable == "qbar" {
+        "q̄ (dynamic-pressure parameter)".into()
+    } else {
+        model.variable.clone()
+    }
+}
+
+fn var_symbol(model: &Model) -> String {
+    if model.variable == "qbar" {
+        "q̄".into()
+    } else {
+        model.variable.clone()
+    }
+}
+
+/// Δ(q̄) over `range`: roots marked by class, unstable intervals shaded by index.
+pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Result<Chart, PlotError> {
+    check_range(range)?;
+    let r = numeric_roots(model, a)?;
+    let v = var_symbol(model);
+    let points: Vec<(f64, f64)> = grid(range).map(|x| (x, eval(&a.characteristic, x))).collect();
+    let mut chart = Chart {
+        title: format!("Characteristic polynomial: {}", model.title),
+        subtitle: format!("Δ({v}) = {}", pretty(&a.characteristic.to_text(&v, &model.symbols))),
+        x_label: var_label(model),
+        y_label: format!("Δ({v}) = det K({v})"),
+        x_range: range,
+        y_range: robust_range(&root_window(&points, &r.real), &[0.0], f64::INFINITY),
+        hlines: vec![(0.0, Stroke::solid("black", 1.0))],
+        ..Default::default()
+    };
+    unstable_bands(&mut chart, r, 0.10);
+    chart.series.push(Series {
+        label: format!("Δ({v})"),
+        stroke: Stroke::solid(CURVES[0], 2.2),
+        pieces: vec![points],
+    });
+    push_root_markers(&mut chart, r.real.iter().map(|c| (c.root.value, 0.0, c.class)));
+    if let Ok(i) = r.divergence {
+        chart.vlines.push(VLine {
+            x: r.real[i].root.value,
+            label: format!("divergence {v}_D = {}", short(r.real[i].root.value)),
+            stroke: Stroke::dashed(ENTRY, 1.5),
+        });
+    }
+    Ok(chart)
+}
+
+/// The sampled values near the roots (from a little before the first to a
+/// little after the last), so that a high-degree Δ's steep ends do not
+/// flatten the part where its roots are; all values when there is no root.
+fn root_window(points: &[(f64, f64)], roots: &[crate::analysis::CharacteristicRoot]) -> Vec<f64> {
+    let (Some(first), Some(last)) = (roots.first(), roots.last()) else {
+        return points.iter().map(|p| p.1).collect();
+    };
+    let (a, b) = (first.root.value, last.root.value);
+    let w = 0.15 * (b - a).max(1.0);
+    let near: Vec<f64> = points
+        .iter()
+        .filter(|p| p.0 >= a - w && p.0 <= b + w)
+        .map(|p| p.1)
+        .collect();
+    if near.len() < 10 {
+        points.iter().map(|p| p.1).collect()
+    } else {
+        near
+    }
+}
+
+fn push_root_markers(chart: &mut Chart, roots: impl Iterator<Item = (f64, f64, RootClass)>) {
+    let mut by_class: Vec<Markers> = Vec::new();
+    for (x, y, c) in roots {
+        let (shape, color, label) = class_style(c);
+        match by_class.iter_mut().find(|m| m.label == label) {
+            Some(m) => m.points.push((x, y)),
+            None => by_class.push(Markers {
+                label: label.into(),
+                shape,
+                color: color.into(),
+                size: 6.0,
+                points: vec![(x, y)],
+            }),
+        }
+    }
+    chart.markers.extend(by_class);
+}
+
+/// Plain polynomial text with superscript powers and `·`: `q̄² − 7·q̄ + 6`.
+pub fn pretty(text: &str) -> String {
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut out = String::new();
+    let mut power = false;
+    for c in text.chars() {
+        match c {
+            '^' => power = true,
+            d if power && d.is_ascii_digit() => out.push(SUP[d as usize - '0' as usize]),
+            '*' => {
+                power = false;
+                out.push('·');
+            }
+            c => {
+                power = false;
+                out.push(c);
+            }
+        }
+    }
+    out.replace(" - ", " − ")
+}
+
+fn unstable_bands(chart: &mut Chart, r: &crate::analysis::RootAnalysis, opacity: f64) {
+    for iv in r.intervals.iter().filter(|iv| iv.index > 0) {
+        chart.bands.push(Band {
+            x0: iv.from.unwrap_or(f64::NEG_INFINITY),
+            x1: iv.to.unwrap_or(f64::INFINITY),
+            color: ENTRY.into(),
+            opacity: (opacity * iv.index as f64).min(0.35),
+            caption: Some(format!("index {}", iv.index)),
+        });
+    }
+    if !chart.bands.is_empty() {
+        chart.band_label = Some(("unstable: stability index ≥ 1 (darker = higher)".into(), ENTRY.into()));
+    }
+}
+
+fn short(x: f64) -> String {
+    format!("{x:.4}")
+}
+
+/// Effectiveness y/y_rigid = N/(rigid·Δ) of every output over `range`, with
+/// the reversal points and the divergence asymptote.
+pub fn effectiveness_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Result<Chart, PlotError> {
+    check_range(range)?;
+    let r = numeric_roots(model, a)?;
+    let v = var_symbol(model);
+    let outs: Vec<_> = a.outputs.iter().filter(|o| !o.rigid.is_zero()).collect();
+    if outs.is_empty() {
+        return Err(PlotError::NoOutputs);
+    }
+    let mut chart = Chart {
+        title: format!("Effectiveness: {}", model.title),
+        subtitle: "y / y_rigid = N / (y_rigid · Δ); zero at reversal, pole at the roots of Δ".into(),
+        x_label: var_label(model),
+        y_label: "effectiveness y / y_rigid".into(),
+        x_range: range,
+        hlines: vec![
+            (0.0, Stroke::solid("black", 1.0)),
+            (1.0, Stroke::dashed("#888888", 1.0)),
+        ],
+        ..Default::default()
+    };
+    let mut all = Vec::new();
+    let mut reversals = Vec::new();
+    for (k, o) in outs.iter().enumerate() {
+        let mut pieces: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        let mut last_sign = None;
+        for x in grid(range) {
+            let d = eval(&a.characteristic, x);
+            let e = eval(&o.numerator, x) / (eval(&o.rigid, x) * d);
+            // A sign change of Δ between samples is a pole: break the curve there.
+            let s = d > 0.0;
+            if last_sign.is_some_and(|l| l != s) {
+                pieces.push(Vec::new());
+            }
+            last_sign = Some(s);
+            if e.is_finite() {
+                pieces.last_mut().expect("one piece").push((x, e));
+                all.push(e);
+            }
+        }
+        chart.series.push(Series {
+            label: format!("{} (input {})", o.name, o.input),
+            stroke: Stroke::solid(CURVES[k % CURVES.len()], 2.2),
+            pieces,
+        });
+        if let Some(rs) = &o.real_roots {
+            reversals.extend(
+                rs.iter()
+                    .filter(|x| x.value > 0.0)
+                    .map(|x: &CertifiedRoot| (x.value, 0.0)),
+            );
+        }
+    }
+    chart.y_range = robust_range(&all, &[0.0, 1.0], 20.0);
+    // Past divergence a static equilibrium exists but is unstable: shade it as on the Δ plot.
+    unstable_bands(&mut chart, r, 0.08);
+    if let Ok(i) = r.divergence {
+        chart.vlines.push(VLine {
+            x: r.real[i].root.value,
+            label: format!("divergence asymptote {v}_D = {}", short(r.real[i].root.value)),
+            stroke: Stroke::dashed(ENTRY, 1.5),
+        });
+    }
+    if !reversals.is_empty() {
+        chart.markers.push(Markers {
+            label: "reversal (N = 0)".into(),
+            shape: Shape::Square,
+            color: "#1f77b4".into(),
+            size: 5.0,
+            points: reversals,
+        });
+    }
+    Ok(chart)
+}
+
+/// The root locus: real roots of Δ in `q_range` against the parameter `name`
+/// swept over `p_range` in `steps` steps, each root coloured by its class.
+/// Each sample reloads the model text with `name` bound exactly (as
+/// `--set name=value` does), so classes come from the full analysis.
+/// `progress(done, total)` is called after each sample.
+pub fn locus_chart(
+    source: &str,
+    options: &LoadOptions,
+    name: Option<&str>,
+    p_range: (f64, f64),
+    q_range: (f64, f64),
+    steps: usize,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Chart, PlotError> {
+    check_range(p_range)?;
+    check_range(q_range)?;
+    let sample_error = |value: String, error: ModelError, name: &str| PlotError::Sample {
+        name: name.to_string(),
+        value,
+        error,
+    };
+    let base = parse_model(source, options).map_err(|e| sample_error("(as given)".into(), e, name.unwrap_or("-")))?;
+    let name = match name {
+        Some(n) => n.to_string(),
+        None => match base.free_symbols() {
+            [one] => one.clone(),
+            [] => {
+                return Err(PlotError::Parameter(
+                    "the model has no free symbol: name a parameter to sweep with --param NAME".into(),
+                ));
+            }
+            many => {
+                return Err(PlotError::Parameter(format!(
+                    "the model has free symbols {}: choose one with --param NAME and bind the others with --set",
+                    many.join(", ")
+                )));
+            }
+        },
+    };
+    let known = base.free_symbols().iter().any(|s| *s == name) || base.parameters.iter().any(|(p, _)| *p == name);
+    if !known {
+        return Err(PlotError::Parameter(format!(
+            "`{name}` is neither a free symbol nor a parameter of the model"
+        )));
+    }
+    let others: Vec<&String> = base.free_symbols().iter().filter(|s| **s != name).collect();
+    if !others.is_empty() {
+        return Err(PlotError::Parameter(format!(
+            "bind the other free symbols with --set: {}",
+            others.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+        )));
+    }
+    let steps = steps.max(2);
+    let analysis_options = AnalysisOptions {
+        all_modes_up_to: 0,
+        ..Default::default()
+    };
+    let mut roots = Vec::new();
+    let mut divergence = Vec::new();
+    for i in 0..=steps {
+        let x = p_range.0 + (p_range.1 - p_range.0) * i as f64 / steps as f64;
+        // An exact short decimal near the grid value (the model stays exact).
+        let value: Q = f64_to_q((x * 1e6).round() / 1e6).unwrap_or_default();
+        let mut o = options.clone();
+        o.overrides.retain(|(n, _)| *n != name);
+        o.overrides.push((name.clone(), value.clone()));
+        let m = parse_model(source, &o).map_err(|e| sample_error(crate::domain::format_rational(&value), e, &name))?;
+        let a = analyze(&m, &analysis_options);
+        if let Some(r) = &a.roots {
+            for (j, c) in r.real.iter().enumerate() {
+                if c.root.value >= q_range.0 && c.root.value <= q_range.1 {
+                    roots.push((x, c.root.value, c.class));
+                    if r.divergence == Ok(j) {
+                        divergence.push((x, c.root.value));
+                    }
+                }
+            }
+        }
+        progress(i + 1, steps + 1);
+    }
+    let v = var_symbol(&base);
+    let mut chart = Chart {
+        title: format!("Root locus: {}", base.title),
+        subtitle: format!("real roots of Δ({v}) as {name} varies; colour = stability class"),
+        x_label: format!("parameter {name}"),
+        y_label: format!("real roots of Δ: {v}"),
+        x_range: p_range,
+        y_range: q_range,
+        hlines: vec![(0.0, Stroke::solid("black", 1.0))],
+        ..Default::default()
+    };
+    if !divergence.is_empty() {
+        chart.series.push(Series {
+            label: format!("divergence {v}_D"),
+            stroke: Stroke::solid("#000000", 1.2),
+            pieces: split_gaps(&divergence, (p_range.1 - p_range.0) / steps as f64),
+        });
+    }
+    push_root_markers(&mut chart, roots.into_iter());
+    for m in &mut chart.markers {
+        m.size = 3.2;
+    }
+    Ok(chart)
+}
+
+/// Splits a sampled curve where consecutive x differ by more than one step.
+fn split_gaps(points: &[(f64, f64)], step: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    for p in points {
+        if let Some(last) = out.last().and_then(|l| l.last())
+            && p.0 - last.0 > 1.5 * step
+        {
+            out.push(Vec::new());
+        }
+        out.last_mut().expect("one piece").push(*p);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::builtin::example;
+
+    fn load(name: &str) -> (Model, Analysis) {
+        let m = parse_model(example(name).unwrap().source, &Default::default()).unwrap();
+        let a = analyze(&m, &AnalysisOptions::default());
+        (m, a)
+    }
+
+    #[test]
+    fn pretty_powers() {
+        assert_eq!(pretty("qbar^12 - 7*qbar + 6"), "qbar¹² − 7·qbar + 6");
+    }
+
+    #[test]
+    fn shading_follows_the_index_not_the_sign() {
+        // two_segment: index 0, 1, 2; Δ > 0 above 6 yet that interval is shaded darkest.
+        let (m, a) = load("two_segment");
+        let c = determinant_chart(&m, &a, (0.0, 8.0)).unwrap();
+        assert_eq!(c.bands.len(), 2);
+        assert_eq!((c.bands[0].x0, c.bands[0].x1), (1.0, 6.0));
+        assert_eq!(c.bands[1].x0, 6.0);
+        assert!(c.bands[1].opacity > c.bands[0].opacity);
+        let labels: Vec<&str> = c.markers.iter().map(|m| m.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            vec![
+                "entry (stable → unstable)",
+                "transition (index changes, still unstable)"
+            ]
+        );
+    }
+
+    #[test]
+    fn effectiveness_marks_reversals() {
+        let (m, a) = load("two_segment_aileron");
+        let c = effectiveness_chart(&m, &a, (0.0, 3.0)).unwrap();
+        assert_eq!(c.series.len(), 4);
+        let rev = c.markers.iter().find(|m| m.label.starts_with("reversal")).unwrap();
+        assert!(rev.points.iter().any(|(x, _)| (x - 0.1563).abs() < 1e-4));
+        assert!((c.vlines[0].x - 0.381966).abs() < 1e-6);
+        assert!(matches!(
+            effectiveness_chart(&load("two_segment").0, &load("two_segment").1, (0.0, 8.0)),
+            Err(PlotError::NoOutputs)
+        ));
+    }
+
+    #[test]
+    fn locus_of_twist_feedback() {
+        let src = example("twist_feedback").unwrap().source;
+        let mut calls = 0;
+        let c = locus_chart(
+            src,
+            &Default::default(),
+            None,
+            (-3.0, 1.0),
+            (0.0, 8.0),
+            40,
+            &mut |_, _| calls += 1,
+        )
+        .unwrap();
+        assert_eq!(calls, 41);
+        // At k = 0 the roots are 1 (entry) and 6 (transition).
+        let entry = c.markers.iter().find(|m| m.label.starts_with("entry")).unwrap();
+        assert!(entry.points.iter().any(|&(k, q)| k == 0.0 && (q - 1.0).abs() < 1e-9));
+        // Below k ≈ −1.0505 there is no real root: no marker at k = −2.
+        assert!(c.markers.iter().all(|m| m.points.iter().all(|&(k, _)| k != -2.0)));
+    }
+}

@@ -1,0 +1,603 @@
+//! The derivation a careful engineer would write down, as format-neutral
+//! blocks (headings, paragraphs with inline maths, displayed equations,
+//! tables) that [`super::markdown`] and [`super::latex`] render. All maths
+//! is LaTeX (amsmath), which both Markdown viewers (`$…$`, `$$…$$`) and
+//! pdflatex read; only the surrounding structure differs between formats.
+//!
+//! The order follows the derivation: the model (K_S, K_A or K(q̄)), the
+//! aeroelastic stiffness matrix, the determinant (cofactor expansion for
+//! n ≤ 3, collected, primitive, factored over ℚ), the certified roots with
+//! class and the stability index per interval, divergence and its mode, the
+//! responses over Δ, each output's effectiveness and reversal, crossovers,
+//! and the check against printed results.
+
+use num_traits::{One, Zero};
+
+use super::factor::factor_over_q;
+use super::primitive;
+use super::text::fmt_f;
+use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
+use crate::domain::Q;
+use crate::matrix::{Matrix, determinant};
+use crate::model::Model;
+use crate::numeric::q_to_f64;
+use crate::poly::{MPoly, Symbols, UPoly, latex_symbol};
+
+/// A piece of running text.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Inline {
+    /// Plain words (the renderer escapes them).
+    Text(String),
+    /// Inline maths, LaTeX.
+    Math(String),
+}
+
+/// A block of the document.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Block {
+    /// A section heading (level 1 = section, 2 = subsection).
+    Heading(u8, String),
+    /// A paragraph.
+    Para(Vec<Inline>),
+    /// Displayed equations, one per line, aligned at `&`.
+    Display(Vec<String>),
+    /// A table: header cells, then rows of cells.
+    Table(Vec<Vec<Inline>>, Vec<Vec<Vec<Inline>>>),
+    /// A bulleted list.
+    List(Vec<Vec<Inline>>),
+}
+
+/// A whole derivation: its title and blocks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Derivation {
+    /// The model's title.
+    pub title: String,
+    /// The body.
+    pub blocks: Vec<Block>,
+}
+
+/// Matrices larger than this are described, not printed.
+const MAX_PRINTED: usize = 12;
+
+fn t(s: impl Into<String>) -> Inline {
+    Inline::Text(s.into())
+}
+
+fn m(s: impl Into<String>) -> Inline {
+    Inline::Math(s.into())
+}
+
+/// An exact rational in LaTeX: `-\frac{1}{2}`, `6`.
+pub fn latex_q(q: &Q) -> String {
+    UPoly::constant(q.clone()).to_latex("x")
+}
+
+/// A certified root in LaTeX: the exact value when rational, else ten digits.
+pub fn latex_root(r: &CertifiedRoot) -> String {
+    match &r.exact {
+        Some(x) if x.is_integer() => latex_q(x),
+        Some(x) => format!("{} \\approx {}", latex_q(x), fmt_f(r.value)),
+        None => format!("\\approx {}", fmt_f(r.value)),
+    }
+}
+
+/// `lhs = root`, or `lhs ≈ root` when the root is irrational.
+fn eq_root(lhs: &str, r: &CertifiedRoot) -> String {
+    match &r.exact {
+        Some(_) => format!("{lhs} = {}", latex_root(r)),
+        None => format!("{lhs} {}", latex_root(r)),
+    }
+}
+
+fn matrix_latex(k: &Matrix<MPoly>, syms: &Symbols) -> String {
+    let rows: Vec<String> = (0..k.rows())
+        .map(|i| {
+            (0..k.cols())
+                .map(|j| k.get(i, j).to_latex(syms))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
+        .collect();
+    format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+}
+
+fn poly(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
+    p.to_latex(var, syms)
+}
+
+/// A factor in parentheses unless it is a single symbol or number.
+fn paren(s: &str) -> String {
+    let bare = s.trim_start_matches('-');
+    if bare.contains(' ') || bare.contains('+') || bare.contains('-') || s.starts_with('-') {
+        format!("\\left({s}\\right)")
+    } else {
+        s.to_string()
+    }
+}
+
+fn vector_latex(v: &[String]) -> String {
+    format!("\\begin{{pmatrix}} {} \\end{{pmatrix}}", v.join(" \\\\ "))
+}
+
+/// The cofactor expansion of det K along the first row, for n ≤ 3.
+fn cofactor_lines(k: &Matrix<MPoly>, syms: &Symbols, var: &str) -> Option<Vec<String>> {
+    let n = k.rows();
+    let e = |i: usize, j: usize| paren(&k.get(i, j).to_latex(syms));
+    match n {
+        2 => Some(vec![format!(
+            "\\Delta &= {}\\,{} - {}\\,{}",
+            e(0, 0),
+            e(1, 1),
+            e(0, 1),
+            e(1, 0)
+        )]),
+        3 => {
+            let mut terms = Vec::new();
+            let mut collected = Vec::new();
+            for j in 0..3 {
+                let a = k.get(0, j);
+                if a.is_zero() {
+                    continue;
+                }
+                let minor = determinant(&k.minor(0, j)).to_upoly_in(0);
+                let sign = if j % 2 == 0 { "+" } else { "-" };
+                terms.push(format!(
+                    "{sign} {} \\begin{{vmatrix}} {} \\end{{vmatrix}}",
+                    e(0, j),
+                    minor_rows(k, j, syms)
+                ));
+                collected.push(format!("{sign} {}\\,{}", e(0, j), paren(&poly(&minor, var, syms))));
+            }
+            let strip = |v: Vec<String>| {
+                let s = v.join(" ");
+                s.strip_prefix("+ ").map(str::to_string).unwrap_or(s)
+            };
+            Some(vec![
+                format!("\\Delta &= {}", strip(terms)),
+                format!("&= {}", strip(collected)),
+            ])
+        }
+        _ => None,
+    }
+}
+
+fn minor_rows(k: &Matrix<MPoly>, col: usize, syms: &Symbols) -> String {
+    (1..3)
+        .map(|i| {
+            (0..3)
+                .filter(|&j| j != col)
+                .map(|j| k.get(i, j).to_latex(syms))
+                .collect::<Vec<_>>()
+                .join(" & ")
+        })
+        .collect::<Vec<_>>()
+        .join(" \\\\ ")
+}
+
+/// The factored form `c (b q̄ − a)^m …` in LaTeX, when it says more than the primitive form.
+fn factored_latex(p: &UPoly<Q>, var: &str) -> Option<String> {
+    let f = factor_over_q(p)?;
+    if !f.is_nontrivial() {
+        return None;
+    }
+    let mut s = if f.content.is_one() {
+        String::new()
+    } else if (-f.content.clone()).is_one() {
+        "-".into()
+    } else {
+        format!("{} ", latex_q(&f.content))
+    };
+    for (g, mult) in &f.factors {
+        let body = g.to_latex(var);
+        let bare = g.degree() == Some(1) && g.coeffs()[0].is_zero() && g.coeffs()[1].is_one();
+        let base = if bare { body } else { format!("\\left({body}\\right)") };
+        if *mult > 1 {
+            s.push_str(&format!("{base}^{{{mult}}}"));
+        } else {
+            s.push_str(&base);
+        }
+    }
+    Some(s)
+}
+
+/// Builds the derivation of an analysis.
+pub fn build(model: &Model, a: &Analysis) -> Derivation {
+    let syms = &model.symbols;
+    let var = model.variable.as_str();
+    let v = latex_symbol(var);
+    let n = model.size();
+    let dofs_tex: Vec<String> = model.dofs.iter().map(|d| latex_symbol(d)).collect();
+    let mut b = Vec::new();
+
+    // The model.
+    b.push(Block::Heading(1, "The model".into()));
+    if let Some(d) = &model.description {
+        b.push(Block::Para(vec![t(d.trim())]));
+    }
+    b.push(Block::Para(vec![
+        t(format!("{n} degree{} of freedom ", if n == 1 { "" } else { "s" })),
+        m(format!("\\theta = ({})^{{T}}", dofs_tex.join(", "))),
+        t(", dynamic-pressure parameter "),
+        m(v.clone()),
+        t("."),
+    ]));
+    if !model.parameters.is_empty() {
+        let ps: Vec<String> = model
+            .parameters
+            .iter()
+            .map(|(k, q)| format!("{} = {}", latex_symbol(k), latex_q(q)))
+            .collect();
+        b.push(Block::Para(vec![
+            t("Parameters (bound exactly): "),
+            m(ps.join(",\\; ")),
+            t("."),
+        ]));
+    }
+    if !model.free_symbols().is_empty() {
+        let fs: Vec<String> = model.free_symbols().iter().map(|s| latex_symbol(s)).collect();
+        b.push(Block::Para(vec![
+            t("Free symbols, kept symbolic: "),
+            m(fs.join(", ")),
+            t("."),
+        ]));
+    }
+    let small = n <= MAX_PRINTED;
+    if let Some((ks, ka)) = &model.parts
+        && small
+    {
+        b.push(Block::Para(vec![t("Structural and aerodynamic stiffness:")]));
+        b.push(Block::Display(vec![
+            format!("K_S &= {}", matrix_latex(ks, syms)),
+            format!("K_A &= {}", matrix_latex(ka, syms)),
+        ]));
+    }
+
+    // K(q̄).
+    b.push(Block::Heading(1, "Aeroelastic stiffness matrix".into()));
+    if small {
+        let lhs = if model.parts.is_some() {
+            format!("K({v}) = K_S - {v}\\,K_A &= ")
+        } else {
+            format!("K({v}) &= ")
+        };
+        b.push(Block::Display(vec![format!(
+            "{lhs}{}",
+            matrix_latex(&model.stiffness, syms)
+        )]));
+    } else {
+        b.push(Block::Para(vec![t(format!(
+            "K is {n} × {n}; it is not printed (more than {MAX_PRINTED} dofs)."
+        ))]));
+    }
+    b.push(Block::Para(vec![
+        t("Equilibrium under a load case: "),
+        m(format!("K({v})\\,\\theta = F")),
+        t("; the characteristic polynomial is "),
+        m(format!("\\Delta({v}) = \\det K({v})")),
+        t("."),
+    ]));
+
+    // Δ.
+    b.push(Block::Heading(1, "Characteristic polynomial".into()));
+    let mut lines = if small {
+        cofactor_lines(&model.stiffness, syms, var).unwrap_or_default()
+    } else {
+        Vec::new()
+    };
+    if lines.is_empty() {
+        lines.push(format!("\\Delta({v}) &= {}", poly(&a.characteristic, var, syms)));
+    } else {
+        lines.push(format!("&= {}", poly(&a.characteristic, var, syms)));
+    }
+    let (content, prim) = primitive(&a.characteristic);
+    if !a.characteristic.is_zero() && !content.is_one() {
+        lines.push(format!("&= {}\\,{}", latex_q(&content), paren(&poly(&prim, var, syms))));
+    }
+    if let Some(f) = a.numeric.as_ref().and_then(|p| factored_latex(p, var)) {
+        lines.push(format!("&= {f}"));
+    }
+    b.push(Block::Display(lines));
+    if let Some(p) = &a.numeric
+        && p.degree().is_some_and(|d| d >= 1)
+    {
+        b.push(Block::Para(vec![
+            t("Degree "),
+            m(p.degree().unwrap_or(0).to_string()),
+            t("; the primitive integer form "),
+            m(poly(&prim, var, syms)),
+            t(" has the same roots."),
+        ]));
+    }
+
+    // Roots and the stability index.
+    if let Some(r) = &a.roots {
+        b.push(Block::Heading(1, "Roots and stability".into()));
+        if r.real.is_empty() {
+            b.push(Block::Para(vec![m("\\Delta"), t(" has no real root.")]));
+        } else {
+            b.push(Block::Para(vec![
+                t("Real roots of "),
+                m("\\Delta"),
+                t(", each certified by an exact rational bracket; the class says what happens to stability as "),
+                m(v.clone()),
+                t(" increases through the root:"),
+            ]));
+            let rows = r
+                .real
+                .iter()
+                .map(|c| {
+                    let width = q_to_f64(&(&c.root.hi - &c.root.lo));
+                    vec![
+                        vec![m(eq_root(&v, &c.root))],
+                        vec![t(c.root.multiplicity.to_string())],
+                        vec![t(c.class.name())],
+                        vec![m(format!("{} \\to {}", c.index_below, c.index_above))],
+                        vec![if c.root.exact.is_some() {
+                            t("exact")
+                        } else {
+                            m(format!("\\text{{width }} {}", sci_latex(width)))
+                        }],
+                    ]
+                })
+                .collect();
+            b.push(Block::Table(
+                vec![
+                    vec![t("root")],
+                    vec![t("multiplicity")],
+                    vec![t("class")],
+                    vec![t("index below → above")],
+                    vec![t("bracket")],
+                ],
+                rows,
+            ));
+        }
+        if !r.complex.is_empty() {
+            let zs: Vec<String> = r
+                .complex
+                .iter()
+                .map(|z| format!("{} \\pm {}\\,i", fmt_f(z.re), fmt_f(z.im)))
+                .collect();
+            b.push(Block::Para(vec![
+                t("Complex roots (one per conjugate pair): "),
+                m(zs.join(",\\quad ")),
+                t("."),
+            ]));
+        }
+        b.push(Block::Para(vec![
+            t("The stability index is the number of negative real eigenvalues of "),
+            m(format!("K({v})")),
+            t(" (0 = stable). It is counted exactly at a rational point of each interval, not read from the sign of "),
+            m("\\Delta"),
+            t(format!(" ({}).", r.index_method.describe())),
+        ]));
+        let rows = r
+            .intervals
+            .iter()
+            .map(|iv| {
+                let from = iv.from.map_or("-\\infty".to_string(), fmt_f);
+                let to = iv.to.map_or("+\\infty".to_string(), fmt_f);
+                vec![
+                    vec![m(format!("{from} < {v} < {to}"))],
+                    vec![m(latex_q(&iv.sample))],
+                    vec![t(iv.index.to_string())],
+                    vec![t(if iv.index == 0 { "stable" } else { "unstable" })],
+                ]
+            })
+            .collect();
+        b.push(Block::Table(
+            vec![vec![t("interval")], vec![t("sample")], vec![t("index")], vec![t("")]],
+            rows,
+        ));
+
+        b.push(Block::Heading(1, "Divergence".into()));
+        match r.divergence {
+            Ok(i) => {
+                let c = &r.real[i];
+                b.push(Block::Para(vec![
+                    t("The lowest stability entry at non-negative pressure is the divergence pressure "),
+                    m(eq_root(&format!("{v}_D"), &c.root)),
+                    t("."),
+                ]));
+                if let Some(mode) = &c.mode {
+                    let comps: Vec<String> = match &mode.exact {
+                        Some(e) => e.iter().map(latex_q).collect(),
+                        None => mode.shape.iter().map(|x| fmt_f(*x)).collect(),
+                    };
+                    let mut line = format!(
+                        "\\theta_D &{} {}",
+                        if mode.exact.is_some() { "=" } else { "\\approx" },
+                        vector_latex(&comps)
+                    );
+                    if let Some((e, exact)) = &c.strain_energy {
+                        line.push_str(&format!(
+                            ",\\qquad \\tfrac12\\,\\theta_D^{{T}} K_S\\,\\theta_D = {}",
+                            exact.as_ref().map_or(fmt_f(*e), latex_q)
+                        ));
+                    }
+                    b.push(Block::Para(vec![
+                        t("Mode shape (null vector of "),
+                        m(format!("K({v}_D)")),
+                        t(format!("; components {}):", model.dofs.join(", "))),
+                    ]));
+                    b.push(Block::Display(vec![line]));
+                }
+            }
+            Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe()))])),
+        }
+    }
+
+    // Responses.
+    for (input, nums) in &a.responses {
+        b.push(Block::Heading(1, format!("Response to input {input}")));
+        b.push(Block::Para(vec![
+            t("Per unit input, "),
+            m(format!("\\theta = \\operatorname{{adj}} K({v})\\, F / \\Delta({v})")),
+            t(":"),
+        ]));
+        let lines = dofs_tex
+            .iter()
+            .zip(nums)
+            .map(|(d, p)| format!("{d} &= \\frac{{{}}}{{\\Delta}}", poly(p, var, syms)))
+            .collect();
+        b.push(Block::Display(lines));
+    }
+
+    // Outputs.
+    for o in &a.outputs {
+        b.push(Block::Heading(1, format!("Output {} (input {})", o.name, o.input)));
+        let mut lines = vec![format!("N({v}) &= {}", poly(&o.numerator, var, syms))];
+        let y = format!("\\mathrm{{{}}}", o.name.replace('_', "\\_"));
+        lines.push(format!(
+            "{y} &= \\frac{{N}}{{\\Delta}},\\qquad {y}_{{\\text{{rigid}}}} = {}",
+            poly(&o.rigid, var, syms)
+        ));
+        if !o.rigid.is_zero() {
+            let ratio = constant_of(&o.rigid).map(|c| o.numerator.map(|x| x.scale(&(Q::one() / &c))));
+            let eff = match ratio {
+                Some(rn) => format!("\\frac{{{}}}{{\\Delta}}", poly(&rn, var, syms)),
+                None => format!("\\frac{{N}}{{{}\\,\\Delta}}", paren(&poly(&o.rigid, var, syms))),
+            };
+            lines.push(format!(
+                "\\frac{{{y}}}{{{y}_{{\\text{{rigid}}}}}} &= \\frac{{N}}{{{y}_{{\\text{{rigid}}}}\\,\\Delta}} = {eff}"
+            ));
+        }
+        b.push(Block::Display(lines));
+        if let Some(rs) = &o.real_roots {
+            let roots = if rs.is_empty() {
+                "none".to_string()
+            } else {
+                rs.iter().map(latex_root).collect::<Vec<_>>().join(",\\; ")
+            };
+            b.push(Block::Para(vec![t("Real roots of N: "), m(roots), t(".")]));
+            b.push(Block::Para(match &o.reversal {
+                Some(r) => vec![
+                    t("Reversal (lowest positive root of N): "),
+                    m(eq_root(&format!("{v}_R"), r)),
+                    t("."),
+                ],
+                None => vec![t("No reversal: N has no positive root.")],
+            }));
+        }
+    }
+
+    for c in &a.crossovers {
+        b.push(Block::Heading(
+            1,
+            format!("Crossover {} vs {}", c.outputs[0], c.outputs[1]),
+        ));
+        b.push(Block::Display(vec![format!(
+            "N_1 - N_2 &= {}",
+            poly(&c.poly, var, syms)
+        )]));
+        if let Some(rs) = &c.real_roots {
+            let roots = if rs.is_empty() {
+                "none".to_string()
+            } else {
+                rs.iter().map(latex_root).collect::<Vec<_>>().join(",\\; ")
+            };
+            b.push(Block::Para(vec![
+                t("Crossover pressures (real roots): "),
+                m(roots),
+                t("."),
+            ]));
+        }
+    }
+
+    if !a.checks.is_empty() {
+        b.push(Block::Heading(1, "Check against printed results".into()));
+        let rows = a
+            .checks
+            .iter()
+            .map(|c| {
+                vec![
+                    vec![t(&c.what)],
+                    vec![t(&c.printed)],
+                    vec![t(&c.computed)],
+                    vec![t(c.status.describe())],
+                ]
+            })
+            .collect();
+        b.push(Block::Table(
+            vec![
+                vec![t("quantity")],
+                vec![t("printed")],
+                vec![t("computed")],
+                vec![t("verdict")],
+            ],
+            rows,
+        ));
+    }
+    if !a.warnings.is_empty() {
+        b.push(Block::Heading(1, "Warnings".into()));
+        b.push(Block::List(a.warnings.iter().map(|w| vec![t(w)]).collect()));
+    }
+    Derivation {
+        title: model.title.clone(),
+        blocks: b,
+    }
+}
+
+fn constant_of(p: &ParamPoly) -> Option<Q> {
+    if p.degree() == Some(0) {
+        p.coeffs()[0].as_constant()
+    } else {
+        None
+    }
+}
+
+fn sci_latex(x: f64) -> String {
+    if x <= 0.0 || !x.is_finite() {
+        return "0".into();
+    }
+    let e = x.log10().floor() as i32;
+    let mant = x / 10f64.powi(e);
+    if mant.abs() < 1.05 && mant.abs() > 0.95 {
+        format!("10^{{{e}}}")
+    } else {
+        format!("{mant:.1}\\times 10^{{{e}}}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::{AnalysisOptions, analyze};
+    use crate::builtin::example;
+    use crate::model::parse_model;
+
+    fn derivation(name: &str) -> Derivation {
+        let model = parse_model(example(name).unwrap().source, &Default::default()).unwrap();
+        build(&model, &analyze(&model, &AnalysisOptions::default()))
+    }
+
+    fn displays(d: &Derivation) -> Vec<String> {
+        d.blocks
+            .iter()
+            .filter_map(|b| match b {
+                Block::Display(l) => Some(l.join("\n")),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn two_segment_expansion_and_factors() {
+        let d = derivation("two_segment");
+        let all = displays(&d).join("\n");
+        assert!(all.contains("\\Delta &= \\left(-\\bar{q} + 5\\right)\\,\\left(-\\bar{q} + 2\\right) - \\left(-2\\right)\\,\\left(-2\\right)"), "{all}");
+        assert!(all.contains("&= \\bar{q}^{2} - 7 \\bar{q} + 6"), "{all}");
+        assert!(
+            all.contains("&= \\left(\\bar{q} - 1\\right)\\left(\\bar{q} - 6\\right)"),
+            "{all}"
+        );
+        // Divergence mode, exact, with its strain energy 5/8 (largest component +1).
+        assert!(all.contains("\\theta_D &="), "{all}");
+    }
+
+    #[test]
+    fn three_by_three_shows_cofactors() {
+        let d = derivation("three_segment");
+        let all = displays(&d).join("\n");
+        assert!(all.contains("\\begin{vmatrix}"), "{all}");
+    }
+}

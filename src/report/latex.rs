@@ -1,0 +1,178 @@
+//! The derivation as LaTeX: a standalone `article` using only `amsmath`
+//! (and `inputenc`/`fontenc`, part of every LaTeX install), so a stock
+//! `pdflatex` compiles it; or, with `fragment`, the body alone for pasting
+//! into an existing document (which must load `amsmath`).
+
+use super::derivation::{Block, Derivation, Inline, build};
+use crate::analysis::Analysis;
+use crate::model::Model;
+
+/// Escapes LaTeX's special characters in plain text and spells the
+/// non-ASCII characters the reports use; anything else non-ASCII becomes `?`
+/// (pdflatex's default fonts cannot show it).
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '^' => out.push_str("\\^{}"),
+            '~' => out.push_str("\\textasciitilde{}"),
+            '<' => out.push_str("\\textless{}"),
+            '>' => out.push_str("\\textgreater{}"),
+            '|' => out.push_str("\\textbar{}"),
+            '—' => out.push_str("---"),
+            '–' => out.push_str("--"),
+            '→' => out.push_str("\\ensuremath{\\to}"),
+            '×' => out.push_str("\\ensuremath{\\times}"),
+            '·' => out.push_str("\\ensuremath{\\cdot}"),
+            '≡' => out.push_str("\\ensuremath{\\equiv}"),
+            '≠' => out.push_str("\\ensuremath{\\neq}"),
+            '≥' => out.push_str("\\ensuremath{\\geq}"),
+            '≤' => out.push_str("\\ensuremath{\\leq}"),
+            '−' => out.push_str("\\ensuremath{-}"),
+            '½' => out.push_str("\\ensuremath{\\frac12}"),
+            '∞' => out.push_str("\\ensuremath{\\infty}"),
+            '²' => out.push_str("\\ensuremath{^2}"),
+            '₁' => out.push_str("\\ensuremath{_1}"),
+            '₂' => out.push_str("\\ensuremath{_2}"),
+            '\u{304}' => out.push_str("\u{304}"), // handled below with the preceding letter
+            c if c.is_ascii() => out.push(c),
+            c => match greek(c) {
+                Some(g) => out.push_str(&format!("\\ensuremath{{\\{g}}}")),
+                None => out.push('?'),
+            },
+        }
+    }
+    // q̄ (q + combining macron) as \=q.
+    let mut fixed = String::with_capacity(out.len());
+    let mut chars = out.chars().peekable();
+    while let Some(c) = chars.next() {
+        if chars.peek() == Some(&'\u{304}') {
+            chars.next();
+            fixed.push_str(&format!("\\ensuremath{{\\bar{{{c}}}}}"));
+        } else if c != '\u{304}' {
+            fixed.push(c);
+        }
+    }
+    fixed
+}
+
+fn greek(c: char) -> Option<&'static str> {
+    const TABLE: &[(char, &str)] = &[
+        ('α', "alpha"),
+        ('β', "beta"),
+        ('γ', "gamma"),
+        ('δ', "delta"),
+        ('Δ', "Delta"),
+        ('ε', "epsilon"),
+        ('θ', "theta"),
+        ('κ', "kappa"),
+        ('λ', "lambda"),
+        ('Λ', "Lambda"),
+        ('μ', "mu"),
+        ('π', "pi"),
+        ('ρ', "rho"),
+        ('σ', "sigma"),
+        ('τ', "tau"),
+        ('φ', "phi"),
+        ('ω', "omega"),
+    ];
+    TABLE.iter().find(|(g, _)| *g == c).map(|(_, n)| *n)
+}
+
+fn inline(parts: &[Inline]) -> String {
+    parts
+        .iter()
+        .map(|p| match p {
+            Inline::Text(s) => escape(s),
+            Inline::Math(s) => format!("${s}$"),
+        })
+        .collect()
+}
+
+/// Renders a derivation as LaTeX; `fragment` leaves out the preamble.
+pub fn render(d: &Derivation, fragment: bool) -> String {
+    let mut o = String::new();
+    if !fragment {
+        o.push_str(
+            "\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n\\usepackage[T1]{fontenc}\n\
+             \\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n\\setcounter{MaxMatrixCols}{20}\n\
+             \\allowdisplaybreaks\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.8ex}\n",
+        );
+        o.push_str(&format!(
+            "\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\n",
+            escape(&d.title)
+        ));
+    } else {
+        o.push_str(&format!(
+            "% aeropoly derivation: {}\n% needs \\usepackage{{amsmath}}\n",
+            d.title
+        ));
+    }
+    for b in &d.blocks {
+        match b {
+            Block::Heading(level, s) => {
+                let cmd = if *level <= 1 { "section*" } else { "subsection*" };
+                o.push_str(&format!("\\{cmd}{{{}}}\n\n", escape(s)));
+            }
+            Block::Para(p) => o.push_str(&format!("{}\n\n", inline(p))),
+            Block::Display(lines) => {
+                if lines.len() == 1 && !lines[0].contains('&') {
+                    o.push_str(&format!("\\[\n{}\n\\]\n\n", lines[0]));
+                } else {
+                    o.push_str(&format!(
+                        "\\begin{{align*}}\n{}\n\\end{{align*}}\n\n",
+                        lines.join(" \\\\\n")
+                    ));
+                }
+            }
+            Block::Table(header, rows) => {
+                o.push_str(&format!(
+                    "\\begin{{center}}\n\\begin{{tabular}}{{{}}}\n\\hline\n",
+                    "l".repeat(header.len())
+                ));
+                let head: Vec<String> = header.iter().map(|c| inline(c)).collect();
+                o.push_str(&format!("{} \\\\\n\\hline\n", head.join(" & ")));
+                for r in rows {
+                    let cells: Vec<String> = r.iter().map(|c| inline(c)).collect();
+                    o.push_str(&format!("{} \\\\\n", cells.join(" & ")));
+                }
+                o.push_str("\\hline\n\\end{tabular}\n\\end{center}\n\n");
+            }
+            Block::List(items) => {
+                o.push_str("\\begin{itemize}\n");
+                for i in items {
+                    o.push_str(&format!("\\item {}\n", inline(i)));
+                }
+                o.push_str("\\end{itemize}\n\n");
+            }
+        }
+    }
+    if !fragment {
+        o.push_str("\\end{document}\n");
+    }
+    o
+}
+
+/// The LaTeX report of an analysis.
+pub fn report(model: &Model, a: &Analysis, fragment: bool) -> String {
+    render(&build(model, a), fragment)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escapes_text() {
+        assert_eq!(
+            escape("a_b & 50% — θ₁"),
+            "a\\_b \\& 50\\% --- \\ensuremath{\\theta}\\ensuremath{_1}"
+        );
+        assert_eq!(escape("q\u{304} ≥ 0"), "\\ensuremath{\\bar{q}} \\ensuremath{\\geq} 0");
+    }
+}
