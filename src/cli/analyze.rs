@@ -32,6 +32,9 @@ pub struct AnalyzeArgs {
     /// With `--format latex`: the body only, for pasting into a document that loads amsmath.
     #[arg(long)]
     pub fragment: bool,
+    /// No progress spinner on stderr (it shows only when stderr is a terminal).
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 impl AnalyzeArgs {
@@ -44,6 +47,7 @@ impl AnalyzeArgs {
             set: Vec::new(),
             normalize: Norm::Largest,
             fragment: false,
+            quiet: false,
         }
     }
 }
@@ -86,7 +90,9 @@ pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
         },
         ..Default::default()
     };
+    let spinner = super::plot::progress_spinner(args.quiet, &format!("analysing a {0} × {0} model", model.size()));
     let mut analysis = analyze(&model, &analysis_options);
+    spinner.finish_and_clear();
     analysis.timings.parse = parse_ms;
     analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
     Ok(match args.format {

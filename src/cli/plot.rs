@@ -89,6 +89,17 @@ pub fn progress_bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
     bar
 }
 
+/// A spinner on stderr for one long step, under the same rule as [`progress_bar`].
+pub fn progress_spinner(quiet: bool, what: &str) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let s = ProgressBar::new_spinner();
+    s.set_message(what.to_string());
+    s.enable_steady_tick(std::time::Duration::from_millis(120));
+    s
+}
+
 fn plot_error(e: PlotError) -> InputError {
     match e {
         PlotError::Sample { name, value, error } => {

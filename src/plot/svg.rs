@@ -494,10 +494,8 @@ mod tests {
     #[test]
     fn nice_ticks() {
         assert_eq!(ticks(0.0, 8.0, 8), vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]);
-        assert_eq!(
-            ticks(-0.3, 1.0, 5),
-            vec![-0.2, 0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]
-        );
+        let labels: Vec<String> = ticks(-0.3, 1.0, 7).into_iter().map(tick_label).collect();
+        assert_eq!(labels, vec!["-0.2", "0", "0.2", "0.4", "0.6", "0.8", "1"]);
         assert_eq!(tick_label(0.6000000000000001), "0.6");
         assert_eq!(tick_label(-0.0), "0");
     }

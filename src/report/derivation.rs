@@ -105,10 +105,20 @@ fn poly(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
     p.to_latex(var, syms)
 }
 
-/// A factor in parentheses unless it is a single symbol or number.
+/// A factor in parentheses when it is a sum or starts with a sign
+/// (`3 K` and `\\frac{1}{2} \\bar{q}` stay bare).
 fn paren(s: &str) -> String {
-    let bare = s.trim_start_matches('-');
-    if bare.contains(' ') || bare.contains('+') || bare.contains('-') || s.starts_with('-') {
+    let mut depth = 0i32;
+    let mut sum = s.starts_with('-');
+    for (i, c) in s.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            '+' | '-' if depth == 0 && i > 0 => sum = true,
+            _ => {}
+        }
+    }
+    if sum {
         format!("\\left({s}\\right)")
     } else {
         s.to_string()
@@ -215,8 +225,8 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         b.push(Block::Para(vec![t(d.trim())]));
     }
     b.push(Block::Para(vec![
-        t(format!("{n} degree{} of freedom ", if n == 1 { "" } else { "s" })),
-        m(format!("\\theta = ({})^{{T}}", dofs_tex.join(", "))),
+        t(format!("{n} degree{} of freedom, ", if n == 1 { "" } else { "s" })),
+        m(format!("x = ({})^{{T}}", dofs_tex.join(", "))),
         t(", dynamic-pressure parameter "),
         m(v.clone()),
         t("."),
@@ -271,7 +281,7 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     }
     b.push(Block::Para(vec![
         t("Equilibrium under a load case: "),
-        m(format!("K({v})\\,\\theta = F")),
+        m(format!("K({v})\\,x = F")),
         t("; the characteristic polynomial is "),
         m(format!("\\Delta({v}) = \\det K({v})")),
         t("."),
@@ -291,7 +301,12 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     }
     let (content, prim) = primitive(&a.characteristic);
     if !a.characteristic.is_zero() && !content.is_one() {
-        lines.push(format!("&= {}\\,{}", latex_q(&content), paren(&poly(&prim, var, syms))));
+        let c = if (-content.clone()).is_one() {
+            "-".to_string()
+        } else {
+            format!("{}\\,", latex_q(&content))
+        };
+        lines.push(format!("&= {c}{}", paren(&poly(&prim, var, syms))));
     }
     if let Some(f) = a.numeric.as_ref().and_then(|p| factored_latex(p, var)) {
         lines.push(format!("&= {f}"));
@@ -404,13 +419,13 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
                         None => mode.shape.iter().map(|x| fmt_f(*x)).collect(),
                     };
                     let mut line = format!(
-                        "\\theta_D &{} {}",
+                        "x_D &{} {}",
                         if mode.exact.is_some() { "=" } else { "\\approx" },
                         vector_latex(&comps)
                     );
                     if let Some((e, exact)) = &c.strain_energy {
                         line.push_str(&format!(
-                            ",\\qquad \\tfrac12\\,\\theta_D^{{T}} K_S\\,\\theta_D = {}",
+                            ",\\qquad \\tfrac12\\,x_D^{{T}} K_S\\,x_D = {}",
                             exact.as_ref().map_or(fmt_f(*e), latex_q)
                         ));
                     }
@@ -431,7 +446,7 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         b.push(Block::Heading(1, format!("Response to input {input}")));
         b.push(Block::Para(vec![
             t("Per unit input, "),
-            m(format!("\\theta = \\operatorname{{adj}} K({v})\\, F / \\Delta({v})")),
+            m(format!("x = \\operatorname{{adj}} K({v})\\, F / \\Delta({v})")),
             t(":"),
         ]));
         let lines = dofs_tex
@@ -584,14 +599,28 @@ mod tests {
     fn two_segment_expansion_and_factors() {
         let d = derivation("two_segment");
         let all = displays(&d).join("\n");
-        assert!(all.contains("\\Delta &= \\left(-\\bar{q} + 5\\right)\\,\\left(-\\bar{q} + 2\\right) - \\left(-2\\right)\\,\\left(-2\\right)"), "{all}");
+        assert!(
+            all.contains("\\Delta &= \\left(-\\bar{q} + 5\\right)\\,\\left(-\\bar{q} + 2\\right) - \\left(-2\\right)\\,\\left(-2\\right)"),
+            "{all}"
+        );
         assert!(all.contains("&= \\bar{q}^{2} - 7 \\bar{q} + 6"), "{all}");
         assert!(
             all.contains("&= \\left(\\bar{q} - 1\\right)\\left(\\bar{q} - 6\\right)"),
             "{all}"
         );
         // Divergence mode, exact, with its strain energy 5/8 (largest component +1).
-        assert!(all.contains("\\theta_D &="), "{all}");
+        assert!(
+            all.contains("x_D &= \\begin{pmatrix} \\frac{1}{2} \\\\ 1 \\end{pmatrix}"),
+            "{all}"
+        );
+    }
+
+    #[test]
+    fn parentheses_only_around_sums() {
+        assert_eq!(paren("3 K"), "3 K");
+        assert_eq!(paren("\\frac{-1}{2} q"), "\\frac{-1}{2} q");
+        assert_eq!(paren("q + 1"), "\\left(q + 1\\right)");
+        assert_eq!(paren("-2"), "\\left(-2\\right)");
     }
 
     #[test]
