@@ -1,5 +1,7 @@
 //! The derivation as LaTeX: a standalone `article` using only `amsmath`
-//! (and `inputenc`/`fontenc`, part of every LaTeX install), so a stock
+//! and `geometry` (both in Debian's `texlive-latex-base`), the default OT1
+//! Computer Modern fonts and ASCII text (non-ASCII is spelled as LaTeX
+//! commands by [`escape`]), so a stock
 //! `pdflatex` compiles it; or, with `fragment`, the body alone for pasting
 //! into an existing document (which must load `amsmath`).
 
@@ -21,9 +23,9 @@ pub fn escape(s: &str) -> String {
             }
             '^' => out.push_str("\\^{}"),
             '~' => out.push_str("\\textasciitilde{}"),
-            '<' => out.push_str("\\textless{}"),
-            '>' => out.push_str("\\textgreater{}"),
-            '|' => out.push_str("\\textbar{}"),
+            '<' => out.push_str("\\ensuremath{<}"),
+            '>' => out.push_str("\\ensuremath{>}"),
+            '|' => out.push_str("\\ensuremath{|}"),
             '—' => out.push_str("---"),
             '–' => out.push_str("--"),
             '→' => out.push_str("\\ensuremath{\\to}"),
@@ -99,8 +101,7 @@ pub fn render(d: &Derivation, fragment: bool) -> String {
     let mut o = String::new();
     if !fragment {
         o.push_str(
-            "\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n\\usepackage[T1]{fontenc}\n\
-             \\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n\\setcounter{MaxMatrixCols}{20}\n\
+            "\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n\\setcounter{MaxMatrixCols}{20}\n\
              \\allowdisplaybreaks\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.8ex}\n",
         );
         o.push_str(&format!(
