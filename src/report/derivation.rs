@@ -452,7 +452,7 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         let lines = dofs_tex
             .iter()
             .zip(nums)
-            .map(|(d, p)| format!("{d} &= \\frac{{{}}}{{\\Delta}}", poly(p, var, syms)))
+            .map(|(d, p)| format!("{d} &= {}", over_delta(p, var, syms)))
             .collect();
         b.push(Block::Display(lines));
     }
@@ -469,7 +469,7 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         if !o.rigid.is_zero() {
             let ratio = constant_of(&o.rigid).map(|c| o.numerator.map(|x| x.scale(&(Q::one() / &c))));
             let eff = match ratio {
-                Some(rn) => format!("\\frac{{{}}}{{\\Delta}}", poly(&rn, var, syms)),
+                Some(rn) => over_delta(&rn, var, syms),
                 None => format!("\\frac{{N}}{{{}\\,\\Delta}}", paren(&poly(&o.rigid, var, syms))),
             };
             lines.push(format!(
@@ -552,6 +552,28 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     }
 }
 
+/// `p / Δ` with the content moved out of the numerator: `\\frac{9 q̄² − 27 q̄ + 4}{4\\,Δ}`.
+fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
+    let (content, prim) = primitive(p);
+    if p.is_zero() {
+        return "0".into();
+    }
+    let (num, den) = (content.numer().clone(), content.denom().clone());
+    let body = poly(&prim, var, syms);
+    let top = if num == 1.into() {
+        body
+    } else if num == (-1).into() {
+        format!("-{}", paren(&body))
+    } else {
+        format!("{num}\\,{}", paren(&body))
+    };
+    if den == 1.into() {
+        format!("\\frac{{{top}}}{{\\Delta}}")
+    } else {
+        format!("\\frac{{{top}}}{{{den}\\,\\Delta}}")
+    }
+}
+
 fn constant_of(p: &ParamPoly) -> Option<Q> {
     if p.degree() == Some(0) {
         p.coeffs()[0].as_constant()
@@ -621,6 +643,17 @@ mod tests {
         assert_eq!(paren("\\frac{-1}{2} q"), "\\frac{-1}{2} q");
         assert_eq!(paren("q + 1"), "\\left(q + 1\\right)");
         assert_eq!(paren("-2"), "\\left(-2\\right)");
+    }
+
+    #[test]
+    fn effectiveness_as_printed_in_the_book() {
+        // L_flex/L_rigid = (9q̄² − 27q̄ + 4)/(4Δ).
+        let d = derivation("two_segment_aileron");
+        let all = displays(&d).join("\n");
+        assert!(
+            all.contains("\\frac{9 \\bar{q}^{2} - 27 \\bar{q} + 4}{4\\,\\Delta}"),
+            "{all}"
+        );
     }
 
     #[test]
