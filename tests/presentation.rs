@@ -172,7 +172,7 @@ fn plot_command_writes_svg() {
             vec!["--param-range", "-8..2", "--steps", "20"],
         ),
     ] {
-        let out = dir.join(format!("{what}.svg"));
+        let out = dir.join(format!("{what}-{example}.svg"));
         let mut args = vec![
             "plot",
             "--example",

@@ -26,7 +26,7 @@ pub struct PlotArgs {
     #[arg(long, value_enum, default_value_t = What::Det)]
     pub what: What,
     /// The range of the model variable (q̄), LO..HI.
-    #[arg(long, value_name = "LO..HI", default_value = "0..8", value_parser = parse_range)]
+    #[arg(long, value_name = "LO..HI", default_value = "0..8", value_parser = parse_range, allow_hyphen_values = true)]
     pub range: (f64, f64),
     /// For the locus: the free symbol or parameter to sweep (default: the only free symbol).
     #[arg(long, value_name = "NAME")]

@@ -35,6 +35,9 @@ pub enum PlotError {
     /// A bad range.
     #[error("the range {0}..{1} is empty: give LO..HI with LO < HI")]
     Range(f64, f64),
+    /// The model text itself does not load.
+    #[error("{0}")]
+    Model(Box<ModelError>),
     /// A sample of the locus failed to load.
     #[error("at {name} = {value}: {error}")]
     Sample {
@@ -43,7 +46,7 @@ pub enum PlotError {
         /// Its value.
         value: String,
         /// The error.
-        error: ModelError,
+        error: Box<ModelError>,
     },
 }
 
@@ -313,12 +316,7 @@ pub fn locus_chart(
 ) -> Result<Chart, PlotError> {
     check_range(p_range)?;
     check_range(q_range)?;
-    let sample_error = |value: String, error: ModelError, name: &str| PlotError::Sample {
-        name: name.to_string(),
-        value,
-        error,
-    };
-    let base = parse_model(source, options).map_err(|e| sample_error("(as given)".into(), e, name.unwrap_or("-")))?;
+    let base = parse_model(source, options).map_err(|e| PlotError::Model(Box::new(e)))?;
     let name = match name {
         Some(n) => n.to_string(),
         None => match base.free_symbols() {
@@ -336,7 +334,7 @@ pub fn locus_chart(
             }
         },
     };
-    let known = base.free_symbols().iter().any(|s| *s == name) || base.parameters.iter().any(|(p, _)| *p == name);
+    let known = base.free_symbols().contains(&name) || base.parameters.iter().any(|(p, _)| *p == name);
     if !known {
         return Err(PlotError::Parameter(format!(
             "`{name}` is neither a free symbol nor a parameter of the model"
@@ -363,7 +361,11 @@ pub fn locus_chart(
         let mut o = options.clone();
         o.overrides.retain(|(n, _)| *n != name);
         o.overrides.push((name.clone(), value.clone()));
-        let m = parse_model(source, &o).map_err(|e| sample_error(crate::domain::format_rational(&value), e, &name))?;
+        let m = parse_model(source, &o).map_err(|e| PlotError::Sample {
+            name: name.clone(),
+            value: crate::domain::format_rational(&value),
+            error: Box::new(e),
+        })?;
         let a = analyze(&m, &analysis_options);
         if let Some(r) = &a.roots {
             for (j, c) in r.real.iter().enumerate() {

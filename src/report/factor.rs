@@ -2,7 +2,7 @@
 //! `p = c · ∏ (bᵢ x − aᵢ)^mᵢ · ∏ Rⱼ^kⱼ`.
 //!
 //! The method: the rational roots `aᵢ/bᵢ` are exactly the roots that
-//! [`real_roots`] returns exact (it applies the rational-root test to every
+//! [`real_roots()`](crate::algo::real_roots()) returns exact (it applies the rational-root test to every
 //! bracket); by Gauss's lemma the primitive linear factors `bᵢ x − aᵢ` divide
 //! the primitive part over ℤ. What is left is split by Yun's square-free
 //! decomposition. A leftover factor has no rational root, so it is irreducible

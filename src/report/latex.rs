@@ -41,7 +41,7 @@ pub fn escape(s: &str) -> String {
             '²' => out.push_str("\\ensuremath{^2}"),
             '₁' => out.push_str("\\ensuremath{_1}"),
             '₂' => out.push_str("\\ensuremath{_2}"),
-            '\u{304}' => out.push_str("\u{304}"), // handled below with the preceding letter
+            '\u{304}' => out.push(c), // joined with the preceding letter below
             c if c.is_ascii() => out.push(c),
             c => match greek(c) {
                 Some(g) => out.push_str(&format!("\\ensuremath{{\\{g}}}")),
