@@ -14,8 +14,11 @@ use crate::model::Model;
 /// (pdflatex's default fonts cannot show it).
 pub fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
+    let mut chars = s.chars().peekable();
+    while let Some(c) = chars.next() {
         match c {
+            // `--` would print as a dash: keep command-line flags literal.
+            '-' if chars.peek() == Some(&'-') => out.push_str("-{}"),
             '\\' => out.push_str("\\textbackslash{}"),
             '{' | '}' | '$' | '&' | '#' | '%' | '_' => {
                 out.push('\\');
@@ -132,15 +135,31 @@ pub fn render(d: &Derivation, fragment: bool) -> String {
                 }
             }
             Block::Table(header, rows) => {
-                o.push_str(&format!(
-                    "\\begin{{center}}\n\\begin{{tabular}}{{{}}}\n\\hline\n",
-                    "l".repeat(header.len())
-                ));
+                // Long text cells wrap in equal paragraph columns; short ones stay `l`.
+                let plain = |c: &[Inline]| -> usize {
+                    c.iter()
+                        .map(|p| match p {
+                            Inline::Text(s) | Inline::Math(s) => s.chars().count(),
+                        })
+                        .sum()
+                };
+                let widest = rows
+                    .iter()
+                    .map(|r| r.iter().map(|c| plain(c)).sum::<usize>())
+                    .max()
+                    .unwrap_or(0);
+                let (spec, ragged) = if widest > 80 {
+                    let p = format!("p{{{:.3}\\linewidth}}", 0.94 / header.len() as f64);
+                    (p.repeat(header.len()), "\\raggedright ")
+                } else {
+                    ("l".repeat(header.len()), "")
+                };
+                o.push_str(&format!("\\begin{{center}}\n\\begin{{tabular}}{{{spec}}}\n\\hline\n"));
                 let head: Vec<String> = header.iter().map(|c| inline(c)).collect();
-                o.push_str(&format!("{} \\\\\n\\hline\n", head.join(" & ")));
+                o.push_str(&format!("{} \\tabularnewline\n\\hline\n", head.join(" & ")));
                 for r in rows {
-                    let cells: Vec<String> = r.iter().map(|c| inline(c)).collect();
-                    o.push_str(&format!("{} \\\\\n", cells.join(" & ")));
+                    let cells: Vec<String> = r.iter().map(|c| format!("{ragged}{}", inline(c))).collect();
+                    o.push_str(&format!("{} \\tabularnewline\n", cells.join(" & ")));
                 }
                 o.push_str("\\hline\n\\end{tabular}\n\\end{center}\n\n");
             }
@@ -174,6 +193,7 @@ mod tests {
             escape("a_b & 50% — θ₁"),
             "a\\_b \\& 50\\% --- \\ensuremath{\\theta}\\ensuremath{_1}"
         );
+        assert_eq!(escape("--set"), "-{}-set");
         assert_eq!(escape("q\u{304} ≥ 0"), "\\ensuremath{\\bar{q}} \\ensuremath{\\geq} 0");
     }
 }
