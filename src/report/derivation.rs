@@ -226,7 +226,11 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     }
     b.push(Block::Para(vec![
         t(format!("{n} degree{} of freedom, ", if n == 1 { "" } else { "s" })),
-        m(format!("x = ({})^{{T}}", dofs_tex.join(", "))),
+        m(if n <= 8 {
+            format!("x = ({})^{{T}}", dofs_tex.join(", "))
+        } else {
+            format!("x = ({}, \\dots, {})^{{T}}", dofs_tex[0], dofs_tex[n - 1])
+        }),
         t(", dynamic-pressure parameter "),
         m(v.clone()),
         t("."),
@@ -315,13 +319,21 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     if let Some(p) = &a.numeric
         && p.degree().is_some_and(|d| d >= 1)
     {
-        b.push(Block::Para(vec![
-            t("Degree "),
-            m(p.degree().unwrap_or(0).to_string()),
-            t("; the primitive integer form "),
-            m(poly(&prim, var, syms)),
-            t(" has the same roots."),
-        ]));
+        let mut para = vec![t("Degree "), m(p.degree().unwrap_or(0).to_string())];
+        if content.is_one() {
+            para.push(t("; the coefficients are already coprime integers."));
+        } else if poly(&prim, var, syms).len() <= WRAP / 2 {
+            para.extend([
+                t("; the primitive integer form "),
+                m(poly(&prim, var, syms)),
+                t(" has the same roots."),
+            ]);
+        } else {
+            para.push(t(
+                "; the primitive integer form (the bracket above) has the same roots.",
+            ));
+        }
+        b.push(Block::Para(para));
     }
 
     // Roots and the stability index.
@@ -441,8 +453,15 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         }
     }
 
-    // Responses.
-    for (input, nums) in &a.responses {
+    // Responses (for large models the JSON report has them; the derivation would be pages of numerators).
+    if !small && !a.responses.is_empty() {
+        b.push(Block::Heading(1, "Responses".into()));
+        b.push(Block::Para(vec![t(format!(
+            "The {} response numerators are not printed for more than {MAX_PRINTED} dofs; --format json has them.",
+            a.responses.len() * n
+        ))]));
+    }
+    for (input, nums) in a.responses.iter().filter(|_| small) {
         b.push(Block::Heading(1, format!("Response to input {input}")));
         b.push(Block::Para(vec![
             t("Per unit input, "),
@@ -472,18 +491,21 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
                 Some(rn) => over_delta(&rn, var, syms),
                 None => format!("\\frac{{N}}{{{}\\,\\Delta}}", paren(&poly(&o.rigid, var, syms))),
             };
+            // A fraction cannot be broken across lines: past the wrap width, N above must do.
+            let eff = if eff.len() <= WRAP {
+                format!(" = {eff}")
+            } else {
+                String::new()
+            };
             lines.push(format!(
-                "\\frac{{{y}}}{{{y}_{{\\text{{rigid}}}}}} &= \\frac{{N}}{{{y}_{{\\text{{rigid}}}}\\,\\Delta}} = {eff}"
+                "\\frac{{{y}}}{{{y}_{{\\text{{rigid}}}}}} &= \\frac{{N}}{{{y}_{{\\text{{rigid}}}}\\,\\Delta}}{eff}"
             ));
         }
         b.push(Block::Display(lines));
         if let Some(rs) = &o.real_roots {
-            let roots = if rs.is_empty() {
-                "none".to_string()
-            } else {
-                rs.iter().map(latex_root).collect::<Vec<_>>().join(",\\; ")
-            };
-            b.push(Block::Para(vec![t("Real roots of N: "), m(roots), t(".")]));
+            let mut p = vec![t("Real roots of N: ")];
+            p.extend(roots_inline(rs));
+            b.push(Block::Para(p));
             b.push(Block::Para(match &o.reversal {
                 Some(r) => vec![
                     t("Reversal (lowest positive root of N): "),
@@ -505,16 +527,9 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
             poly(&c.poly, var, syms)
         )]));
         if let Some(rs) = &c.real_roots {
-            let roots = if rs.is_empty() {
-                "none".to_string()
-            } else {
-                rs.iter().map(latex_root).collect::<Vec<_>>().join(",\\; ")
-            };
-            b.push(Block::Para(vec![
-                t("Crossover pressures (real roots): "),
-                m(roots),
-                t("."),
-            ]));
+            let mut p = vec![t("Crossover pressures (real roots): ")];
+            p.extend(roots_inline(rs));
+            b.push(Block::Para(p));
         }
     }
 
@@ -546,10 +561,69 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         b.push(Block::Heading(1, "Warnings".into()));
         b.push(Block::List(a.warnings.iter().map(|w| vec![t(w)]).collect()));
     }
+    for block in &mut b {
+        if let Block::Display(lines) = block {
+            *lines = lines.iter().flat_map(|l| wrap_line(l, WRAP)).collect();
+        }
+    }
     Derivation {
         title: model.title.clone(),
         blocks: b,
     }
+}
+
+/// Displayed lines longer than this many source characters are broken.
+const WRAP: usize = 110;
+
+/// Breaks `lhs &= a + b - c …` at top-level `+`/`−` (outside braces and
+/// `\\left( … \\right)`) into lines of about `max` characters, the later ones
+/// `&\\quad + c …`, so that long polynomials stay on the page. Lines with
+/// environments (matrices) are left whole.
+fn wrap_line(line: &str, max: usize) -> Vec<String> {
+    if line.len() <= max || line.contains("\\begin{") {
+        return vec![line.to_string()];
+    }
+    let Some(amp) = line.find("&=") else {
+        return vec![line.to_string()];
+    };
+    let (head, rest) = line.split_at(amp + 2);
+    // Top-level split points: the byte offset of each " + " / " - ".
+    let bytes = rest.as_bytes();
+    let (mut depth, mut cuts) = (0i32, Vec::new());
+    let mut i = 0;
+    while i < bytes.len() {
+        if rest[i..].starts_with("\\left(") {
+            depth += 1;
+            i += 6;
+            continue;
+        }
+        if rest[i..].starts_with("\\right)") {
+            depth -= 1;
+            i += 7;
+            continue;
+        }
+        match bytes[i] {
+            b'{' => depth += 1,
+            b'}' => depth -= 1,
+            b' ' if depth == 0 && i > 1 && (rest[i..].starts_with(" + ") || rest[i..].starts_with(" - ")) => {
+                cuts.push(i)
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    let mut out = Vec::new();
+    let (mut start, mut current) = (0, head.to_string());
+    for &c in &cuts {
+        if current.len() + (c - start) > max && !current.ends_with("&=") && !current.ends_with("&\\quad") {
+            out.push(std::mem::replace(&mut current, "&\\quad".to_string()));
+        }
+        current.push_str(&rest[start..c]);
+        start = c;
+    }
+    current.push_str(&rest[start..]);
+    out.push(current);
+    out
 }
 
 /// `p / Δ` with the content moved out of the numerator: `\\frac{9 q̄² − 27 q̄ + 4}{4\\,Δ}`.
@@ -572,6 +646,23 @@ fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
     } else {
         format!("\\frac{{{top}}}{{{den}\\,\\Delta}}")
     }
+}
+
+/// A list of roots as separate inline maths joined by text commas, so a
+/// long list can break between roots; ends with a full stop.
+fn roots_inline(rs: &[CertifiedRoot]) -> Vec<Inline> {
+    if rs.is_empty() {
+        return vec![t("none.")];
+    }
+    let mut out = Vec::new();
+    for (i, r) in rs.iter().enumerate() {
+        if i > 0 {
+            out.push(t(", "));
+        }
+        out.push(m(latex_root(r)));
+    }
+    out.push(t("."));
+    out
 }
 
 fn constant_of(p: &ParamPoly) -> Option<Q> {
@@ -653,6 +744,28 @@ mod tests {
         assert!(
             all.contains("\\frac{9 \\bar{q}^{2} - 27 \\bar{q} + 4}{4\\,\\Delta}"),
             "{all}"
+        );
+    }
+
+    #[test]
+    fn long_lines_break_at_top_level_signs() {
+        let long = format!(
+            "N &= {}",
+            (0..30)
+                .map(|i| format!("\\frac{{{i}}}{{7}} x^{{{i}}}"))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        );
+        let lines = wrap_line(&long, 60);
+        assert!(lines.len() > 3, "{lines:?}");
+        assert!(
+            lines[0].starts_with("N &= ") && lines[1].starts_with("&\\quad + "),
+            "{lines:?}"
+        );
+        assert_eq!(lines.concat().replace("&\\quad", ""), long);
+        assert_eq!(
+            wrap_line("x &= \\left(a + b\\right)", 5),
+            vec!["x &= \\left(a + b\\right)"]
         );
     }
 
