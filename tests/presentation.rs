@@ -46,6 +46,16 @@ fn every_example_renders_and_plots() {
             .map(|h| md.find(h).unwrap_or_else(|| panic!("{}: {h}", ex.name)))
             .collect();
         assert!(pos.windows(2).all(|w| w[0] < w[1]), "{}", ex.name);
+        // Display maths opens and closes on lines of its own; inline `$` pairs up on every other line.
+        assert_eq!(md.lines().filter(|l| *l == "$$").count() % 2, 0, "{}", ex.name);
+        for line in md.lines().filter(|l| *l != "$$") {
+            assert_eq!(
+                line.replace("\\$", "").matches('$').count() % 2,
+                0,
+                "{}: {line}",
+                ex.name
+            );
+        }
         let tex = latex::report(&m, &a, false);
         assert!(
             tex.starts_with("\\documentclass") && tex.ends_with("\\end{document}\n"),
@@ -92,6 +102,18 @@ fn markdown_of_the_default_model() {
     );
     assert!(s.contains("$\\bar{q}_R \\approx 0.1562903753$"), "{s}");
     assert!(s.contains("$\\bar{q}_D \\approx 0.3819660113$"), "{s}");
+}
+
+#[test]
+fn quiet_analyze_is_silent_on_stderr() {
+    for args in [
+        vec!["analyze", "--example", "three_segment", "-q"],
+        vec!["analyze", "--example", "three_segment"],
+    ] {
+        let o = aeropoly(&args);
+        assert!(o.status.success());
+        assert!(o.stderr.is_empty(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    }
 }
 
 #[test]
