@@ -134,14 +134,28 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
         pieces: vec![points],
     });
     push_root_markers(&mut chart, r.real.iter().map(|c| (c.root.value, 0.0, c.class)));
-    if let Ok(i) = r.divergence {
-        chart.vlines.push(VLine {
+    match r.divergence {
+        Ok(i) => chart.vlines.push(VLine {
             x: r.real[i].root.value,
             label: format!("divergence {v}_D = {}", short(r.real[i].root.value)),
             stroke: Stroke::dashed(ENTRY, 1.5),
-        });
+        }),
+        Err(why) => chart.notes.push(format!("No divergence: {}.", why.describe())),
     }
+    chart.notes.extend(parameter_note(model));
     Ok(chart)
+}
+
+/// "with t = 3/10, …" for the bound parameters, if any.
+fn parameter_note(model: &Model) -> Option<String> {
+    (!model.parameters.is_empty()).then(|| {
+        let ps: Vec<String> = model
+            .parameters
+            .iter()
+            .map(|(k, q)| format!("{k} = {}", crate::domain::format_rational(q)))
+            .collect();
+        format!("Parameters: {}.", ps.join(", "))
+    })
 }
 
 /// The sampled values near the roots (from a little before the first to a
@@ -288,6 +302,7 @@ pub fn effectiveness_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Re
             stroke: Stroke::dashed(ENTRY, 1.5),
         });
     }
+    chart.notes.extend(parameter_note(model));
     if !reversals.is_empty() {
         chart.markers.push(Markers {
             label: "reversal (N = 0)".into(),

@@ -135,6 +135,8 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Markers (drawn last).
     pub markers: Vec<Markers>,
+    /// Sentences shown under the legend (e.g. why there is no divergence).
+    pub notes: Vec<String>,
 }
 
 const W: f64 = 860.0;
@@ -375,12 +377,12 @@ impl Chart {
     fn legend(&self, o: &mut String, x: f64, mut y: f64) {
         let mut entry = |o: &mut String, draw: &dyn Fn(&mut String, f64, f64), label: &str| {
             draw(o, x, y);
-            // Long labels wrap at about 26 characters.
+            // Long labels wrap at about 24 characters.
             let mut lines = vec![String::new()];
             for w in label.split(' ') {
                 if lines
                     .last()
-                    .is_some_and(|l| l.chars().count() + w.chars().count() > 26 && !l.is_empty())
+                    .is_some_and(|l| l.chars().count() + w.chars().count() > 24 && !l.is_empty())
                 {
                     lines.push(String::new());
                 }
@@ -455,6 +457,9 @@ impl Chart {
                 &move |o, x, y| marker(o, shape, x + 11.0, y, size, &color),
                 &mk.label,
             );
+        }
+        for n in &self.notes {
+            entry(o, &|_, _, _| {}, n);
         }
     }
 }
