@@ -123,7 +123,7 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
         x_label: var_label(model),
         y_label: format!("Δ({v}) = det K({v})"),
         x_range: range,
-        y_range: robust_range(&root_window(&points, &r.real), &[0.0], f64::INFINITY),
+        y_range: robust_range(&root_window(&points, &r.real, range), &[0.0], f64::INFINITY),
         hlines: vec![(0.0, Stroke::solid("black", 1.0))],
         ..Default::default()
     };
@@ -161,12 +161,12 @@ fn parameter_note(model: &Model) -> Option<String> {
 /// The sampled values near the roots (from a little before the first to a
 /// little after the last), so that a high-degree Δ's steep ends do not
 /// flatten the part where its roots are; all values when there is no root.
-fn root_window(points: &[(f64, f64)], roots: &[crate::analysis::CharacteristicRoot]) -> Vec<f64> {
+fn root_window(points: &[(f64, f64)], roots: &[crate::analysis::CharacteristicRoot], range: (f64, f64)) -> Vec<f64> {
     let (Some(first), Some(last)) = (roots.first(), roots.last()) else {
         return points.iter().map(|p| p.1).collect();
     };
     let (a, b) = (first.root.value, last.root.value);
-    let w = 0.15 * (b - a).max(1.0);
+    let w = (0.15 * (b - a)).max(0.1 * (range.1 - range.0));
     let near: Vec<f64> = points
         .iter()
         .filter(|p| p.0 >= a - w && p.0 <= b + w)
