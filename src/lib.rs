@@ -1,35 +1,38 @@
 //! aeropoly: exact polynomials and certified answers for static aeroelasticity.
 //!
-//! A model is the aeroelastic stiffness matrix K(q̄) = K_S − q̄·K_A, a matrix
-//! of polynomials in the dynamic-pressure parameter q̄. aeropoly expands
-//! Δ(q̄) = det K(q̄) exactly, isolates every real root with a rational
-//! bracket that proves it, and classifies each root by the stability index
-//! (the number of negative real eigenvalues of K on each side).
+//! A model is the aeroelastic stiffness matrix K(q̄) = K_S − q̄·K_A, written as
+//! TOML text or built in code; [`analysis::analyze`] expands Δ(q̄) = det K(q̄)
+//! exactly, certifies its real roots, classifies them with the stability index
+//! and finds the divergence pressure, responses, reversal and crossovers.
 //!
 //! ```
-//! use aeropoly::analysis::{AnalysisOptions, analyze};
+//! use aeropoly::analysis::{analyze, AnalysisOptions};
 //! use aeropoly::model::parse_model;
 //!
-//! // Two wing segments: root spring 3K, middle spring 2K, K_A = I.
 //! let model = parse_model(r#"
+//!     title = "Two segments"
 //!     dofs = ["theta1", "theta2"]
-//!     structural = [[5, -2], [-2, 2]]
+//!     structural  = [[5, -2], [-2, 2]]
 //!     aerodynamic = [[1, 0], [0, 1]]
-//! "#, &Default::default())?;
-//! let result = analyze(&model, &AnalysisOptions::default());
-//! assert_eq!(result.characteristic.to_text("qbar", &model.symbols), "qbar^2 - 7*qbar + 6");
+//! "#, &Default::default()).unwrap();
+//! let a = analyze(&model, &AnalysisOptions::default());
+//! assert_eq!(a.characteristic.to_text("qbar", &model.symbols), "qbar^2 - 7*qbar + 6");
 //!
-//! let roots = result.roots.expect("no free symbols, so the roots are certified");
-//! let divergence = &roots.real[roots.divergence.expect("a stability entry exists")];
-//! assert_eq!(divergence.root.value, 1.0);          // q̄_D = 1, exactly rational
+//! let roots = a.roots.as_ref().unwrap();
+//! let divergence = &roots.real[roots.divergence.unwrap()];
+//! assert_eq!(divergence.root.exact, Some(aeropoly::domain::int(1)));
 //! assert_eq!(divergence.class.name(), "entry");
-//! assert_eq!(roots.real[1].class.name(), "transition"); // index 1 → 2 at q̄ = 6
-//! # Ok::<(), aeropoly::model::ModelError>(())
+//! // Above q̄ = 6 the determinant is positive again, yet the index is 2: unstable.
+//! assert_eq!(roots.intervals[2].index, 2);
+//!
+//! // The derivation for a report, and a plot.
+//! let tex = aeropoly::report::latex::report(&model, &a, false);
+//! assert!(tex.contains("\\documentclass"));
+//! let svg = aeropoly::plot::determinant_chart(&model, &a, (0.0, 8.0)).unwrap().to_svg();
+//! assert!(svg.starts_with("<svg"));
 //! ```
 //!
-//! Layers, lowest first: [`domain`] (exact rationals) → [`poly`] → [`algo`]
-//! → [`matrix`] → [`model`] → [`analysis`] → [`report`]; see
-//! `ARCHITECTURE.md`.
+//! Guides: `docs/guide.md`, `docs/model-format.md`, `docs/theory.md`, `docs/json-schema.md`.
 pub mod algo;
 pub mod analysis;
 pub mod builtin;
@@ -38,6 +41,7 @@ pub mod matrix;
 pub mod model;
 pub mod numeric;
 pub mod physics;
+pub mod plot;
 pub mod poly;
 pub mod report;
 pub mod workloads;

@@ -13,6 +13,7 @@ use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
 use cli::analyze::AnalyzeArgs;
 use cli::sweep::{MapArgs, SweepArgs};
+use cli::plot::PlotArgs;
 
 #[derive(Parser)]
 #[command(
@@ -50,6 +51,8 @@ enum Command {
     Map(MapArgs),
     /// Time the benchmark workloads (chain, dense, textbook suite) against the reference figures.
     Bench(cli::bench::BenchArgs),
+    /// Plot Δ(q̄), output effectiveness or the root locus as SVG.
+    Plot(PlotArgs),
 }
 
 fn run(cli: Cli) -> Result<String, InputError> {
@@ -65,6 +68,7 @@ fn run(cli: Cli) -> Result<String, InputError> {
         Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Map(args)) => cli::sweep::run_map(args),
         Some(Command::Bench(args)) => cli::bench::run(args),
+        Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

@@ -33,6 +33,12 @@ pub struct AnalyzeArgs {
     /// report its critical values also as angles in degrees.
     #[arg(long, value_name = "NAME")]
     pub angle_of: Option<String>,
+    /// With `--format latex`: the body only, for pasting into a document that loads amsmath.
+    #[arg(long)]
+    pub fragment: bool,
+    /// No progress spinner on stderr (it shows only when stderr is a terminal).
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 impl AnalyzeArgs {
@@ -45,6 +51,8 @@ impl AnalyzeArgs {
             set: Vec::new(),
             normalize: Norm::Largest,
             angle_of: None,
+            fragment: false,
+            quiet: false,
         }
     }
 }
@@ -56,6 +64,10 @@ pub enum Format {
     Text,
     /// JSON for programs.
     Json,
+    /// The derivation as Markdown with LaTeX maths.
+    Markdown,
+    /// The derivation as a LaTeX document (pdflatex, amsmath).
+    Latex,
 }
 
 /// Mode-shape normalisations.
@@ -84,11 +96,15 @@ pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
         angle_of: args.angle_of.clone(),
         ..Default::default()
     };
+    let spinner = super::plot::progress_spinner(args.quiet, &format!("analysing a {0} × {0} model", model.size()));
     let mut analysis = analyze(&model, &analysis_options);
+    spinner.finish_and_clear();
     analysis.timings.parse = parse_ms;
     analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
     Ok(match args.format {
         Format::Text => report::text::report(&model, &analysis) + &report::physics::text(&model, &analysis),
+        Format::Markdown => report::markdown::report(&model, &analysis),
+        Format::Latex => report::latex::report(&model, &analysis, args.fragment),
         Format::Json => {
             let mut value = report::json::report(&model, &analysis);
             if let (Some(obj), Some(p)) = (value.as_object_mut(), report::physics::json(&model, &analysis)) {

@@ -11,6 +11,7 @@ pub mod matchpoint;
 pub mod model_args;
 pub mod sweep;
 pub mod bench;
+pub mod plot;
 
 use std::path::Path;
 
