@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
 use cli::analyze::AnalyzeArgs;
+use cli::check_equivalent::CheckEquivalentArgs;
 
 #[derive(Parser)]
 #[command(
@@ -31,10 +32,18 @@ enum Command {
     Analyze(AnalyzeArgs),
     /// List the built-in example models.
     Examples,
+    /// Do two models have the same characteristic polynomial up to a constant factor?
+    /// Exit 0 if so, 3 if not (showing the first difference).
+    CheckEquivalent(CheckEquivalentArgs),
 }
 
-fn run(cli: Cli) -> Result<String, InputError> {
-    match cli.command {
+/// The report and the exit status of a successful run (3: models differ).
+fn run(cli: Cli) -> Result<(String, u8), InputError> {
+    if let Some(Command::CheckEquivalent(args)) = cli.command {
+        let v = cli::check_equivalent::run(args)?;
+        return Ok((v.text, if v.equivalent { 0 } else { 3 }));
+    }
+    let text = match cli.command {
         None => cli::analyze::run(AnalyzeArgs::example(DEFAULT_EXAMPLE)),
         Some(Command::Analyze(args)) => cli::analyze::run(args),
         Some(Command::Examples) => {
@@ -44,19 +53,27 @@ fn run(cli: Cli) -> Result<String, InputError> {
                 .map(|e| format!("{:<width$}  {}\n", e.name, e.summary))
                 .collect())
         }
-    }
+        Some(Command::CheckEquivalent(_)) => unreachable!("handled above"),
+    }?;
+    Ok((text, 0))
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // Ctrl-C: stop at once with a word, whatever the worker is doing.
+    let _ = ctrlc::set_handler(|| {
+        eprintln!("aeropoly: interrupted");
+        std::process::exit(130);
+    });
     // A panic is a bug, never the user's fault: report it as an internal error.
     std::panic::set_hook(Box::new(|info| {
         eprintln!("aeropoly: internal error (this is a bug, please report it): {info}");
     }));
     match std::panic::catch_unwind(|| run(cli)) {
-        Ok(Ok(out)) => {
-            print!("{out}");
-            ExitCode::SUCCESS
+        Ok(Ok((out, code))) => {
+            // A closed pipe (`| head`) is the reader's choice, not an error.
+            let _ = std::io::Write::write_all(&mut std::io::stdout(), out.as_bytes());
+            ExitCode::from(code)
         }
         Ok(Err(InputError(msg))) => {
             eprintln!("error: {msg}");

@@ -8,6 +8,8 @@
 //! comes with the exact rational bracket that proves it.
 
 mod check;
+pub mod diagnostics;
+mod equivalence;
 mod modes;
 mod stability;
 
@@ -16,6 +18,7 @@ use std::time::Instant;
 use num_traits::{Signed, Zero};
 
 pub use check::{Check, CheckStatus, check_expected};
+pub use equivalence::{Difference, equivalence};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
 
@@ -363,7 +366,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     };
     let singular = characteristic.is_zero();
     if singular {
-        warnings.push("det K(q̄) ≡ 0: the model is singular at every q̄ (its rows are linearly dependent); no characteristic polynomial".to_string());
+        warnings.push(diagnostics::singular_everywhere(model));
     }
     let responses: Vec<(String, Vec<ParamPoly>)> = match &numerators {
         Some(nums) => model
@@ -386,6 +389,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     } else if !singular && characteristic.coeff(0).is_zero() {
         warnings.push("K(0) is singular: Δ(0) = 0, the structure itself has a rigid-body freedom".to_string());
     }
+    warnings.extend(diagnostics::degenerate(model, &characteristic));
 
     let mut outputs = Vec::new();
     if let Some(nums) = &numerators {

@@ -5,10 +5,10 @@ use std::time::Instant;
 
 use clap::ValueEnum;
 
+use super::guard::Limits;
 use super::{InputError, load_source, parse_binding};
 use aeropoly::analysis::{AnalysisOptions, Normalization, analyze};
 use aeropoly::domain::Q;
-use aeropoly::model::LoadOptions;
 use aeropoly::report;
 
 /// Arguments of `analyze`.
@@ -29,6 +29,9 @@ pub struct AnalyzeArgs {
     /// How mode shapes are scaled: largest component +1, or last component +1.
     #[arg(long, value_enum, default_value_t = Norm::Largest)]
     pub normalize: Norm,
+    /// Time and size limits.
+    #[command(flatten)]
+    pub limits: Limits,
 }
 
 impl AnalyzeArgs {
@@ -40,6 +43,7 @@ impl AnalyzeArgs {
             format: Format::Text,
             set: Vec::new(),
             normalize: Norm::Largest,
+            limits: Limits::default(),
         }
     }
 }
@@ -64,11 +68,13 @@ pub enum Norm {
 
 /// Runs `analyze`, returning the report.
 pub fn run(args: AnalyzeArgs) -> Result<String, InputError> {
+    let limits = args.limits.clone();
+    limits.run(move || report_of(args))
+}
+
+fn report_of(args: AnalyzeArgs) -> Result<String, InputError> {
     let started = Instant::now();
-    let options = LoadOptions {
-        overrides: args.set.clone(),
-        ..Default::default()
-    };
+    let options = args.limits.load_options(args.set.clone());
     let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
     let parse_ms = started.elapsed().as_secs_f64() * 1e3;
     let analysis_options = AnalysisOptions {

@@ -2,6 +2,8 @@
 //! built-in example, `--set` bindings, and user-facing errors.
 
 pub mod analyze;
+pub mod check_equivalent;
+pub mod guard;
 
 use std::path::Path;
 

@@ -27,6 +27,14 @@ use crate::poly::MPoly;
 pub const MAX_EXPONENT: u32 = 1000;
 /// Longest expression accepted, in bytes.
 pub const MAX_EXPRESSION_LEN: usize = 100_000;
+/// Largest total degree of an entry (or of any intermediate product).
+pub const MAX_DEGREE: u32 = 1000;
+/// Deepest nesting of parentheses and signs (the parser is recursive).
+pub const MAX_NESTING: usize = 200;
+/// Largest size, in bits, of a coefficient's numerator or denominator.
+pub const MAX_COEFFICIENT_BITS: u64 = 100_000;
+/// Largest product of term counts in one multiplication (bounds its work).
+pub const MAX_TERM_PRODUCT: usize = 1_000_000;
 
 /// What a name stands for while parsing.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,6 +96,9 @@ pub enum ExprErrorKind {
         /// The closest known name, if any is close.
         suggestion: Option<String>,
     },
+    /// `NaN`, `inf`, `infinity` written as a word: not a number the model can hold.
+    #[error("`{0}` is not a finite number (model entries are exact rationals)")]
+    NotFinite(String),
     /// A known name used where it is not allowed.
     #[error("`{name}` cannot appear here: {reason}")]
     Forbidden {
@@ -114,6 +125,56 @@ pub enum ExprErrorKind {
     /// Division by zero.
     #[error("division by zero")]
     DivisionByZero,
+    /// A product or power of total degree above [`MAX_DEGREE`].
+    #[error("the degree of this product exceeds the limit {MAX_DEGREE}")]
+    DegreeTooLarge,
+    /// A coefficient larger than [`MAX_COEFFICIENT_BITS`].
+    #[error("a coefficient of this product would exceed {MAX_COEFFICIENT_BITS} bits")]
+    CoefficientTooLarge,
+    /// A product with too many terms ([`MAX_TERM_PRODUCT`]).
+    #[error("this product has too many terms (more than {MAX_TERM_PRODUCT} term products)")]
+    TooManyTerms,
+    /// Parentheses or signs nested deeper than [`MAX_NESTING`].
+    #[error("parentheses or signs are nested more than {MAX_NESTING} deep")]
+    TooDeep,
+}
+
+/// The largest numerator or denominator size in bits among the coefficients.
+fn coefficient_bits(p: &MPoly) -> u64 {
+    p.terms()
+        .map(|(_, c)| c.numer().bits().max(c.denom().bits()))
+        .max()
+        .unwrap_or(0)
+}
+
+/// `a·b`, refused before any work when it would break a limit.
+fn checked_mul(a: &MPoly, b: &MPoly) -> Result<MPoly, ExprErrorKind> {
+    if a.total_degree() as u64 + b.total_degree() as u64 > MAX_DEGREE as u64 {
+        return Err(ExprErrorKind::DegreeTooLarge);
+    }
+    if coefficient_bits(a) + coefficient_bits(b) > MAX_COEFFICIENT_BITS {
+        return Err(ExprErrorKind::CoefficientTooLarge);
+    }
+    if a.len().saturating_mul(b.len()) > MAX_TERM_PRODUCT {
+        return Err(ExprErrorKind::TooManyTerms);
+    }
+    Ok(a.mul(b))
+}
+
+/// `base^e` by repeated squaring, every step through [`checked_mul`].
+fn checked_pow(base: &MPoly, mut e: u32) -> Result<MPoly, ExprErrorKind> {
+    let mut acc = MPoly::constant(Q::from_integer(1.into()));
+    let mut sq = base.clone();
+    loop {
+        if e & 1 == 1 {
+            acc = checked_mul(&acc, &sq)?;
+        }
+        e >>= 1;
+        if e == 0 {
+            return Ok(acc);
+        }
+        sq = checked_mul(&sq, &sq)?;
+    }
 }
 
 /// An expression error and where it is (byte range within the expression).
@@ -195,6 +256,7 @@ struct Parser<'a> {
     toks: Vec<(Tok, Range<usize>)>,
     pos: usize,
     scope: &'a dyn Scope,
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -233,7 +295,7 @@ impl Parser<'_> {
             let rhs = self.unary()?;
             let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
             if op == '*' {
-                acc = acc.mul(&rhs);
+                acc = checked_mul(&acc, &rhs).map_err(|kind| ExprError { kind, span: start..end })?;
             } else {
                 match rhs.as_constant() {
                     Some(c) if c.is_zero() => {
@@ -253,6 +315,16 @@ impl Parser<'_> {
     }
 
     fn unary(&mut self) -> Result<MPoly, ExprError> {
+        self.depth += 1;
+        let out = self.unary_inner();
+        self.depth -= 1;
+        out
+    }
+
+    fn unary_inner(&mut self) -> Result<MPoly, ExprError> {
+        if self.depth > MAX_NESTING {
+            return self.err(ExprErrorKind::TooDeep, self.span());
+        }
         match self.peek() {
             Some(Tok::Op('-')) => {
                 self.pos += 1;
@@ -267,11 +339,13 @@ impl Parser<'_> {
     }
 
     fn power(&mut self) -> Result<MPoly, ExprError> {
+        let start = self.span().start;
         let base = self.atom()?;
         if let Some(Tok::Op('^')) = self.peek() {
             self.pos += 1;
             let e = self.exponent()?;
-            return Ok(base.pow(e));
+            let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
+            return checked_pow(&base, e).map_err(|kind| ExprError { kind, span: start..end });
         }
         Ok(base)
     }
@@ -349,6 +423,9 @@ impl Parser<'_> {
                     Some(Binding::Forbidden(reason)) => {
                         return self.err(ExprErrorKind::Forbidden { name, reason }, span);
                     }
+                    None if ["nan", "inf", "infinity"].contains(&name.to_ascii_lowercase().as_str()) => {
+                        return self.err(ExprErrorKind::NotFinite(name), span);
+                    }
                     None => {
                         let suggestion = closest(&name, &self.scope.known_names());
                         return self.err(ExprErrorKind::UnknownSymbol { name, suggestion }, span);
@@ -419,6 +496,7 @@ pub fn parse_expression(src: &str, scope: &dyn Scope) -> Result<MPoly, ExprError
         toks,
         pos: 0,
         scope,
+        depth: 0,
     };
     let value = p.expr()?;
     if let Some((tok, span)) = p.toks.get(p.pos) {
@@ -540,5 +618,20 @@ mod tests {
         assert_eq!(e.span, 6..9);
         assert!(e.to_string().contains("column 7"), "{e}");
         assert!(matches!(kind("1e99999"), ExprErrorKind::Number(_)));
+        assert!(matches!(kind("2*NaN"), ExprErrorKind::NotFinite(s) if s == "NaN"));
+        assert!(matches!(kind("-Infinity"), ExprErrorKind::NotFinite(_)));
+    }
+
+    #[test]
+    fn limits_refuse_before_the_work() {
+        assert_eq!(kind("(qbar^1000)^1000"), ExprErrorKind::DegreeTooLarge);
+        assert_eq!(kind("qbar^600 * qbar^600"), ExprErrorKind::DegreeTooLarge);
+        assert_eq!(kind("(10^1000)^1000"), ExprErrorKind::CoefficientTooLarge);
+        let deep = format!("{}qbar{}", "(".repeat(5000), ")".repeat(5000));
+        assert_eq!(kind(&deep), ExprErrorKind::TooDeep);
+        assert_eq!(kind(&"-".repeat(5000)), ExprErrorKind::TooDeep);
+        let ok = format!("{}qbar{}", "(".repeat(150), ")".repeat(150));
+        assert_eq!(parse(&ok).unwrap(), MPoly::var(0));
+        assert_eq!(parse("(qbar + 1)^100").unwrap().len(), 101);
     }
 }
