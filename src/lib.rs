@@ -8,3 +8,5 @@ pub mod model;
 pub mod numeric;
 pub mod poly;
 pub mod report;
+#[cfg(feature = "proptest")]
+pub mod testing;

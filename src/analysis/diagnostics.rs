@@ -102,7 +102,7 @@ pub fn singular_everywhere(model: &Model) -> String {
         combination(model, &cols[0])
     );
     if r == c {
-        msg.push_str(", and so are the same rows");
+        msg.push_str(", and so are their rows");
     } else {
         msg.push_str(&format!("; the dependent rows are those of {}", named(model, &r)));
     }
@@ -226,6 +226,6 @@ mod tests {
             "{w}"
         );
         assert!(w.contains("v = -theta1 + theta2"), "{w}");
-        assert!(w.ends_with("and so are the same rows"), "{w}");
+        assert!(w.ends_with("and so are their rows"), "{w}");
     }
 }
