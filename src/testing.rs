@@ -94,23 +94,30 @@ pub fn unimodular(n: usize) -> impl Strategy<Value = Matrix<Q>> {
 /// Random n×n invertible integer matrices: unimodular × diagonal with
 /// entries in {±1, ±2, ±3}, so det T = ±Π dᵢ ≠ 0.
 pub fn invertible(n: usize) -> impl Strategy<Value = Matrix<Q>> {
-    (unimodular(n), proptest::collection::vec(prop_oneof![-3i64..=-1, 1i64..=3], n)).prop_map(move |(u, d)| {
-        let mut diag = Matrix::zeros(n, n);
-        for (i, x) in d.iter().enumerate() {
-            diag.set(i, i, int(*x));
-        }
-        u.mul(&diag)
-    })
+    (
+        unimodular(n),
+        proptest::collection::vec(prop_oneof![-3i64..=-1, 1i64..=3], n),
+    )
+        .prop_map(move |(u, d)| {
+            let mut diag = Matrix::zeros(n, n);
+            for (i, x) in d.iter().enumerate() {
+                diag.set(i, i, int(*x));
+            }
+            u.mul(&diag)
+        })
 }
 
 /// The leading `n`×`n` block of `t` when it is invertible, else the identity:
 /// fits a transformation drawn for the largest size to a smaller model.
 pub fn resize(t: &Matrix<Q>, n: usize) -> Matrix<Q> {
+    if n > t.rows() || n > t.cols() {
+        return Matrix::identity(n);
+    }
     let block = Matrix::from_rows((0..n).map(|i| t.row(i)[..n].to_vec()).collect()).expect("square");
-    if n <= t.rows() && !num_traits::Zero::is_zero(&determinant(&block)) {
-        block
-    } else {
+    if num_traits::Zero::is_zero(&determinant(&block)) {
         Matrix::identity(n)
+    } else {
+        block
     }
 }
 
@@ -154,7 +161,11 @@ fn poly_matrix(t: &Matrix<Q>) -> Matrix<MPoly> {
 /// # Panics
 /// If `t` is not `n`×`n` for the model's `n` dofs.
 pub fn transform(model: &Model, t: &Matrix<Q>) -> Model {
-    assert!(t.is_square() && t.rows() == model.size(), "T must be {0}×{0}", model.size());
+    assert!(
+        t.is_square() && t.rows() == model.size(),
+        "T must be {0}×{0}",
+        model.size()
+    );
     let tp = poly_matrix(t);
     let tt = tp.transpose();
     let congruent = |k: &Matrix<MPoly>| tt.mul(k).mul(&tp);

@@ -151,7 +151,7 @@ fn broken_models_give_located_messages_and_status_2() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/broken");
     let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
-    assert!(files.len() >= 25, "only {} broken models", files.len());
+    assert!(files.len() >= 45, "only {} broken models", files.len());
     let mut failures = Vec::new();
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
@@ -160,8 +160,17 @@ fn broken_models_give_located_messages_and_status_2() {
             .next()
             .and_then(|l| l.strip_prefix("# error: "))
             .expect("first line names the error");
+        // An optional second line `# args: FLAGS` gives extra command-line flags.
+        let extra: Vec<&str> = text
+            .lines()
+            .nth(1)
+            .and_then(|l| l.strip_prefix("# args: "))
+            .map(|a| a.split_whitespace().collect())
+            .unwrap_or_default();
         let path = f.display().to_string();
-        let o = aeropoly(&["analyze", &path]);
+        let mut args = vec!["analyze", path.as_str()];
+        args.extend(extra);
+        let o = aeropoly(&args);
         let err = stderr(&o);
         let want = format!("error: {path}:{expected}");
         if o.status.code() != Some(2) || !err.starts_with(&want) {
@@ -173,4 +182,96 @@ fn broken_models_give_located_messages_and_status_2() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+const WING_A: &str =
+    "dofs = [\"theta1\", \"theta2\"]\nstructural = [[5, -2], [-2, 2]]\naerodynamic = [[1, 0], [0, 1]]\n";
+// The same wing with θ₂ = θ₁ + φ.
+const WING_B: &str =
+    "dofs = [\"theta1\", \"phi\"]\nstiffness = [[\"3 - 2*qbar\", \"-qbar\"], [\"-qbar\", \"2 - qbar\"]]\n";
+const WING_WRONG: &str =
+    "dofs = [\"theta1\", \"theta2\"]\nstructural = [[5, -2], [-2, 2]]\naerodynamic = [[1, 0], [0, 2]]\n";
+
+fn temp_model(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("aeropoly-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn check_equivalent_compares_characteristic_polynomials() {
+    let (a, b, w) = (
+        temp_model("a.toml", WING_A),
+        temp_model("b.toml", WING_B),
+        temp_model("w.toml", WING_WRONG),
+    );
+    let o = aeropoly(&["check-equivalent", &a, &b]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("equivalent: Δ_B = c·Δ_A with c = 1"),
+        "{}",
+        stdout(&o)
+    );
+    let o = aeropoly(&["check-equivalent", &a, &w]);
+    assert_eq!(o.status.code(), Some(3));
+    assert!(
+        stdout(&o).contains(
+            "NOT equivalent: with c = 2 from the leading coefficients, the coefficient of qbar^0 differs: c·(6) = 12 for A but 6 for B"
+        ),
+        "{}",
+        stdout(&o)
+    );
+    let broken = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/broken/nan_as_text.toml");
+    let o = aeropoly(&["check-equivalent", &a, &broken.display().to_string()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("`NaN` is not a finite number"));
+}
+
+#[test]
+fn timeout_stops_a_long_computation_with_a_clear_message() {
+    // Six dofs of degree-300 entries: the determinant takes far longer than the limit.
+    let n = 6;
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n)
+                .map(|j| format!("\"(qbar + {})^300 - {j}\"", i + j + 1))
+                .collect();
+            format!("[{}]", r.join(", "))
+        })
+        .collect();
+    let dofs: Vec<String> = (0..n).map(|i| format!("\"x{i}\"")).collect();
+    let src = format!("dofs = [{}]\nstiffness = [{}]\n", dofs.join(", "), rows.join(", "));
+    let p = temp_model("slow.toml", &src);
+    let o = aeropoly(&["analyze", &p, "--timeout", "0.2"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).starts_with("error: the computation did not finish within 0.2 s (--timeout 0.2); stopped."),
+        "{}",
+        stderr(&o)
+    );
+    let bad = aeropoly(&["analyze", &p, "--timeout", "-1"]);
+    assert_eq!(bad.status.code(), Some(2));
+}
+
+#[test]
+fn degenerate_models_are_named_in_the_report() {
+    let p = temp_model(
+        "indefinite.toml",
+        "dofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]\n",
+    );
+    let o = aeropoly(&["analyze", &p, "--format", "json"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let w: Vec<&str> = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert!(
+        w.iter().any(|w| w.contains("leading minor of order 2 (a, b) is -3")),
+        "{w:?}"
+    );
 }

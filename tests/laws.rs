@@ -31,7 +31,10 @@ use proptest::prelude::*;
 
 fn config() -> ProptestConfig {
     // PROPTEST_CASES overrides this (the proptest default reads it).
-    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(32);
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(32);
     ProptestConfig::with_cases(cases)
 }
 
@@ -59,7 +62,9 @@ fn model_and_t(sym: bool) -> impl Strategy<Value = (Model, Matrix<Q>)> {
 /// T⁻¹ by solving T·X = I exactly.
 fn inverse(t: &Matrix<Q>) -> Matrix<Q> {
     let n = t.rows();
-    let cols: Vec<Vec<Q>> = (0..n).map(|j| (0..n).map(|i| int(i64::from(i == j))).collect()).collect();
+    let cols: Vec<Vec<Q>> = (0..n)
+        .map(|j| (0..n).map(|i| int(i64::from(i == j))).collect())
+        .collect();
     let (d, adj) = solve(t, &cols).expect("invertible");
     let mut out = Matrix::zeros(n, n);
     for (j, col) in adj.iter().enumerate() {
@@ -76,7 +81,10 @@ fn similar(m: &Model, t: &Matrix<Q>) -> Model {
     let tp = t.map(|x| MPoly::constant(x.clone()));
     let mut out = m.clone();
     out.stiffness = ti.mul(&m.stiffness).mul(&tp);
-    out.parts = m.parts.as_ref().map(|(ks, ka)| (ti.mul(ks).mul(&tp), ti.mul(ka).mul(&tp)));
+    out.parts = m
+        .parts
+        .as_ref()
+        .map(|(ks, ka)| (ti.mul(ks).mul(&tp), ti.mul(ka).mul(&tp)));
     out.inputs.clear();
     out
 }
@@ -258,7 +266,13 @@ fn a_singular_model_names_its_dependent_dofs() {
 
 #[test]
 fn a_zero_k_s_minor_is_not_called_indefinite_but_a_negative_one_is() {
-    let warn = |src: &str| analyze(&parse_model(src, &Default::default()).unwrap(), &AnalysisOptions::default()).warnings;
+    let warn = |src: &str| {
+        analyze(
+            &parse_model(src, &Default::default()).unwrap(),
+            &AnalysisOptions::default(),
+        )
+        .warnings
+    };
     let w = warn("dofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]");
     assert!(
         w.iter().any(|w| w.starts_with(
@@ -273,7 +287,11 @@ fn a_zero_k_s_minor_is_not_called_indefinite_but_a_negative_one_is() {
     );
     let w = warn("dofs = [\"a\"]\nstructural = [[2]]\naerodynamic = [[0]]");
     assert!(w.iter().any(|w| w.starts_with("K_A = 0")), "{w:?}");
-    assert!(w.iter().any(|w| w.starts_with("the characteristic polynomial has degree 0")), "{w:?}");
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("the characteristic polynomial has degree 0")),
+        "{w:?}"
+    );
     let w = warn("dofs = [\"a\", \"b\"]\nstructural = [[1, 0], [0, 0]]\naerodynamic = [[1, 0], [0, 1]]");
     assert!(!w.iter().any(|w| w.contains("positive definite")), "{w:?}");
     assert!(w.iter().any(|w| w.contains("K_S is singular")), "{w:?}");

@@ -527,19 +527,29 @@ pub fn closest(name: &str, known: &[String]) -> Option<String> {
         .map(|(_, k)| k.clone())
 }
 
+/// Optimal string alignment distance: insertions, deletions, substitutions
+/// and transpositions of neighbours (`rsh` → `rhs`) each cost 1.
 fn edit_distance(a: &str, b: &str) -> usize {
     let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.iter().enumerate() {
-        let mut cur = vec![i + 1; b.len() + 1];
-        for (j, cb) in b.iter().enumerate() {
-            let sub = prev[j] + usize::from(ca != cb);
-            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
-        }
-        prev = cur;
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
     }
-    prev[b.len()]
+    for j in 0..=b.len() {
+        d[0][j] = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            let mut v = (d[i - 1][j] + 1).min(d[i][j - 1] + 1).min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                v = v.min(d[i - 2][j - 2] + 1);
+            }
+            d[i][j] = v;
+        }
+    }
+    d[a.len()][b.len()]
 }
 
 #[cfg(test)]
@@ -620,6 +630,14 @@ mod tests {
         assert!(matches!(kind("1e99999"), ExprErrorKind::Number(_)));
         assert!(matches!(kind("2*NaN"), ExprErrorKind::NotFinite(s) if s == "NaN"));
         assert!(matches!(kind("-Infinity"), ExprErrorKind::NotFinite(_)));
+    }
+
+    #[test]
+    fn suggestions_allow_a_transposition() {
+        let known = ["rhs".to_string(), "theta2".to_string(), "theta1".to_string()];
+        assert_eq!(closest("rsh", &known).as_deref(), Some("rhs"));
+        assert_eq!(closest("thtea2", &known).as_deref(), Some("theta2"));
+        assert_eq!(closest("xyz", &known), None);
     }
 
     #[test]

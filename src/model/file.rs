@@ -160,7 +160,7 @@ pub enum ModelErrorKind {
     #[error("`{0}` is declared free and also given a value in [parameters]")]
     FreeAndBound(String),
     /// More dofs than the limit.
-    #[error("the model has {found} dofs, more than the limit {limit}")]
+    #[error("the model has {found} dofs, more than the limit {limit} (raise it with --max-dofs)")]
     TooManyDofs {
         /// Dofs found.
         found: usize,
@@ -232,7 +232,7 @@ const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
 /// ```
 pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError> {
     let doc = toml_edit::Document::parse(src).map_err(|e| ModelError {
-        kind: ModelErrorKind::Toml(e.message().trim().to_string()),
+        kind: ModelErrorKind::Toml(toml_message(src, &e)),
         entry: "file".into(),
         location: e.span().map(|s| Location::of_offset(src, s.start)),
     })?;
@@ -245,6 +245,21 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         },
     }
     .load(doc.as_table(), &options.overrides)
+}
+
+/// The parser's message, naming the key when it is a duplicate (the parser
+/// points at it but does not say which).
+fn toml_message(src: &str, e: &toml_edit::TomlError) -> String {
+    let msg = e.message().trim().to_string();
+    let key = e.span().and_then(|s| src.get(s.start..)).and_then(|rest| {
+        let line = rest.lines().next()?;
+        let key = line.split('=').next()?.trim().trim_matches(['[', ']']).trim();
+        (!key.is_empty()).then(|| key.to_string())
+    });
+    match key {
+        Some(k) if msg == "duplicate key" => format!("duplicate key `{k}` (a key may be given only once per table)"),
+        _ => msg,
+    }
 }
 
 /// A name and where it was written.
