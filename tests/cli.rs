@@ -275,3 +275,26 @@ fn degenerate_models_are_named_in_the_report() {
         "{w:?}"
     );
 }
+
+#[test]
+fn the_error_table_in_docs_lists_every_broken_model() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let table = std::fs::read_to_string(root.join("docs/errors.md")).unwrap();
+    for f in std::fs::read_dir(root.join("tests/broken")).unwrap() {
+        let name = f.unwrap().file_name().to_string_lossy().into_owned();
+        let text = std::fs::read_to_string(root.join("tests/broken").join(&name)).unwrap();
+        let message = text
+            .lines()
+            .next()
+            .unwrap()
+            .splitn(4, ": ")
+            .nth(3)
+            .unwrap()
+            .replace('|', "\\|");
+        assert!(
+            table.contains(&format!("| `{name}` |")),
+            "docs/errors.md does not list {name}"
+        );
+        assert!(table.contains(&message), "docs/errors.md has an old message for {name}");
+    }
+}

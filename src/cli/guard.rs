@@ -56,20 +56,17 @@ impl Limits {
                 let _ = tx.send(work());
             })
             .map_err(|e| InputError(format!("cannot start the worker thread: {e}")))?;
-        let received = match self.timeout {
+        match self.timeout {
             Some(secs) => match rx.recv_timeout(Duration::from_secs_f64(secs)) {
                 Ok(r) => r,
-                Err(mpsc::RecvTimeoutError::Timeout) => {
-                    return Err(InputError(format!(
-                        "the computation did not finish within {secs} s (--timeout {secs}); stopped. \
+                Err(mpsc::RecvTimeoutError::Timeout) => Err(InputError(format!(
+                    "the computation did not finish within {secs} s (--timeout {secs}); stopped. \
                          Try a smaller model, bind free symbols with --set, or raise --timeout"
-                    )));
-                }
+                ))),
                 Err(mpsc::RecvTimeoutError::Disconnected) => worker_panicked(),
             },
             None => rx.recv().unwrap_or_else(|_| worker_panicked()),
-        };
-        received
+        }
     }
 }
 

@@ -33,8 +33,9 @@ pub const MAX_DEGREE: u32 = 1000;
 pub const MAX_NESTING: usize = 200;
 /// Largest size, in bits, of a coefficient's numerator or denominator.
 pub const MAX_COEFFICIENT_BITS: u64 = 100_000;
-/// Largest product of term counts in one multiplication (bounds its work).
-pub const MAX_TERM_PRODUCT: usize = 1_000_000;
+/// Largest number of term-by-term products in one expression, summed over
+/// its multiplications and powers (bounds the work an expression can ask).
+pub const MAX_TERM_PRODUCT: usize = 2_000_000;
 
 /// What a name stands for while parsing.
 #[derive(Clone, Debug, PartialEq)]
@@ -131,8 +132,8 @@ pub enum ExprErrorKind {
     /// A coefficient larger than [`MAX_COEFFICIENT_BITS`].
     #[error("a coefficient of this product would exceed {MAX_COEFFICIENT_BITS} bits")]
     CoefficientTooLarge,
-    /// A product with too many terms ([`MAX_TERM_PRODUCT`]).
-    #[error("this product has too many terms (more than {MAX_TERM_PRODUCT} term products)")]
+    /// Products with too many terms ([`MAX_TERM_PRODUCT`]).
+    #[error("the products in this expression are too large (more than {MAX_TERM_PRODUCT} term products)")]
     TooManyTerms,
     /// Parentheses or signs nested deeper than [`MAX_NESTING`].
     #[error("parentheses or signs are nested more than {MAX_NESTING} deep")]
@@ -147,33 +148,35 @@ fn coefficient_bits(p: &MPoly) -> u64 {
         .unwrap_or(0)
 }
 
-/// `a·b`, refused before any work when it would break a limit.
-fn checked_mul(a: &MPoly, b: &MPoly) -> Result<MPoly, ExprErrorKind> {
+/// `a·b`, refused before any work when it would break a limit; `work` counts
+/// the term products spent so far in the expression.
+fn checked_mul(a: &MPoly, b: &MPoly, work: &mut usize) -> Result<MPoly, ExprErrorKind> {
     if a.total_degree() as u64 + b.total_degree() as u64 > MAX_DEGREE as u64 {
         return Err(ExprErrorKind::DegreeTooLarge);
     }
     if coefficient_bits(a) + coefficient_bits(b) > MAX_COEFFICIENT_BITS {
         return Err(ExprErrorKind::CoefficientTooLarge);
     }
-    if a.len().saturating_mul(b.len()) > MAX_TERM_PRODUCT {
+    *work = work.saturating_add(a.len().saturating_mul(b.len()));
+    if *work > MAX_TERM_PRODUCT {
         return Err(ExprErrorKind::TooManyTerms);
     }
     Ok(a.mul(b))
 }
 
 /// `base^e` by repeated squaring, every step through [`checked_mul`].
-fn checked_pow(base: &MPoly, mut e: u32) -> Result<MPoly, ExprErrorKind> {
+fn checked_pow(base: &MPoly, mut e: u32, work: &mut usize) -> Result<MPoly, ExprErrorKind> {
     let mut acc = MPoly::constant(Q::from_integer(1.into()));
     let mut sq = base.clone();
     loop {
         if e & 1 == 1 {
-            acc = checked_mul(&acc, &sq)?;
+            acc = checked_mul(&acc, &sq, work)?;
         }
         e >>= 1;
         if e == 0 {
             return Ok(acc);
         }
-        sq = checked_mul(&sq, &sq)?;
+        sq = checked_mul(&sq, &sq, work)?;
     }
 }
 
@@ -257,6 +260,7 @@ struct Parser<'a> {
     pos: usize,
     scope: &'a dyn Scope,
     depth: usize,
+    work: usize,
 }
 
 impl Parser<'_> {
@@ -295,7 +299,7 @@ impl Parser<'_> {
             let rhs = self.unary()?;
             let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
             if op == '*' {
-                acc = checked_mul(&acc, &rhs).map_err(|kind| ExprError { kind, span: start..end })?;
+                acc = checked_mul(&acc, &rhs, &mut self.work).map_err(|kind| ExprError { kind, span: start..end })?;
             } else {
                 match rhs.as_constant() {
                     Some(c) if c.is_zero() => {
@@ -345,7 +349,7 @@ impl Parser<'_> {
             self.pos += 1;
             let e = self.exponent()?;
             let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
-            return checked_pow(&base, e).map_err(|kind| ExprError { kind, span: start..end });
+            return checked_pow(&base, e, &mut self.work).map_err(|kind| ExprError { kind, span: start..end });
         }
         Ok(base)
     }
@@ -497,6 +501,7 @@ pub fn parse_expression(src: &str, scope: &dyn Scope) -> Result<MPoly, ExprError
         pos: 0,
         scope,
         depth: 0,
+        work: 0,
     };
     let value = p.expr()?;
     if let Some((tok, span)) = p.toks.get(p.pos) {
@@ -536,8 +541,8 @@ fn edit_distance(a: &str, b: &str) -> usize {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=b.len() {
-        d[0][j] = j;
+    for (j, x) in d[0].iter_mut().enumerate() {
+        *x = j;
     }
     for i in 1..=a.len() {
         for j in 1..=b.len() {
@@ -651,5 +656,8 @@ mod tests {
         let ok = format!("{}qbar{}", "(".repeat(150), ")".repeat(150));
         assert_eq!(parse(&ok).unwrap(), MPoly::var(0));
         assert_eq!(parse("(qbar + 1)^100").unwrap().len(), 101);
+        // The work budget is per expression: many affordable products add up.
+        let many = vec!["(qbar + 1)^700"; 24].join(" + ");
+        assert_eq!(kind(&many), ExprErrorKind::TooManyTerms);
     }
 }

@@ -10,6 +10,8 @@
 
 use std::collections::BTreeMap;
 
+use num_bigint::BigInt;
+use num_integer::Integer;
 use num_traits::{One, Zero};
 
 use super::UPoly;
@@ -213,14 +215,40 @@ impl MPoly {
     }
 
     /// `self · other`.
+    ///
+    /// Over a common denominator: with `self = A/a`, `other = B/b` (A, B with
+    /// integer coefficients) the products are summed as integers and each
+    /// result coefficient is reduced once, instead of a rational gcd for
+    /// every one of the `len(A)·len(B)` products.
     pub fn mul(&self, other: &Self) -> Self {
-        let mut r = MPoly::zero();
-        for (ma, ca) in &self.terms {
-            for (mb, cb) in &other.terms {
-                r.add_term(ma.mul(mb), ca * cb);
+        let (a, da) = self.integer_form();
+        let (b, db) = other.integer_form();
+        let mut acc: BTreeMap<Monomial, BigInt> = BTreeMap::new();
+        for (ma, ca) in &a {
+            for (mb, cb) in &b {
+                *acc.entry(ma.mul(mb)).or_insert_with(BigInt::zero) += ca * cb;
             }
         }
-        r.checked()
+        let den = da * db;
+        MPoly {
+            terms: acc
+                .into_iter()
+                .filter(|(_, c)| !c.is_zero())
+                .map(|(m, c)| (m, Q::new(c, den.clone())))
+                .collect(),
+        }
+        .checked()
+    }
+
+    /// Integer coefficients and their common denominator (the lcm).
+    fn integer_form(&self) -> (Vec<(&Monomial, BigInt)>, BigInt) {
+        let den = self.terms.values().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        let terms = self
+            .terms
+            .iter()
+            .map(|(m, c)| (m, c.numer() * (&den / c.denom())))
+            .collect();
+        (terms, den)
     }
 
     /// `c · self`.
