@@ -44,4 +44,6 @@ pub mod physics;
 pub mod plot;
 pub mod poly;
 pub mod report;
+#[cfg(feature = "proptest")]
+pub mod testing;
 pub mod workloads;

@@ -9,6 +9,8 @@
 
 mod check;
 mod closed_form;
+pub mod diagnostics;
+mod equivalence;
 mod fast;
 mod modes;
 mod params;
@@ -21,6 +23,7 @@ use num_traits::Signed;
 
 pub use check::{Check, CheckStatus, check_expected};
 pub use closed_form::{ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor};
+pub use equivalence::{Difference, equivalence};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
@@ -378,7 +381,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     };
     let singular = characteristic.is_zero();
     if singular {
-        warnings.push("det K(q̄) ≡ 0: the model is singular at every q̄ (its rows are linearly dependent); no characteristic polynomial".to_string());
+        warnings.push(diagnostics::singular_everywhere(model));
     }
     let responses: Vec<(String, Vec<ParamPoly>)> = match &numerators {
         Some(nums) => model
@@ -406,6 +409,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     } else if !singular && characteristic.coeff(0).is_zero() {
         warnings.push("K(0) is singular: Δ(0) = 0, the structure itself has a rigid-body freedom".to_string());
     }
+    warnings.extend(diagnostics::degenerate(model, &characteristic));
 
     let mut outputs = Vec::new();
     if let Some(nums) = &numerators {

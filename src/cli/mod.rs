@@ -3,15 +3,17 @@
 
 pub mod analyze;
 pub mod atmosphere;
+pub mod bench;
+pub mod check_equivalent;
 pub mod continuous;
 pub mod equilibria;
 pub mod flap;
 pub mod frequencies;
+pub mod guard;
 pub mod matchpoint;
 pub mod model_args;
-pub mod sweep;
-pub mod bench;
 pub mod plot;
+pub mod sweep;
 
 use std::path::Path;
 

@@ -4,10 +4,10 @@
 pub mod derivation;
 pub mod factor;
 pub mod json;
-pub mod physics;
-pub mod symbolic;
 pub mod latex;
 pub mod markdown;
+pub mod physics;
+pub mod symbolic;
 pub mod text;
 
 use num_bigint::BigInt;
