@@ -161,9 +161,14 @@ pub fn critical_values(delta: &ParamPoly, parameter: &str, angle: bool) -> Vec<C
 /// would not be readable anyway.
 const MAX_CLOSED_FORM_TERMS: usize = 300;
 
+/// Above this degree in the variable no closed form is attempted: it would
+/// repeat the certified root isolation (the costliest stage of a large model)
+/// only to print factors nobody reads.
+const MAX_CLOSED_FORM_DEGREE: usize = 40;
+
 fn bounded_closed_form(p: &ParamPoly) -> Option<ClosedForm> {
     let terms: usize = p.coeffs().iter().map(MPoly::len).sum();
-    if terms > MAX_CLOSED_FORM_TERMS {
+    if terms > MAX_CLOSED_FORM_TERMS || p.degree().is_some_and(|d| d > MAX_CLOSED_FORM_DEGREE) {
         return None;
     }
     closed_form(p)

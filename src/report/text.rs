@@ -10,7 +10,21 @@ use crate::matrix::Matrix;
 use crate::model::Model;
 use crate::poly::{MPoly, Symbols};
 
+/// Matrices larger than this are summarised, not printed.
+const MAX_PRINTED_MATRIX: usize = 12;
+
 fn matrix_lines(m: &Matrix<MPoly>, syms: &Symbols, indent: &str) -> String {
+    if m.rows() > MAX_PRINTED_MATRIX {
+        let nonzero = (0..m.rows())
+            .flat_map(|i| (0..m.cols()).map(move |j| (i, j)))
+            .filter(|&(i, j)| !m.get(i, j).is_zero())
+            .count();
+        return format!(
+            "{indent}({} × {} matrix with {nonzero} non-zero entries; use --format json for the polynomials)\n",
+            m.rows(),
+            m.cols()
+        );
+    }
     let cells: Vec<Vec<String>> = (0..m.rows())
         .map(|i| (0..m.cols()).map(|j| m.get(i, j).to_text(syms)).collect())
         .collect();
