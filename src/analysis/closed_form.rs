@@ -99,7 +99,7 @@ fn one() -> MPoly {
 
 /// The rational unit `u` and `P = p/u` with coprime integer coefficients and
 /// a positive leading term of the leading coefficient.
-fn unit_and_primitive(p: &ParamPoly) -> (Q, ParamPoly) {
+pub fn unit_and_primitive(p: &ParamPoly) -> (Q, ParamPoly) {
     let mut num = BigInt::zero();
     let mut den = BigInt::one();
     for c in p.coeffs() {

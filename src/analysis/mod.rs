@@ -22,7 +22,9 @@ use std::time::Instant;
 use num_traits::Signed;
 
 pub use check::{Check, CheckStatus, check_expected};
-pub use closed_form::{ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor};
+pub use closed_form::{
+    ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
+};
 pub use equivalence::{Difference, equivalence};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};

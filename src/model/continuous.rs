@@ -119,6 +119,47 @@ pub fn chain_entries(n: usize, root: &RootCondition, tip: TipCondition) -> (Vec<
     (diag, -nq.clone(), vec![int(1) / nq; n])
 }
 
+/// The table `[name]` of the model file, if present, with its keys checked
+/// against `keys` (an unknown key is an error naming the closest valid one).
+pub(crate) fn section<'t>(
+    top: &'t Table,
+    src: &str,
+    name: &str,
+    keys: &[&str],
+) -> Result<Option<(&'t Item, &'t dyn toml_edit::TableLike)>, ModelError> {
+    let Some(item) = top.get(name) else {
+        return Ok(None);
+    };
+    let Some(table) = item.as_table_like() else {
+        return Err(err(
+            src,
+            ModelErrorKind::WrongType {
+                expected: "a table",
+                found: item.type_name().into(),
+            },
+            name,
+            Some(item),
+        ));
+    };
+    for (key, _) in table.iter() {
+        if !keys.contains(&key) {
+            let known: Vec<String> = keys.iter().map(|s| s.to_string()).collect();
+            return Err(ModelError {
+                kind: ModelErrorKind::UnknownKey {
+                    key: key.to_string(),
+                    suggestion: super::expr::closest(key, &known),
+                },
+                entry: format!("{name}.{key}"),
+                location: table
+                    .key(key)
+                    .and_then(|k| k.span())
+                    .map(|s| Location::of_offset(src, s.start)),
+            });
+        }
+    }
+    Ok(Some((item, table)))
+}
+
 pub(crate) fn err(src: &str, kind: ModelErrorKind, entry: &str, item: Option<&Item>) -> ModelError {
     ModelError {
         kind,
@@ -179,36 +220,9 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
 /// Reads `[continuous]` if present and, if so, returns a copy of the top
 /// table with the chain's `dofs`, `structural` and `aerodynamic` added.
 pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>, ModelError> {
-    let Some(item) = top.get("continuous") else {
+    let Some((item, table)) = section(top, src, "continuous", CONTINUOUS_KEYS)? else {
         return Ok(None);
     };
-    let Some(table) = item.as_table_like() else {
-        return Err(err(
-            src,
-            ModelErrorKind::WrongType {
-                expected: "a table",
-                found: item.type_name().into(),
-            },
-            "continuous",
-            Some(item),
-        ));
-    };
-    for (key, _) in table.iter() {
-        if !CONTINUOUS_KEYS.contains(&key) {
-            let known: Vec<String> = CONTINUOUS_KEYS.iter().map(|s| s.to_string()).collect();
-            return Err(ModelError {
-                kind: ModelErrorKind::UnknownKey {
-                    key: key.to_string(),
-                    suggestion: super::expr::closest(key, &known),
-                },
-                entry: format!("continuous.{key}"),
-                location: table
-                    .key(key)
-                    .and_then(|k| k.span())
-                    .map(|s| Location::of_offset(src, s.start)),
-            });
-        }
-    }
     for key in ["dofs", "stiffness", "structural", "aerodynamic", "element"] {
         if let Some(i) = top.get(key) {
             return Err(invalid(

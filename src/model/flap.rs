@@ -15,8 +15,7 @@
 
 use toml_edit::{Item, Table, Value};
 
-use super::continuous::{err, invalid, number};
-use super::expr::closest;
+use super::continuous::{err, invalid, number, section};
 use super::file::{Location, ModelError, ModelErrorKind};
 use crate::domain::{Q, format_rational, int, parse_rational};
 use crate::numeric::q_to_f64;
@@ -51,36 +50,9 @@ pub fn rounded_decimal(x: f64, digits: usize) -> Option<Q> {
 /// Reads `[flap]` if present and, if so, returns a copy of `top` with the
 /// flap parameters put first in `[parameters]`.
 pub fn expand_flap(top: &Table, src: &str) -> Result<Option<Table>, ModelError> {
-    let Some(item) = top.get("flap") else {
+    let Some((item, table)) = section(top, src, "flap", FLAP_KEYS)? else {
         return Ok(None);
     };
-    let Some(table) = item.as_table_like() else {
-        return Err(err(
-            src,
-            ModelErrorKind::WrongType {
-                expected: "a table",
-                found: item.type_name().into(),
-            },
-            "flap",
-            Some(item),
-        ));
-    };
-    for (key, _) in table.iter() {
-        if !FLAP_KEYS.contains(&key) {
-            let known: Vec<String> = FLAP_KEYS.iter().map(|s| s.to_string()).collect();
-            return Err(ModelError {
-                kind: ModelErrorKind::UnknownKey {
-                    key: key.to_string(),
-                    suggestion: closest(key, &known),
-                },
-                entry: format!("flap.{key}"),
-                location: table
-                    .key(key)
-                    .and_then(|k| k.span())
-                    .map(|s| Location::of_offset(src, s.start)),
-            });
-        }
-    }
     let e_item = table
         .get("E")
         .ok_or_else(|| err(src, ModelErrorKind::MissingKey("E"), "flap", Some(item)))?;

@@ -12,9 +12,8 @@
 
 use toml_edit::{Item, Table};
 
-use super::continuous::{err, invalid, number};
-use super::expr::closest;
-use super::file::{Location, ModelError, ModelErrorKind};
+use super::continuous::{err, invalid, number, section};
+use super::file::{ModelError, ModelErrorKind};
 use crate::domain::{Q, int};
 
 /// Keys of `[reference]`.
@@ -77,36 +76,9 @@ pub struct Reference {
 
 /// Reads `[reference]` from the top table, if present.
 pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, ModelError> {
-    let Some(item) = top.get("reference") else {
+    let Some((item, table)) = section(top, src, "reference", REFERENCE_KEYS)? else {
         return Ok(None);
     };
-    let Some(table) = item.as_table_like() else {
-        return Err(err(
-            src,
-            ModelErrorKind::WrongType {
-                expected: "a table",
-                found: item.type_name().into(),
-            },
-            "reference",
-            Some(item),
-        ));
-    };
-    for (key, _) in table.iter() {
-        if !REFERENCE_KEYS.contains(&key) {
-            let known: Vec<String> = REFERENCE_KEYS.iter().map(|s| s.to_string()).collect();
-            return Err(ModelError {
-                kind: ModelErrorKind::UnknownKey {
-                    key: key.to_string(),
-                    suggestion: closest(key, &known),
-                },
-                entry: format!("reference.{key}"),
-                location: table
-                    .key(key)
-                    .and_then(|k| k.span())
-                    .map(|s| Location::of_offset(src, s.start)),
-            });
-        }
-    }
     let positive = |key: &str, i: &Item| -> Result<Q, ModelError> {
         let entry = format!("reference.{key}");
         let v = number(src, i, &entry)?;

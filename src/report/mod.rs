@@ -10,9 +10,7 @@ pub mod physics;
 pub mod symbolic;
 pub mod text;
 
-use num_bigint::BigInt;
-use num_integer::Integer;
-use num_traits::{One, Signed, Zero};
+use num_traits::Zero;
 
 use crate::analysis::ParamPoly;
 use crate::domain::{Q, format_rational};
@@ -34,24 +32,10 @@ pub fn coefficient_strings(p: &ParamPoly, symbols: &Symbols) -> Vec<String> {
 /// coprime integer coefficients (over every term of every coefficient) and a
 /// positive leading numeric coefficient.
 pub fn primitive(p: &ParamPoly) -> (Q, ParamPoly) {
-    let mut num = BigInt::zero();
-    let mut den = BigInt::one();
-    for c in p.coeffs() {
-        for (_, q) in c.terms() {
-            num = num.gcd(q.numer());
-            den = den.lcm(q.denom());
-        }
-    }
-    if num.is_zero() {
+    if p.is_zero() {
         return (Q::zero(), ParamPoly::zero());
     }
-    let mut content = Q::new(num, den);
-    let lead_sign_negative = p.lead().terms().next_back().is_some_and(|(_, q)| q.is_negative());
-    if lead_sign_negative {
-        content = -content;
-    }
-    let inv = Q::one() / &content;
-    (content, p.map(|c| c.scale(&inv)))
+    crate::analysis::unit_and_primitive(p)
 }
 
 /// Plain text of a polynomial in the variable.
