@@ -71,5 +71,22 @@ fn textbook(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, chain, dense, textbook);
+/// The sweep: the feedback model over k ∈ [−2, 1], 100 001 values.
+fn sweep(c: &mut Criterion) {
+    use aeropoly::analysis::sweep::{Sweeper, linspace};
+    let src = aeropoly::builtin::example("twist_feedback").expect("built in").source;
+    let model = parse_model(src, &Default::default()).expect("parses");
+    let values: Vec<Vec<_>> = linspace(&int(-2), &int(1), 100_001)
+        .into_iter()
+        .map(|k| vec![k])
+        .collect();
+    let mut g = c.benchmark_group("sweep");
+    g.sample_size(10);
+    g.bench_function("twist_feedback_100001", |b| {
+        b.iter(|| Sweeper::new(&model, false).run(&values))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, chain, dense, textbook, sweep);
 criterion_main!(benches);

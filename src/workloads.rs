@@ -2,7 +2,7 @@
 //! reproducibly, shared by `cargo bench`, `aeropoly bench` and the tests.
 //!
 //! * **Chain**: the N-segment torsion chain, K_S = tridiag(−1, 2, −1) with
-//!   K_S[N][N] = 1 (free tip) and K_A = I. Its roots are
+//!   K_S\[N\]\[N\] = 1 (free tip) and K_A = I. Its roots are
 //!   `4 sin²((2k − 1)π/(4N + 2))`, k = 1..N; the lowest is the divergence.
 //! * **Dense**: K_S = BᵀB + nI with B, and K_A, random integers in [−9, 9]
 //!   from a seeded SplitMix64 generator (Steele, Lea & Flood, OOPSLA 2014).

@@ -12,7 +12,7 @@
 //! Each bracket is then shrunk around one Newton step from `r` (the
 //! approximation has up to ~50 good bits, the step twice as many; exact signs
 //! confirm or it is skipped, and then `r ± 2^{−k}|r|` is tried), tested for a rational root (the rational root theorem, as in
-//! [`super::real_roots`]), and refined by quadratic interval refinement ([`super::refine`]).
+//! [`super::real_roots()`]), and refined by quadratic interval refinement ([`super::refine`]).
 //! O(d) exact evaluations instead of a Descartes bisection tree; the caller
 //! falls back to Descartes when certification fails.
 

@@ -20,7 +20,7 @@ pub const BAREISS_MAX: usize = 6;
 pub enum DetMethod {
     /// Pick by size and structure ([`determinant_auto`]).
     Auto,
-    /// Fraction-free elimination over ℚ[x] ([`determinant`]).
+    /// Fraction-free elimination over ℚ\[x\] ([`determinant`]).
     Bareiss,
     /// The three-term recurrence (falls back to `Auto` if not tridiagonal).
     Tridiagonal,
