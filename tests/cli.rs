@@ -3,23 +3,10 @@
 //! expected message on its first line) giving exit status 2 and a message
 //! that names the file, line, column and entry.
 
+mod common;
+use common::{aeropoly, stderr, stdout};
+
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn aeropoly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 #[test]
 fn no_arguments_prints_the_default_report() {

@@ -1,34 +1,19 @@
 //! Free parameters: closed forms, critical parameter values, sweeps and
 //! two-parameter maps, checked against the primer's results.
 
-use std::process::{Command, Output};
+mod common;
+use common::{aeropoly, load_example, stdout};
 
 use aeropoly::analysis::sweep::{Sweeper, linspace};
 use aeropoly::analysis::{Analysis, AnalysisOptions, CriticalKind, NoDivergence, RootClass, analyze, closed_form};
-use aeropoly::domain::{Q, format_rational, int, parse_rational, rat};
-use aeropoly::model::{LoadOptions, Model, parse_model};
+use aeropoly::domain::{Q, format_rational, int, rat};
+use aeropoly::model::{Model, parse_model};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::poly::{MPoly, Symbols, UPoly, gcd};
 use proptest::prelude::*;
 
-fn load(name: &str, set: &[(&str, &str)]) -> Model {
-    let src = aeropoly::builtin::example(name).expect("example exists").source;
-    let overrides = set
-        .iter()
-        .map(|(k, v)| (k.to_string(), parse_rational(v).unwrap()))
-        .collect();
-    parse_model(
-        src,
-        &LoadOptions {
-            overrides,
-            ..Default::default()
-        },
-    )
-    .expect("example parses")
-}
-
 fn run(name: &str, angle_of: Option<&str>) -> (Model, Analysis) {
-    let m = load(name, &[]);
+    let m = load_example(name, &[]);
     let a = analyze(
         &m,
         &AnalysisOptions {
@@ -37,17 +22,6 @@ fn run(name: &str, angle_of: Option<&str>) -> (Model, Analysis) {
         },
     );
     (m, a)
-}
-
-fn aeropoly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 #[test]
@@ -93,11 +67,11 @@ fn staggered_pair_discriminant_and_critical_sweep_angles() {
     }
     // Between t = 0.1 and 0.5 the roots are complex: no divergence.
     for t in ["0.11", "0.3", "0.49"] {
-        let m = load("staggered_equilibrium", &[("t", t)]);
+        let m = load_example("staggered_equilibrium", &[("t", t)]);
         let r = analyze(&m, &AnalysisOptions::default()).roots.unwrap();
         assert_eq!(r.divergence, Err(NoDivergence::AllComplex), "t = {t}");
     }
-    let m = load("staggered_equilibrium", &[]);
+    let m = load_example("staggered_equilibrium", &[]);
     let s = Sweeper::new(&m, false);
     let pts: Vec<Vec<Q>> = linspace(&rat(1, 10), &rat(1, 2), 401)
         .into_iter()
@@ -132,7 +106,7 @@ fn feedback_gain_critical_values_and_closed_form() {
 
 #[test]
 fn feedback_sweep_of_100001_gains_matches_the_closed_form() {
-    let m = load("twist_feedback", &[]);
+    let m = load_example("twist_feedback", &[]);
     let s = Sweeper::new(&m, false);
     let ks = linspace(&int(-2), &int(1), 100_001);
     let pts: Vec<Vec<Q>> = ks.iter().map(|k| vec![k.clone()]).collect();
@@ -324,7 +298,7 @@ fn aileron_reversal_is_swept_exactly_as_analysed() {
     let m = parse_model(src, &Default::default()).unwrap();
     let s = Sweeper::new(&m, false);
     let p = s.point(&[int(1)]);
-    let fixed = analyze(&load("two_segment_aileron", &[]), &AnalysisOptions::default());
+    let fixed = analyze(&load_example("two_segment_aileron", &[]), &AnalysisOptions::default());
     let rev = fixed
         .outputs
         .iter()

@@ -2,7 +2,8 @@
 //! compressibility match point, the continuous wing (transcendental and
 //! chain models), flap theory, natural frequencies and nonlinear equilibria.
 
-use std::process::{Command, Output};
+mod common;
+use common::aeropoly;
 
 use aeropoly::algo::real_roots;
 use aeropoly::analysis::{AnalysisOptions, analyze};
@@ -30,13 +31,6 @@ fn example(name: &str) -> Model {
 fn sig(x: f64, table: f64, digits: i32) -> bool {
     let scale = 10f64.powi(table.abs().log10().floor() as i32 - digits + 1);
     (x - table).abs() <= 0.5 * scale * 1.0001
-}
-
-fn aeropoly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
 }
 
 // ---- standard atmosphere -------------------------------------------------

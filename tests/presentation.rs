@@ -2,25 +2,17 @@
 //! for every built-in example, the CLI flags that produce them, a pdflatex
 //! compile where pdflatex is installed, and the library-API examples.
 
+mod common;
+use common::{aeropoly, stdout};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::builtin::EXAMPLES;
 use aeropoly::model::parse_model;
 use aeropoly::plot::{determinant_chart, effectiveness_chart, locus_chart};
 use aeropoly::report::{latex, markdown};
-
-fn aeropoly(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("aeropoly-presentation-{}-{name}", std::process::id()));

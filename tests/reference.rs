@@ -3,30 +3,17 @@
 //! agree with each of them. Specific values from the primer are then checked
 //! one by one.
 
+mod common;
+use common::load_example;
+
 use aeropoly::analysis::{Analysis, AnalysisOptions, CheckStatus, Normalization, RootClass, analyze};
 use aeropoly::builtin::EXAMPLES;
-use aeropoly::domain::{Q, format_rational, parse_rational};
-use aeropoly::model::{LoadOptions, Model, parse_model};
+use aeropoly::domain::{Q, format_rational};
+use aeropoly::model::{Model, parse_model};
 use aeropoly::report::coefficient_strings;
 
-fn load(name: &str, set: &[(&str, &str)]) -> Model {
-    let src = aeropoly::builtin::example(name).expect("example exists").source;
-    let overrides = set
-        .iter()
-        .map(|(k, v)| (k.to_string(), parse_rational(v).unwrap()))
-        .collect();
-    parse_model(
-        src,
-        &LoadOptions {
-            overrides,
-            ..Default::default()
-        },
-    )
-    .expect("example parses")
-}
-
 fn run(name: &str, set: &[(&str, &str)]) -> (Model, Analysis) {
-    let m = load(name, set);
+    let m = load_example(name, set);
     let a = analyze(&m, &AnalysisOptions::default());
     (m, a)
 }
@@ -163,22 +150,9 @@ fn aileron_reversal_and_numerators() {
     assert!((rev("lift") - 0.1563).abs() < 1e-4);
     assert!((rev("roll_outboard") - 0.1815).abs() < 1e-4);
     assert!((rev("lift_inboard") - 0.1978).abs() < 1e-4);
-    let lift_roots: Vec<f64> = out("lift")
-        .real_roots
-        .as_ref()
-        .unwrap()
-        .iter()
-        .map(|r| r.value)
-        .collect();
-    assert!((lift_roots[1] - 2.8437).abs() < 1e-4);
-    let roll_roots: Vec<f64> = out("roll_outboard")
-        .real_roots
-        .as_ref()
-        .unwrap()
-        .iter()
-        .map(|r| r.value)
-        .collect();
-    assert!((roll_roots[1] - 2.4481).abs() < 1e-4);
+    let roots_of = |n: &str| -> Vec<f64> { out(n).real_roots.as_ref().unwrap().iter().map(|r| r.value).collect() };
+    assert!((roots_of("lift")[1] - 2.8437).abs() < 1e-4);
+    assert!((roots_of("roll_outboard")[1] - 2.4481).abs() < 1e-4);
     // Crossover of the two rolling moments: N₁ − N₂.
     let c = &a.crossovers[0];
     assert_eq!(c.outputs, ["roll_outboard".to_string(), "roll_inboard".to_string()]);
