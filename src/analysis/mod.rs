@@ -285,6 +285,22 @@ pub struct Analysis {
     pub symbolic: SymbolicAnalysis,
 }
 
+impl Analysis {
+    /// The pressures an engineer checks first: the divergence root (name
+    /// `None`) and each output's reversal (`Some(output name)`), as q̄ values.
+    pub fn critical_pressures(&self) -> Vec<(Option<&str>, f64)> {
+        let divergence = self
+            .roots
+            .as_ref()
+            .and_then(|r| r.divergence.ok().map(|i| (None, r.real[i].root.value)));
+        let reversals = self
+            .outputs
+            .iter()
+            .filter_map(|o| o.reversal.as_ref().map(|rev| (Some(o.name.as_str()), rev.value)));
+        divergence.into_iter().chain(reversals).collect()
+    }
+}
+
 fn certified(p: &UPoly<Q>) -> Vec<CertifiedRoot> {
     real_roots(p).iter().map(CertifiedRoot::from_real).collect()
 }

@@ -28,19 +28,11 @@ pub struct MatchpointArgs {
 
 /// The critical roots of a model: (what, q̄).
 fn critical_roots(model: &aeropoly::model::Model) -> Vec<(String, f64)> {
-    let a = analyze(model, &AnalysisOptions::default());
-    let mut out = Vec::new();
-    if let Some(r) = &a.roots
-        && let Ok(i) = r.divergence
-    {
-        out.push(("divergence".to_string(), r.real[i].root.value));
-    }
-    for o in &a.outputs {
-        if let Some(rev) = &o.reversal {
-            out.push((format!("reversal of {}", o.name), rev.value));
-        }
-    }
-    out
+    analyze(model, &AnalysisOptions::default())
+        .critical_pressures()
+        .into_iter()
+        .map(|(name, q)| (name.map_or("divergence".to_string(), |n| format!("reversal of {n}")), q))
+        .collect()
 }
 
 fn root_json(what: &str, d: &DimensionalRoot) -> Value {

@@ -17,18 +17,15 @@ use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
 
 /// The divergence and reversal roots: (what, q̄).
 fn critical(a: &Analysis) -> Vec<(String, f64)> {
-    let mut out = Vec::new();
-    if let Some(r) = &a.roots
-        && let Ok(i) = r.divergence
-    {
-        out.push(("divergence".to_string(), r.real[i].root.value));
-    }
-    for o in &a.outputs {
-        if let Some(rev) = &o.reversal {
-            out.push((format!("reversal of `{}`", o.name), rev.value));
-        }
-    }
-    out
+    a.critical_pressures()
+        .into_iter()
+        .map(|(name, q)| {
+            (
+                name.map_or("divergence".to_string(), |n| format!("reversal of `{n}`")),
+                q,
+            )
+        })
+        .collect()
 }
 
 struct Physical {
