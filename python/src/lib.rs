@@ -1,0 +1,437 @@
+//! `aeropoly._native`: the Python extension, a thin layer over the core crate.
+//!
+//! It loads, analyses and renders with the library and hands back text: the
+//! JSON report of `aeropoly analyze --format json` (built by
+//! `aeropoly::report::json`), Markdown, LaTeX and SVG. The Python package
+//! `aeropoly` turns that JSON into Python objects (`fractions.Fraction`,
+//! `Root`); no analysis is done here or there. When the library grows a typed
+//! report, only [`NativeAnalysis::json`] changes.
+//!
+//! Long work runs on a worker thread with the GIL released; the calling
+//! thread wakes every [`POLL`] to check for signals (Ctrl-C in a notebook
+//! raises `KeyboardInterrupt`) and for the caller's timeout. The library has
+//! no cancellation point, so an interrupted worker finishes in the background
+//! and its result is dropped.
+
+use std::panic::AssertUnwindSafe;
+use std::sync::{Arc, mpsc};
+use std::time::{Duration, Instant};
+
+use pyo3::create_exception;
+use pyo3::exceptions::{PyRuntimeError, PyTimeoutError, PyValueError};
+use pyo3::prelude::*;
+use serde_json::{Value, json};
+
+use aeropoly::analysis::sweep::{Sweeper, linspace};
+use aeropoly::analysis::{Analysis, AnalysisOptions, Normalization, analyze};
+use aeropoly::builtin::EXAMPLES;
+use aeropoly::domain::{Q, format_rational, parse_rational};
+use aeropoly::matrix::{Matrix, determinant};
+use aeropoly::model::{LoadOptions, MAX_DOFS, Model, parse_model};
+use aeropoly::{plot, report};
+
+create_exception!(
+    aeropoly,
+    ModelError,
+    PyValueError,
+    "A model that does not load: `.line`, `.column` (1-based, or None), `.entry` (which entry) and `.message` (what is wrong)."
+);
+
+/// How often the waiting thread checks for Ctrl-C and the timeout.
+const POLL: Duration = Duration::from_millis(50);
+
+/// The worker's stack: deep but bounded recursion must not overflow it (as the CLI's).
+const WORKER_STACK: usize = 64 << 20;
+
+/// The most sweep points one call may ask for (as the CLI).
+const MAX_POINTS: usize = 2_000_000;
+
+/// `origin:line:column: entry: message`, as the CLI prints it.
+fn describe(origin: &str, e: &aeropoly::model::ModelError) -> String {
+    match e.location {
+        Some(l) => format!("{origin}:{}:{}: {}: {}", l.line, l.column, e.entry, e.kind),
+        None => format!("{origin}: {}: {}", e.entry, e.kind),
+    }
+}
+
+fn model_error(py: Python<'_>, origin: &str, e: &aeropoly::model::ModelError) -> PyErr {
+    let err = ModelError::new_err(describe(origin, e));
+    let value = err.value(py);
+    let attrs: [(&str, Option<usize>); 2] = [
+        ("line", e.location.map(|l| l.line)),
+        ("column", e.location.map(|l| l.column)),
+    ];
+    for (name, v) in attrs {
+        let _ = value.setattr(name, v);
+    }
+    let _ = value.setattr("entry", e.entry.clone());
+    let _ = value.setattr("message", e.kind.to_string());
+    let _ = value.setattr("origin", origin);
+    err
+}
+
+/// Runs `work` on a worker thread with the GIL released, waking to honour
+/// Ctrl-C (`KeyboardInterrupt`) and `timeout` seconds (`TimeoutError`).
+fn interruptible<T: Send + 'static>(
+    py: Python<'_>,
+    timeout: Option<f64>,
+    work: impl FnOnce() -> T + Send + 'static,
+) -> PyResult<T> {
+    if let Some(t) = timeout
+        && !(t.is_finite() && t > 0.0)
+    {
+        return Err(PyValueError::new_err(format!("timeout must be a positive number of seconds, not {t}")));
+    }
+    let deadline = timeout.map(|t| Instant::now() + Duration::from_secs_f64(t));
+    let (tx, rx) = mpsc::channel();
+    std::thread::Builder::new()
+        .name("aeropoly-worker".into())
+        .stack_size(WORKER_STACK)
+        .spawn(move || {
+            let _ = tx.send(std::panic::catch_unwind(AssertUnwindSafe(work)));
+        })
+        .map_err(|e| PyRuntimeError::new_err(format!("cannot start the worker thread: {e}")))?;
+    let mut rx = rx;
+    loop {
+        // The receiver is not `Sync`: hand it to the GIL-free closure and take it back.
+        let (got, back) = py.detach(move || (rx.recv_timeout(POLL), rx));
+        rx = back;
+        match got {
+            Ok(Ok(v)) => return Ok(v),
+            Ok(Err(_)) | Err(mpsc::RecvTimeoutError::Disconnected) => {
+                return Err(PyRuntimeError::new_err(
+                    "internal error in aeropoly (this is a bug, please report it)",
+                ));
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+        }
+        py.check_signals()?;
+        if let (Some(d), Some(t)) = (deadline, timeout)
+            && Instant::now() >= d
+        {
+            return Err(PyTimeoutError::new_err(format!(
+                "the computation did not finish within {t} s; stopped. \
+                 Try a smaller model, bind free symbols with set=, or raise timeout"
+            )));
+        }
+    }
+}
+
+fn parse_bindings(bindings: Vec<(String, String)>) -> PyResult<Vec<(String, Q)>> {
+    bindings
+        .into_iter()
+        .map(|(name, text)| {
+            parse_rational(&text)
+                .map(|q| (name.clone(), q))
+                .map_err(|e| PyValueError::new_err(format!("set {name} = {text:?}: {e}")))
+        })
+        .collect()
+}
+
+fn parse_exact(what: &str, text: &str) -> PyResult<Q> {
+    parse_rational(text).map_err(|e| PyValueError::new_err(format!("{what} = {text:?}: {e}")))
+}
+
+/// A loaded model (`aeropoly.Model` wraps it).
+#[pyclass(frozen, module = "aeropoly._native")]
+struct NativeModel {
+    model: Arc<Model>,
+    source: Arc<str>,
+    origin: String,
+    bindings: Vec<(String, Q)>,
+}
+
+/// Parses model text; `bindings` are (name, exact value as text) pairs.
+#[pyfunction]
+#[pyo3(signature = (text, origin, bindings, max_dofs=None))]
+fn load_text(
+    py: Python<'_>,
+    text: String,
+    origin: String,
+    bindings: Vec<(String, String)>,
+    max_dofs: Option<usize>,
+) -> PyResult<NativeModel> {
+    let overrides = parse_bindings(bindings)?;
+    let options = LoadOptions {
+        overrides: overrides.clone(),
+        max_dofs: max_dofs.unwrap_or(MAX_DOFS),
+    };
+    let source: Arc<str> = Arc::from(text);
+    let src = Arc::clone(&source);
+    let parsed = interruptible(py, None, move || parse_model(&src, &options))?;
+    let model = parsed.map_err(|e| model_error(py, &origin, &e))?;
+    Ok(NativeModel {
+        model: Arc::new(model),
+        source,
+        origin,
+        bindings: overrides,
+    })
+}
+
+/// The text of the built-in example `name`, or None.
+#[pyfunction]
+fn example_source(name: &str) -> Option<&'static str> {
+    aeropoly::builtin::example(name).map(|e| e.source)
+}
+
+/// (name, summary) of every built-in example, in the library's order.
+#[pyfunction]
+fn example_list() -> Vec<(&'static str, &'static str)> {
+    EXAMPLES.iter().map(|e| (e.name, e.summary)).collect()
+}
+
+#[pymethods]
+impl NativeModel {
+    /// The model's text.
+    #[getter]
+    fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Where the model came from (a path, `example `NAME``, `<string>`).
+    #[getter]
+    fn origin(&self) -> &str {
+        &self.origin
+    }
+
+    /// Title, description, variable, dofs, free symbols, parameters, inputs, outputs as JSON.
+    fn info(&self) -> String {
+        let m = &self.model;
+        json!({
+            "title": m.title,
+            "description": m.description,
+            "variable": m.variable,
+            "dofs": m.dofs,
+            "free": m.free_symbols(),
+            "parameters": m.parameters.iter().map(|(k, v)| (k.clone(), json!(format_rational(v)))).collect::<serde_json::Map<_, _>>(),
+            "set": self.bindings.iter().map(|(k, v)| (k.clone(), json!(format_rational(v)))).collect::<serde_json::Map<_, _>>(),
+            "inputs": m.inputs.iter().map(|i| i.name.clone()).collect::<Vec<_>>(),
+            "outputs": m.outputs.iter().map(|o| o.name.clone()).collect::<Vec<_>>(),
+        })
+        .to_string()
+    }
+
+    /// Analyses the model (GIL released, interruptible, optional timeout).
+    #[pyo3(signature = (normalize="largest", timeout=None))]
+    fn analyze(&self, py: Python<'_>, normalize: &str, timeout: Option<f64>) -> PyResult<NativeAnalysis> {
+        let normalization = match normalize {
+            "largest" => Normalization::Largest,
+            "last" => Normalization::Last,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "normalize must be \"largest\" or \"last\", not {other:?}"
+                )));
+            }
+        };
+        let options = AnalysisOptions {
+            normalization,
+            ..Default::default()
+        };
+        let model = Arc::clone(&self.model);
+        let started = Instant::now();
+        let mut analysis = interruptible(py, timeout, move || analyze(&model, &options))?;
+        analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
+        Ok(NativeAnalysis {
+            model: Arc::clone(&self.model),
+            analysis: Arc::new(analysis),
+            source: Arc::clone(&self.source),
+            origin: self.origin.clone(),
+            bindings: self.bindings.clone(),
+        })
+    }
+
+    /// Sweeps free symbol `param` over `steps` values from `lo` to `hi`
+    /// (exact rationals as text); JSON columns.
+    #[pyo3(signature = (param, lo, hi, steps, exact=false, timeout=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        param: String,
+        lo: &str,
+        hi: &str,
+        steps: usize,
+        exact: bool,
+        timeout: Option<f64>,
+    ) -> PyResult<String> {
+        let (from, to) = (parse_exact("lo", lo)?, parse_exact("hi", hi)?);
+        if steps == 0 || steps > MAX_POINTS {
+            return Err(PyValueError::new_err(format!(
+                "steps must be between 1 and {MAX_POINTS} (got {steps})"
+            )));
+        }
+        let free = self.model.free_symbols();
+        if !free.contains(&param) {
+            return Err(PyValueError::new_err(format!(
+                "`{param}` is not a free symbol of the model (free: {})",
+                if free.is_empty() { "none".into() } else { free.join(", ") }
+            )));
+        }
+        let others: Vec<&str> = free.iter().filter(|f| **f != param).map(String::as_str).collect();
+        if !others.is_empty() {
+            return Err(PyValueError::new_err(format!(
+                "free symbols {} are not swept: bind them with set={{NAME: VALUE}}",
+                others.join(", ")
+            )));
+        }
+        let model = Arc::clone(&self.model);
+        let columns = interruptible(py, timeout, move || {
+            let sweeper = Sweeper::new(&model, exact);
+            let points: Vec<Vec<Q>> = linspace(&from, &to, steps).into_iter().map(|v| vec![v]).collect();
+            let results = sweeper.run(&points);
+            let num = |x: Option<f64>| x.and_then(serde_json::Number::from_f64).map_or(Value::Null, Value::Number);
+            let mut cols = serde_json::Map::new();
+            cols.insert(param.clone(), results.iter().map(|p| num(Some(p.values[0]))).collect());
+            cols.insert("divergence".into(), results.iter().map(|p| num(p.divergence)).collect());
+            cols.insert(
+                "real_roots".into(),
+                results
+                    .iter()
+                    .map(|p| p.roots.iter().map(|(r, _)| num(Some(*r))).collect::<Value>())
+                    .collect(),
+            );
+            cols.insert(
+                "classes".into(),
+                results
+                    .iter()
+                    .map(|p| p.roots.iter().map(|(_, c)| json!(c.name())).collect::<Value>())
+                    .collect(),
+            );
+            cols.insert("complex_pairs".into(), results.iter().map(|p| json!(p.complex_pairs)).collect());
+            for (k, name) in sweeper.output_names().iter().enumerate() {
+                cols.insert(
+                    format!("reversal_{name}"),
+                    results.iter().map(|p| num(p.reversals[k])).collect(),
+                );
+            }
+            cols.insert(
+                "path".into(),
+                results.iter().map(|p| json!(if p.exact { "exact" } else { "fast" })).collect(),
+            );
+            Value::Object(cols).to_string()
+        })?;
+        Ok(columns)
+    }
+
+    /// The model in coordinates u with θ = T·u (`aeropoly::testing::transform`);
+    /// `rows` are T's rows as exact rationals in text. T must be invertible.
+    fn transform(&self, rows: Vec<Vec<String>>) -> PyResult<NativeModel> {
+        let n = self.model.size();
+        if rows.len() != n || rows.iter().any(|r| r.len() != n) {
+            return Err(PyValueError::new_err(format!("T must be {n}×{n} for this model")));
+        }
+        let entries: Vec<Vec<Q>> = rows
+            .iter()
+            .map(|r| r.iter().map(|x| parse_exact("T entry", x)).collect::<PyResult<Vec<Q>>>())
+            .collect::<PyResult<_>>()?;
+        let t = Matrix::from_rows(entries).ok_or_else(|| PyValueError::new_err("T must be square"))?;
+        if num_is_zero(&determinant(&t)) {
+            return Err(PyValueError::new_err("T is singular: a change of coordinates must be invertible"));
+        }
+        Ok(NativeModel {
+            model: Arc::new(aeropoly::testing::transform(&self.model, &t)),
+            source: Arc::clone(&self.source),
+            origin: format!("{} (transformed)", self.origin),
+            bindings: self.bindings.clone(),
+        })
+    }
+
+    /// None when `other` has the same roots (`aeropoly::testing::same_roots`),
+    /// else what differs.
+    fn same_roots(&self, py: Python<'_>, other: &NativeModel) -> PyResult<Option<String>> {
+        let (a, b) = (Arc::clone(&self.model), Arc::clone(&other.model));
+        interruptible(py, None, move || aeropoly::testing::same_roots(&a, &b).err())
+    }
+}
+
+fn num_is_zero(q: &Q) -> bool {
+    *q == Q::from_integer(0.into())
+}
+
+/// An analysis with its model (`aeropoly.Analysis` wraps it).
+#[pyclass(frozen, module = "aeropoly._native")]
+struct NativeAnalysis {
+    model: Arc<Model>,
+    analysis: Arc<Analysis>,
+    source: Arc<str>,
+    origin: String,
+    bindings: Vec<(String, Q)>,
+}
+
+#[pymethods]
+impl NativeAnalysis {
+    /// The report of `aeropoly analyze --format json`, as JSON text.
+    fn json(&self) -> String {
+        let (m, a) = (&*self.model, &*self.analysis);
+        let mut value = report::json::report(m, a);
+        if let (Some(obj), Some(p)) = (value.as_object_mut(), report::physics::json(m, a)) {
+            obj.insert("physics".into(), p);
+        }
+        value.to_string()
+    }
+
+    /// The plain-text report of `aeropoly analyze`.
+    fn text(&self) -> String {
+        report::text::report(&self.model, &self.analysis) + &report::physics::text(&self.model, &self.analysis)
+    }
+
+    /// The derivation as Markdown with LaTeX maths.
+    fn markdown(&self) -> String {
+        report::markdown::report(&self.model, &self.analysis)
+    }
+
+    /// The derivation as LaTeX (`fragment`: the body only).
+    #[pyo3(signature = (fragment=true))]
+    fn latex(&self, fragment: bool) -> String {
+        report::latex::report(&self.model, &self.analysis, fragment)
+    }
+
+    /// An SVG chart: `det`, `effectiveness` or `locus` (the locus re-solves the
+    /// model at `steps + 1` values of `param` over `param_range`).
+    #[pyo3(signature = (what, range, param=None, param_range=(-5.0, 5.0), steps=200))]
+    fn plot(
+        &self,
+        py: Python<'_>,
+        what: &str,
+        range: (f64, f64),
+        param: Option<String>,
+        param_range: (f64, f64),
+        steps: usize,
+    ) -> PyResult<String> {
+        let (model, analysis) = (Arc::clone(&self.model), Arc::clone(&self.analysis));
+        let source = Arc::clone(&self.source);
+        let options = LoadOptions {
+            overrides: self.bindings.clone(),
+            ..Default::default()
+        };
+        let what = what.to_string();
+        if !matches!(what.as_str(), "det" | "effectiveness" | "locus") {
+            return Err(PyValueError::new_err(format!(
+                "what must be \"det\", \"effectiveness\" or \"locus\", not {what:?}"
+            )));
+        }
+        let chart = interruptible(py, None, move || match what.as_str() {
+            "det" => plot::determinant_chart(&model, &analysis, range),
+            "effectiveness" => plot::effectiveness_chart(&model, &analysis, range),
+            _ => plot::locus_chart(&source, &options, param.as_deref(), param_range, range, steps, &mut |_, _| {}),
+        })?;
+        match chart {
+            Ok(c) => Ok(c.to_svg()),
+            Err(plot::PlotError::Model(e)) => Err(model_error(py, &self.origin, &e)),
+            Err(e) => Err(PyValueError::new_err(e.to_string())),
+        }
+    }
+}
+
+/// The module `aeropoly._native`.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("ModelError", m.py().get_type::<ModelError>())?;
+    m.add_class::<NativeModel>()?;
+    m.add_class::<NativeAnalysis>()?;
+    m.add_function(wrap_pyfunction!(load_text, m)?)?;
+    m.add_function(wrap_pyfunction!(example_source, m)?)?;
+    m.add_function(wrap_pyfunction!(example_list, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
