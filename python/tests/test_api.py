@@ -1,0 +1,324 @@
+"""The Python API: every public function, the textbook values, errors, exact
+numbers in and out. The values are the primer's reference results."""
+
+import json
+import math
+import subprocess
+import sys
+from decimal import Decimal
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+import aeropoly
+from aeropoly import ModelError
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+
+def slow_model(n=30):
+    """A dense n-dof model with three free symbols: about ten seconds of exact
+    multivariate work here, far beyond the timeouts the tests give it."""
+
+    def entry(i, j):
+        return f'"{i + j + 1} - qbar*{(i * j) % 5 + 1} + a*{(i + 2 * j) % 3} + b*{(2 * i + j) % 4} + c*{(i * j + 1) % 3}"'
+
+    rows = ", ".join("[" + ", ".join(entry(i, j) for j in range(n)) + "]" for i in range(n))
+    dofs = ", ".join(f'"d{i}"' for i in range(n))
+    return aeropoly.loads(f'dofs = [{dofs}]\nfree = ["a", "b", "c"]\nstiffness = [{rows}]\n')
+
+
+def test_done_when_line():
+    a = aeropoly.example("two_segment").analyze()
+    assert a.characteristic == [Fraction(6), Fraction(-7), Fraction(1)]
+    assert all(type(c) is Fraction for c in a.characteristic)
+    assert a.divergence.value == 1.0
+
+
+def test_two_segment_roots_classes_and_mode():
+    a = aeropoly.example("two_segment").analyze()
+    roots = a.real_roots
+    assert [r.exact for r in roots] == [Fraction(1), Fraction(6)]
+    assert [r.kind for r in roots] == ["entry", "transition"]
+    assert [(r.index_below, r.index_above) for r in roots] == [(0, 1), (1, 2)]
+    assert roots[0].bracket == (Fraction(1), Fraction(1))
+    d = a.divergence
+    assert d.kind == "entry" and d.multiplicity == 1
+    assert d.mode_exact == [Fraction(1, 2), Fraction(1)]
+    assert d.mode == [0.5, 1.0]
+    assert d.strain_energy is not None and d.strain_energy > 0
+    assert a.complex_roots == []
+    assert a.characteristic_text == "qbar^2 - 7*qbar + 6"
+
+
+def test_three_segment_brackets_prove_the_roots():
+    a = aeropoly.example("three_segment").analyze()
+    assert a.characteristic == [6, -36, 36, -8]
+    values = [r.value for r in a.real_roots]
+    assert [round(v, 4) for v in values] == [0.2079, 1.1471, 3.1450]
+    for r in a.real_roots:
+        lo, hi = r.bracket
+        assert isinstance(lo, Fraction) and lo < hi
+        assert float(lo) <= r.value <= float(hi)  # the float is rounded from the bracket
+        # Opposite exact signs of Δ at the bracket ends.
+        delta = lambda x: sum(c * x**k for k, c in enumerate(a.characteristic))  # noqa: E731
+        assert delta(lo) * delta(hi) < 0
+    assert round(a.divergence.value, 4) == 0.2079
+    assert [round(x, 4) for x in a.divergence.mode] == [0.2549, 0.5842, 1.0]
+
+
+def test_tandem_pair_and_aileron_outputs():
+    a = aeropoly.example("tandem_pair").analyze()
+    assert a.characteristic == [2, -4, 1]
+    assert round(a.divergence.value, 4) == 0.5858
+    b = aeropoly.example("two_segment_aileron").analyze()
+    assert b.characteristic == [1, -3, 1]
+    lift = b.outputs["lift"]
+    assert lift.numerator == [Fraction(2, 5), Fraction(-27, 10), Fraction(9, 10)]
+    assert lift.rigid == [Fraction(2, 5)]
+    assert round(lift.reversal, 4) == 0.1563
+    assert round(b.outputs["roll_outboard"].reversal, 4) == 0.1815
+    assert round(b.outputs["lift_inboard"].reversal, 4) == 0.1978
+    (c,) = b.crossovers
+    assert c.outputs == ["roll_outboard", "roll_inboard"]
+    assert c.coefficients == [Fraction(4, 5), Fraction(-39, 10), Fraction(9, 5)]
+
+
+def test_to_json_is_the_cli_report():
+    exe = ROOT / "target" / "release" / "aeropoly"
+    if not exe.exists():
+        pytest.skip("the aeropoly binary is not built (cargo build --release)")
+    for name in ["two_segment", "two_segment_aileron", "three_segment_35000ft", "twist_feedback"]:
+        cli = json.loads(
+            subprocess.run(
+                [str(exe), "analyze", "--example", name, "--format", "json"],
+                check=True,
+                capture_output=True,
+                text=True,
+            ).stdout
+        )
+        ours = aeropoly.example(name).analyze().to_json()
+        cli.pop("timings_ms")
+        ours.pop("timings_ms")
+        assert ours == cli, name
+
+
+def test_free_symbols_set_and_exactness():
+    m = aeropoly.example("twist_feedback")
+    assert m.free == ["k"]
+    a = m.analyze()
+    assert a.characteristic == [Fraction(6), "-2*k - 7", Fraction(1)]
+    assert a.real_roots == [] and a.divergence is None
+    assert a.critical and a.closed_form
+    for value in [-2, Fraction(-2), "-2", "-4/2", Decimal("-2.0")]:
+        b = m.analyze(set={"k": value})
+        assert b.characteristic == [6, -3, 1], value
+    half = m.analyze(set={"k": Fraction(-1, 2)})
+    assert half.characteristic == [6, -6, 1]
+    with pytest.raises(TypeError, match="float"):
+        m.analyze(set={"k": -0.5})
+    assert m.analyze(set={"k": -0.1}, exact=False).characteristic == [6, Fraction(-34, 5), 1]
+    with pytest.raises(TypeError):
+        m.analyze(set={"k": True})
+    with pytest.raises(ValueError, match="k"):
+        m.analyze(set={"k": "one half"})
+
+
+def test_characteristic_sympy():
+    sympy = pytest.importorskip("sympy")
+    p = aeropoly.example("three_segment").analyze().characteristic_sympy()
+    q = sympy.Symbol("qbar")
+    assert p == sympy.Poly(-8 * q**3 + 36 * q**2 - 36 * q + 6, q)
+    assert len(p.real_roots()) == 3
+    k = sympy.Symbol("k")
+    free = aeropoly.example("twist_feedback").analyze().characteristic_sympy()
+    assert free.as_expr().expand() == (q**2 + (-2 * k - 7) * q + 6).expand()
+
+
+def test_model_properties_and_examples():
+    everything = aeropoly.examples()
+    assert "two_segment" in everything and len(everything) >= 16
+    m = everything["three_segment_35000ft"]
+    assert m.size == 3 and m.dofs == ["theta1", "theta2", "theta3"]
+    assert m.variable == "qbar" and m.summary
+    assert "three" in m.title.lower()
+    assert "structural" in m.source or "stiffness" in m.source
+    for name, model in everything.items():
+        assert isinstance(model, aeropoly.Model), name
+    assert repr(aeropoly.example("two_segment")).startswith("<aeropoly.Model")
+    with pytest.raises(ValueError, match="two_segment"):
+        aeropoly.example("nope")
+    aileron = aeropoly.example("two_segment_aileron")
+    assert aileron.inputs == ["outboard", "inboard"] and "lift" in aileron.outputs
+
+
+def test_load_and_loads(tmp_path):
+    m = aeropoly.load(EXAMPLES / "two_segment.toml")
+    assert m.analyze().characteristic == [6, -7, 1]
+    text = 'dofs = ["a"]\nstiffness = [["1 - qbar/2"]]\n'
+    assert aeropoly.loads(text).analyze().divergence.exact == 2
+    p = tmp_path / "m.toml"
+    p.write_text(text)
+    assert aeropoly.load(str(p)).analyze().divergence.exact == 2
+    with pytest.raises(OSError):
+        aeropoly.load(tmp_path / "missing.toml")
+
+
+def test_model_error_has_place_entry_and_message():
+    with pytest.raises(ModelError) as e:
+        aeropoly.loads('dofs = ["a"]\nstifness = [[1]]\n')
+    err = e.value
+    assert isinstance(err, ValueError)
+    assert (err.line, err.column) == (2, 1)
+    assert err.entry == "stifness"
+    assert "did you mean `stiffness`" in err.message
+    assert str(err).startswith("<string>:2:1:")
+    with pytest.raises(ModelError) as e:
+        aeropoly.loads('dofs = ["a", "b"]\nstiffness = [[1, 2], [3, "4 +"]]\n')
+    assert e.value.line == 2 and "row 2" in e.value.entry
+    with pytest.raises(ModelError):
+        aeropoly.loads("this is not toml")
+    with pytest.raises(ModelError) as e:
+        aeropoly.example("twist_feedback").analyze(set={"nope": 1})
+    assert "nope" in str(e.value)
+
+
+def test_fractions_round_trip():
+    big = Fraction(12345678901234567890123, 98765432109876543210)
+    m = aeropoly.loads(f'dofs = ["a"]\nfree = ["c"]\nstiffness = [["c - qbar"]]\n')
+    a = m.analyze(set={"c": big})
+    assert a.characteristic == [big, -1]
+    assert a.divergence.exact == big
+    assert a.divergence.bracket == (big, big)
+    assert m.analyze(set={"c": str(big)}).divergence.exact == big
+
+
+def test_no_divergence_note_and_complex_roots():
+    m = aeropoly.loads('dofs = ["a", "b"]\nstiffness = [[1, "qbar"], ["-qbar", 1]]\n')
+    a = m.analyze()
+    assert a.divergence is None and "complex" in a.divergence_note
+    # One entry per conjugate pair: q̄ = ±i.
+    (z,) = a.complex_roots
+    assert (round(z.re, 9), round(abs(z.im), 9), z.multiplicity) == (0.0, 1.0, 1)
+    assert abs(z.value) == pytest.approx(1.0)
+
+
+def test_normalize_and_timeout_arguments():
+    m = aeropoly.example("two_segment")
+    assert m.analyze(normalize="last").divergence.mode_exact == [Fraction(1, 2), Fraction(1)]
+    with pytest.raises(ValueError, match="normalize"):
+        m.analyze(normalize="biggest")
+    assert m.analyze(timeout=60).divergence.exact == 1
+    for bad in [0, -1, math.nan]:
+        with pytest.raises(ValueError, match="timeout"):
+            m.analyze(timeout=bad)
+
+
+def test_timeout_stops_a_long_analysis():
+    m = slow_model()
+    with pytest.raises(TimeoutError):
+        m.analyze(timeout=0.3)
+
+
+def test_reports_and_notebook_display():
+    a = aeropoly.example("two_segment").analyze()
+    md = a._repr_markdown_()
+    assert "Characteristic polynomial" in md and "$" in md
+    tex = a._repr_latex_()
+    assert "\\begin{align*}" in tex and "\\documentclass" not in tex
+    assert "\\documentclass" in a.latex()
+    assert "divergence" in a.report().lower()
+    assert "Analysis" in repr(a)
+
+
+def test_plots(tmp_path):
+    a = aeropoly.example("two_segment_aileron").analyze()
+    for what in ["det", "effectiveness"]:
+        p = a.plot(what)
+        assert p._repr_svg_().startswith("<svg")
+        out = tmp_path / f"{what}.svg"
+        p.save(out)
+        assert out.read_text().startswith("<svg")
+    with pytest.raises(ValueError, match="outputs"):
+        aeropoly.example("two_segment").analyze().plot("effectiveness")
+    with pytest.raises(ValueError):
+        a.plot("pie")
+    locus = aeropoly.example("twist_feedback").analyze().plot("locus", param="k", param_range=(-2, 1), steps=20)
+    assert "<svg" in locus.svg
+    with pytest.raises(ValueError, match="empty"):
+        a.plot("det", range=(3, 1))
+
+
+def test_sweep_columns():
+    m = aeropoly.example("twist_feedback")
+    s = m.sweep("k", -2, 1, 4)
+    assert s["k"] == [-2.0, -1.0, 0.0, 1.0]
+    # Δ = q̄² − (2k + 7) q̄ + 6: complex at k = −2, (q̄ − 2)(q̄ − 3) at k = −1, (q̄ − 1)(q̄ − 6) at k = 0.
+    assert s["divergence"][:3] == [None, 2.0, 1.0]
+    assert s["real_roots"][:3] == [[], [2.0, 3.0], [1.0, 6.0]]
+    assert s["classes"][1:3] == [["entry", "exit"], ["entry", "transition"]]
+    assert s["complex_pairs"] == [1, 0, 0, 0]
+    assert len(s["classes"]) == 4 and set(s["path"]) <= {"fast", "exact"}
+    exact = m.sweep("k", Fraction(-2), "1", 4, exact_path=True)
+    assert exact["path"] == ["exact"] * 4
+    assert exact["divergence"] == pytest.approx(s["divergence"])
+    with pytest.raises(ValueError, match="not a free symbol"):
+        m.sweep("t", 0, 1, 3)
+    with pytest.raises(ValueError, match="steps"):
+        m.sweep("k", 0, 1, 0)
+    with pytest.raises(TypeError):
+        m.sweep("k", 0.5, 1, 3)
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        with pytest.raises(ImportError):
+            s.dataframe()
+    else:
+        assert list(s.dataframe()["k"]) == s["k"]
+
+
+def test_transform_and_same_roots():
+    from aeropoly.testing import assert_same_roots, same_roots
+
+    m = aeropoly.example("three_segment")
+    t = [[1, 0, 0], [1, 1, 0], [0, 2, 1]]
+    moved = m.transform(t)
+    assert moved.analyze().characteristic == [c * 1 for c in m.analyze().characteristic]  # det T = 1
+    assert_same_roots(m, moved)
+    assert same_roots(m, aeropoly.example("tandem_pair")) is not None
+    with pytest.raises(AssertionError, match="differ"):
+        assert_same_roots(m, aeropoly.example("two_segment"))
+    with pytest.raises(ValueError, match="singular"):
+        m.transform([[1, 0, 0], [0, 0, 0], [0, 0, 1]])
+    with pytest.raises(ValueError, match="3×3"):
+        m.transform([[1]])
+
+
+def test_the_gil_is_released_during_analysis():
+    import threading
+    import time
+
+    m = slow_model()
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():
+        while not stop.is_set():
+            ticks.append(1)
+            time.sleep(0.01)
+
+    th = threading.Thread(target=ticker)
+    th.start()
+    with pytest.raises(TimeoutError):
+        m.analyze(timeout=0.5)
+    stop.set()
+    th.join()
+    # The ticker ran while the analysis held no GIL.
+    assert len(ticks) >= 10
+
+
+def test_version():
+    assert aeropoly.__version__ == "0.1.0"
+    assert sys.modules["aeropoly._native"].__version__ == aeropoly.__version__
