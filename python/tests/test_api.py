@@ -319,6 +319,21 @@ def test_the_gil_is_released_during_analysis():
     assert len(ticks) >= 10
 
 
+def test_ctrl_c_raises_keyboard_interrupt():
+    import os
+    import signal
+    import threading
+
+    m = slow_model()
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            m.analyze()
+    finally:
+        timer.cancel()
+
+
 def test_version():
     assert aeropoly.__version__ == "0.1.0"
     assert sys.modules["aeropoly._native"].__version__ == aeropoly.__version__
