@@ -7,7 +7,7 @@ mod cli;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
 use aeropoly::builtin::{DEFAULT_EXAMPLE, EXAMPLES};
 use cli::InputError;
@@ -57,6 +57,12 @@ enum Command {
     /// Do two models have the same characteristic polynomial up to a constant factor?
     /// Exit 0 if so, 3 if not (showing the first difference).
     CheckEquivalent(CheckEquivalentArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    Completions(cli::generate::CompletionsArgs),
+    /// Print the man page (roff): `aeropoly man > aeropoly.1`.
+    Man,
+    /// Print the JSON Schema of the model file format (for TOML editors; docs/model.schema.json).
+    Schema,
 }
 
 /// The report and the exit status of a successful run (3: models differ).
@@ -78,6 +84,9 @@ fn run(cli: Cli) -> Result<(String, u8), InputError> {
         Some(Command::Map(args)) => cli::sweep::run_map(args),
         Some(Command::Bench(args)) => cli::bench::run(args),
         Some(Command::Plot(args)) => cli::plot::run(args),
+        Some(Command::Completions(args)) => cli::generate::completions(Cli::command(), args),
+        Some(Command::Man) => cli::generate::man(Cli::command()),
+        Some(Command::Schema) => cli::generate::schema(),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

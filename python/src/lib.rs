@@ -80,7 +80,9 @@ fn interruptible<T: Send + 'static>(
     if let Some(t) = timeout
         && !(t.is_finite() && t > 0.0)
     {
-        return Err(PyValueError::new_err(format!("timeout must be a positive number of seconds, not {t}")));
+        return Err(PyValueError::new_err(format!(
+            "timeout must be a positive number of seconds, not {t}"
+        )));
     }
     let deadline = timeout.map(|t| Instant::now() + Duration::from_secs_f64(t));
     let (tx, rx) = mpsc::channel();
@@ -264,7 +266,11 @@ impl NativeModel {
         if !free.contains(&param) {
             return Err(PyValueError::new_err(format!(
                 "`{param}` is not a free symbol of the model (free: {})",
-                if free.is_empty() { "none".into() } else { free.join(", ") }
+                if free.is_empty() {
+                    "none".into()
+                } else {
+                    free.join(", ")
+                }
             )));
         }
         let others: Vec<&str> = free.iter().filter(|f| **f != param).map(String::as_str).collect();
@@ -279,7 +285,10 @@ impl NativeModel {
             let sweeper = Sweeper::new(&model, exact);
             let points: Vec<Vec<Q>> = linspace(&from, &to, steps).into_iter().map(|v| vec![v]).collect();
             let results = sweeper.run(&points);
-            let num = |x: Option<f64>| x.and_then(serde_json::Number::from_f64).map_or(Value::Null, Value::Number);
+            let num = |x: Option<f64>| {
+                x.and_then(serde_json::Number::from_f64)
+                    .map_or(Value::Null, Value::Number)
+            };
             let mut cols = serde_json::Map::new();
             cols.insert(param.clone(), results.iter().map(|p| num(Some(p.values[0]))).collect());
             cols.insert("divergence".into(), results.iter().map(|p| num(p.divergence)).collect());
@@ -297,7 +306,10 @@ impl NativeModel {
                     .map(|p| p.roots.iter().map(|(_, c)| json!(c.name())).collect::<Value>())
                     .collect(),
             );
-            cols.insert("complex_pairs".into(), results.iter().map(|p| json!(p.complex_pairs)).collect());
+            cols.insert(
+                "complex_pairs".into(),
+                results.iter().map(|p| json!(p.complex_pairs)).collect(),
+            );
             for (k, name) in sweeper.output_names().iter().enumerate() {
                 cols.insert(
                     format!("reversal_{name}"),
@@ -306,7 +318,10 @@ impl NativeModel {
             }
             cols.insert(
                 "path".into(),
-                results.iter().map(|p| json!(if p.exact { "exact" } else { "fast" })).collect(),
+                results
+                    .iter()
+                    .map(|p| json!(if p.exact { "exact" } else { "fast" }))
+                    .collect(),
             );
             Value::Object(cols).to_string()
         })?;
@@ -322,11 +337,17 @@ impl NativeModel {
         }
         let entries: Vec<Vec<Q>> = rows
             .iter()
-            .map(|r| r.iter().map(|x| parse_exact("T entry", x)).collect::<PyResult<Vec<Q>>>())
+            .map(|r| {
+                r.iter()
+                    .map(|x| parse_exact("T entry", x))
+                    .collect::<PyResult<Vec<Q>>>()
+            })
             .collect::<PyResult<_>>()?;
         let t = Matrix::from_rows(entries).ok_or_else(|| PyValueError::new_err("T must be square"))?;
         if num_is_zero(&determinant(&t)) {
-            return Err(PyValueError::new_err("T is singular: a change of coordinates must be invertible"));
+            return Err(PyValueError::new_err(
+                "T is singular: a change of coordinates must be invertible",
+            ));
         }
         Ok(NativeModel {
             model: Arc::new(aeropoly::testing::transform(&self.model, &t)),
@@ -413,7 +434,15 @@ impl NativeAnalysis {
         let chart = interruptible(py, None, move || match what.as_str() {
             "det" => plot::determinant_chart(&model, &analysis, range),
             "effectiveness" => plot::effectiveness_chart(&model, &analysis, range),
-            _ => plot::locus_chart(&source, &options, param.as_deref(), param_range, range, steps, &mut |_, _| {}),
+            _ => plot::locus_chart(
+                &source,
+                &options,
+                param.as_deref(),
+                param_range,
+                range,
+                steps,
+                &mut |_, _| {},
+            ),
         })?;
         match chart {
             Ok(c) => Ok(c.to_svg()),

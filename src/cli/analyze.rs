@@ -14,7 +14,7 @@ use aeropoly::report;
 /// Arguments of `analyze`.
 #[derive(clap::Args)]
 pub struct AnalyzeArgs {
-    /// The model file (TOML).
+    /// The model file (TOML); `-` reads it from standard input.
     #[arg(required_unless_present = "example", conflicts_with = "example")]
     pub file: Option<PathBuf>,
     /// Analyse a built-in example instead (see `aeropoly examples`).

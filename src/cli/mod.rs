@@ -9,6 +9,7 @@ pub mod continuous;
 pub mod equilibria;
 pub mod flap;
 pub mod frequencies;
+pub mod generate;
 pub mod guard;
 pub mod matchpoint;
 pub mod model_args;
@@ -43,9 +44,15 @@ pub fn describe(origin: &str, e: &ModelError) -> String {
     }
 }
 
-/// The text of a model file or built-in example, and how to name it in messages.
+/// The text of a model file (`-`: standard input) or built-in example, and how to name it in messages.
 pub fn read_source(file: Option<&Path>, example_name: Option<&str>) -> Result<(String, String), InputError> {
     match (file, example_name) {
+        (Some(path), _) if path.as_os_str() == "-" => {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+                .map_err(|e| InputError(format!("<stdin>: cannot read the model: {e}")))?;
+            Ok(("<stdin>".to_string(), text))
+        }
         (Some(path), _) => {
             let text = std::fs::read_to_string(path)
                 .map_err(|e| InputError(format!("{}: cannot read the model file: {e}", path.display())))?;

@@ -199,7 +199,8 @@ pub struct LoadOptions {
 /// Default limit on the number of dofs.
 pub const MAX_DOFS: usize = 2000;
 
-const TOP_KEYS: &[&str] = &[
+// The key tables of the unknown-key check; `schema.rs` builds the JSON Schema from them.
+pub(crate) const TOP_KEYS: &[&str] = &[
     "title",
     "description",
     "variable",
@@ -220,13 +221,13 @@ const TOP_KEYS: &[&str] = &[
     "continuous",
     "flap",
 ];
-const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
-const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
+pub(crate) const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
+pub(crate) const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
 const MATRIX_KEYS: [&str; 3] = ["stiffness", "structural", "aerodynamic"];
-const ELEMENT_KEYS: &[&str] = &["name", "description", "dofs", "stiffness", "structural", "aerodynamic"];
-const INPUT_KEYS: &[&str] = &["description", "rhs"];
-const OUTPUT_KEYS: &[&str] = &["description", "input", "expr"];
-const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
+pub(crate) const ELEMENT_KEYS: &[&str] = &["name", "description", "dofs", "stiffness", "structural", "aerodynamic"];
+pub(crate) const INPUT_KEYS: &[&str] = &["description", "rhs"];
+pub(crate) const OUTPUT_KEYS: &[&str] = &["description", "input", "expr"];
+pub(crate) const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
 
 /// Reads a model from TOML text.
 ///

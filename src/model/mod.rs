@@ -8,6 +8,7 @@ mod flap;
 #[allow(clippy::module_inception)]
 mod model;
 mod reference;
+pub mod schema;
 
 pub use continuous::{
     CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
