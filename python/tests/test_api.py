@@ -337,3 +337,20 @@ def test_ctrl_c_raises_keyboard_interrupt():
 def test_version():
     assert aeropoly.__version__ == "0.1.0"
     assert sys.modules["aeropoly._native"].__version__ == aeropoly.__version__
+
+
+def test_every_public_name_is_documented():
+    import inspect
+
+    import aeropoly.testing
+
+    for module in (aeropoly, aeropoly.testing):
+        for name in module.__all__:
+            obj = getattr(module, name)
+            assert inspect.getdoc(obj), f"{module.__name__}.{name} has no docstring"
+            if inspect.isclass(obj):
+                for attr, member in vars(obj).items():
+                    if not attr.startswith("_") and (callable(member) or isinstance(member, property)):
+                        assert inspect.getdoc(member), f"{name}.{attr} has no docstring"
+    stub = Path(aeropoly.__file__).with_name("_native.pyi")
+    assert stub.exists() and Path(aeropoly.__file__).with_name("py.typed").exists()
