@@ -283,7 +283,17 @@ class Model:
         bindings = _bindings(set, exact)
         if not bindings:
             return self._native
+        if self._native.derived:
+            raise ValueError(
+                "set= re-reads the model text, which a transformed model no longer has: "
+                "bind the values first, model.bind(set).transform(T)"
+            )
         return _native.load_text(self._native.source, self._native.origin, bindings)
+
+    def bind(self, set: Mapping[str, Any], *, exact: bool = True) -> "Model":
+        """The model with parameters or free symbols bound to exact values, as
+        ``analyze(set=...)`` binds them (the same rules for floats)."""
+        return Model(self._with(set, exact), self.summary)
 
     def analyze(
         self,
@@ -405,10 +415,9 @@ class Analysis:
         d = self._json["divergence"]
         if d is None:
             return None
-        for r in self.real_roots:
-            if [str(r.bracket[0]), str(r.bracket[1])] == [str(_fraction(x)) for x in d["bracket"]]:
-                return r
-        return None
+        # The report's divergence is one of the real roots: the one with its bracket.
+        bracket = (_fraction(d["bracket"][0]), _fraction(d["bracket"][1]))
+        return next((r for r in self.real_roots if r.bracket == bracket), None)
 
     @property
     def divergence_note(self) -> Optional[str]:

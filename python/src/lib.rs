@@ -141,6 +141,8 @@ struct NativeModel {
     source: Arc<str>,
     origin: String,
     bindings: Vec<(String, Q)>,
+    /// Built from another model (`transform`): `source` no longer describes it.
+    derived: bool,
 }
 
 /// Parses model text; `bindings` are (name, exact value as text) pairs.
@@ -167,6 +169,7 @@ fn load_text(
         source,
         origin,
         bindings: overrides,
+        derived: false,
     })
 }
 
@@ -194,6 +197,13 @@ impl NativeModel {
     #[getter]
     fn origin(&self) -> &str {
         &self.origin
+    }
+
+    /// Whether the model was built from another (`transform`), so that its
+    /// `source` (the original's) no longer describes it.
+    #[getter]
+    fn derived(&self) -> bool {
+        self.derived
     }
 
     /// Title, description, variable, dofs, free symbols, parameters, inputs, outputs as JSON.
@@ -239,6 +249,7 @@ impl NativeModel {
             source: Arc::clone(&self.source),
             origin: self.origin.clone(),
             bindings: self.bindings.clone(),
+            derived: self.derived,
         })
     }
 
@@ -354,6 +365,7 @@ impl NativeModel {
             source: Arc::clone(&self.source),
             origin: format!("{} (transformed)", self.origin),
             bindings: self.bindings.clone(),
+            derived: true,
         })
     }
 
@@ -377,6 +389,7 @@ struct NativeAnalysis {
     source: Arc<str>,
     origin: String,
     bindings: Vec<(String, Q)>,
+    derived: bool,
 }
 
 #[pymethods]
@@ -426,6 +439,11 @@ impl NativeAnalysis {
             ..Default::default()
         };
         let what = what.to_string();
+        if what == "locus" && self.derived {
+            return Err(PyValueError::new_err(
+                "a locus re-reads the model text, which a transformed model no longer has",
+            ));
+        }
         if !matches!(what.as_str(), "det" | "effectiveness" | "locus") {
             return Err(PyValueError::new_err(format!(
                 "what must be \"det\", \"effectiveness\" or \"locus\", not {what:?}"

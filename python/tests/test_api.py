@@ -294,6 +294,13 @@ def test_transform_and_same_roots():
         m.transform([[1, 0, 0], [0, 0, 0], [0, 0, 1]])
     with pytest.raises(ValueError, match="3×3"):
         m.transform([[1]])
+    # Binding re-reads the text: bind first, then transform.
+    tf = aeropoly.example("twist_feedback")
+    with pytest.raises(ValueError, match="bind"):
+        tf.transform([[1, 0], [1, 1]]).analyze(set={"k": 1})
+    bound = tf.bind({"k": -1})
+    assert bound.free == [] and bound.analyze().characteristic == [6, -5, 1]
+    assert_same_roots(bound, bound.transform([[2, 0], [1, 1]]))
 
 
 def test_the_gil_is_released_during_analysis():
