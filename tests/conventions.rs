@@ -1,7 +1,7 @@
 //! The conventions of a published tool: shell completions, the man page, the
 //! model-file JSON Schema (committed copy up to date) and reading a model from
-//! standard input. Validation of every shipped example against the schema is
-//! in `python/tests/test_schema.py` (a standard validator, `jsonschema`).
+//! standard input. Every shipped example is validated against the schema in
+//! `tests/model_schema.rs` (and with `jsonschema` in `python/tests/test_schema.py`).
 
 mod common;
 
