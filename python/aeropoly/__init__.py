@@ -153,13 +153,13 @@ class ComplexRoot:
 @dataclass(frozen=True)
 class Output:
     """An output (lift, rolling moment, …): its numerator N(q̄) = Δ·output, exact
-    coefficients ascending, its rigid value, the real roots of N and the reversal
-    (lowest positive root), as floats."""
+    coefficients ascending (expression strings where free symbols are left), its
+    rigid value, the real roots of N and the reversal (lowest positive root), as floats."""
 
     name: str
     input: str
-    numerator: List[Fraction]
-    rigid: List[Fraction]
+    numerator: List[Union[Fraction, str]]
+    rigid: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[float]]
     reversal: Optional[float]
@@ -170,7 +170,7 @@ class Crossover:
     """Where two outputs are equal: the polynomial (ascending) and its real roots (floats)."""
 
     outputs: List[str]
-    coefficients: List[Fraction]
+    coefficients: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[float]]
 
