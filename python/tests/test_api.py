@@ -3,6 +3,7 @@ numbers in and out. The values are the primer's reference results."""
 
 import json
 import math
+import os
 import subprocess
 import sys
 from decimal import Decimal
@@ -12,6 +13,7 @@ from pathlib import Path
 import pytest
 
 import aeropoly
+from _require import need
 from aeropoly import ModelError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -89,6 +91,7 @@ def test_tandem_pair_and_aileron_outputs():
 def test_to_json_is_the_cli_report():
     exe = ROOT / "target" / "release" / "aeropoly"
     if not exe.exists():
+        assert os.environ.get("AEROPOLY_REQUIRE_ALL") != "1", "CI builds target/release/aeropoly first"
         pytest.skip("the aeropoly binary is not built (cargo build --release)")
     for name in ["two_segment", "two_segment_aileron", "three_segment_35000ft", "twist_feedback"]:
         cli = json.loads(
@@ -127,7 +130,7 @@ def test_free_symbols_set_and_exactness():
 
 
 def test_characteristic_sympy():
-    sympy = pytest.importorskip("sympy")
+    sympy = need("sympy")
     p = aeropoly.example("three_segment").analyze().characteristic_sympy()
     q = sympy.Symbol("qbar")
     assert p == sympy.Poly(-8 * q**3 + 36 * q**2 - 36 * q + 6, q)

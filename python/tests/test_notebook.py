@@ -1,19 +1,13 @@
 """The example notebook, executed headless (nbclient), with its outputs checked."""
 
-import os
 from pathlib import Path
 
-import pytest
+from _require import need
+
+nbclient = need("nbclient")
+nbformat = need("nbformat")
 
 NOTEBOOK = Path(__file__).resolve().parents[2] / "examples" / "notebooks" / "two_segment_divergence.ipynb"
-
-# CI sets AEROPOLY_REQUIRE_NOTEBOOK=1: there a missing nbclient is a failure, not a skip.
-if os.environ.get("AEROPOLY_REQUIRE_NOTEBOOK") == "1":
-    import nbclient
-    import nbformat
-else:
-    nbclient = pytest.importorskip("nbclient")
-    nbformat = pytest.importorskip("nbformat")
 
 
 def outputs(cell, kind):

@@ -6,9 +6,10 @@ import json
 from pathlib import Path
 
 import pytest
+from _require import need
 
-tomllib = pytest.importorskip("tomllib")  # Python 3.11+
-jsonschema = pytest.importorskip("jsonschema")
+tomllib = need("tomllib")  # Python 3.11+
+jsonschema = need("jsonschema")
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = json.loads((ROOT / "docs" / "model.schema.json").read_text())
