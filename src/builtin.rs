@@ -75,6 +75,10 @@ pub const EXAMPLES: &[Example] = &[
         "continuous wing on a root spring, β = 1/4: λb → 1.2646"
     ),
     example!(
+        "continuous_two_springs",
+        "continuous wing between equal springs, kb/GJ = 1 (homework 2.9b): λb → 1.306542"
+    ),
+    example!(
         "typical_section_aileron",
         "typical section with a 20 % flap ([flap] E = 0.2): q_R/q_D = e/d = 0.5398"
     ),

@@ -145,10 +145,10 @@ fn matchpoint_command_prints_the_match_point_and_warns() {
 
 #[test]
 fn transcendental_roots_clamped_and_spring() {
-    let (lo, hi) = transcendental_root(0.0, Free);
+    let (lo, hi) = transcendental_root(0.0, &Free);
     let half_pi = std::f64::consts::FRAC_PI_2;
     assert!(lo <= half_pi && half_pi <= hi && hi - lo < 1e-14);
-    let (lo, hi) = transcendental_root(0.25, Free);
+    let (lo, hi) = transcendental_root(0.25, &Free);
     assert!(hi - lo < 1e-14);
     assert!((lo - 1.2646).abs() < 5e-5);
     // It solves β x tan x = 1.
@@ -165,12 +165,12 @@ fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
         (RootCondition::Clamped, std::f64::consts::FRAC_PI_2, 1.5708),
         (
             RootCondition::Spring { beta: rat(1, 4) },
-            transcendental_root(0.25, Free).0,
+            transcendental_root(0.25, &Free).0,
             1.2646,
         ),
     ];
     for (root, lambda, printed) in cases {
-        let rows = convergence(&[25, 50, 100, 200, 400], &root, Free, 50);
+        let rows = convergence(&[25, 50, 100, 200, 400], &root, &Free, 50);
         let last = rows.last().unwrap();
         assert_eq!(last.elements, 400);
         // Plain N = 400 is within 1e-5 in λL, O(1/N²); extrapolated within 1e-9.
@@ -192,11 +192,11 @@ fn chain_converges_to_the_continuous_wing_up_to_400_segments() {
 fn chain_lowest_root_agrees_with_exact_polynomial_and_model_file() {
     for root in [RootCondition::Clamped, RootCondition::Spring { beta: rat(1, 4) }] {
         for n in [1, 2, 3, 8, 20] {
-            let p = chain_polynomial(n, &root, Free);
+            let p = chain_polynomial(n, &root, &Free);
             assert_eq!(p.degree(), Some(n));
             let roots = real_roots(&p);
             assert_eq!(roots.len(), n, "a symmetric definite pencil has N real roots");
-            let low = lowest_chain_root(n, &root, Free, 60);
+            let low = lowest_chain_root(n, &root, &Free, 60);
             let r0 = &roots[0];
             // The certified brackets overlap.
             assert!(low.lo < r0.hi && r0.lo <= low.hi, "{root:?} N = {n}");
@@ -209,7 +209,7 @@ fn chain_lowest_root_agrees_with_exact_polynomial_and_model_file() {
     assert_eq!(spec.root, RootCondition::Spring { beta: rat(1, 4) });
     let a = analyze(&m, &AnalysisOptions::default());
     let delta = a.numeric.clone().unwrap();
-    let p = chain_polynomial(8, &spec.root, spec.tip);
+    let p = chain_polynomial(8, &spec.root, &spec.tip);
     assert_eq!(delta.monic(), p.monic());
 }
 
@@ -402,16 +402,16 @@ fn flap_section_feeds_exact_parameters_and_reversal_is_e_over_d() {
 #[test]
 fn second_support_at_the_tip() {
     // Clamped–clamped: λL = π; spring root: sin x + β x cos x = 0.
-    let (lo, hi) = transcendental_root(0.0, TipCondition::Clamped);
+    let (lo, hi) = transcendental_root(0.0, &TipCondition::Clamped);
     assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi && hi - lo < 1e-13);
-    let (lo, _) = transcendental_root(0.25, TipCondition::Clamped);
+    let (lo, _) = transcendental_root(0.25, &TipCondition::Clamped);
     assert!((lo.sin() + 0.25 * lo * lo.cos()).abs() < 1e-13 && lo > std::f64::consts::FRAC_PI_2);
     for (root, beta) in [
         (RootCondition::Clamped, 0.0),
         (RootCondition::Spring { beta: rat(1, 4) }, 0.25),
     ] {
-        let lambda = transcendental_root(beta, TipCondition::Clamped).0;
-        let rows = convergence(&[50, 100, 200, 400], &root, TipCondition::Clamped, 50);
+        let lambda = transcendental_root(beta, &TipCondition::Clamped).0;
+        let rows = convergence(&[50, 100, 200, 400], &root, &TipCondition::Clamped, 50);
         let last = rows.last().unwrap();
         assert!((last.lambda_l - lambda).abs() < 1e-4, "{root:?}: {}", last.lambda_l);
         assert!((last.richardson.unwrap().sqrt() - lambda).abs() < 1e-8, "{root:?}");
@@ -424,16 +424,16 @@ fn second_support_at_the_tip() {
 fn chain_mode_approaches_the_continuous_mode() {
     // Clamped root: the chain's mode is the cosine sampled at the segment
     // centres (cell-centred differences have exact sinusoidal eigenvectors).
-    let m = chain_mode(8, &RootCondition::Clamped, Free);
+    let m = chain_mode(8, &RootCondition::Clamped, &Free);
     let lam = std::f64::consts::FRAC_PI_2;
     let tip = (lam * (1.0 - m[7].0)).cos();
     for (x, t) in &m {
         assert!((t - (lam * (1.0 - x)).cos() / tip).abs() < 1e-9, "{x}: {t}");
     }
     // Spring root: close, and closer for larger N (at the root end, x/L = 1/(2N)).
-    let lam = transcendental_root(0.25, Free).0;
+    let lam = transcendental_root(0.25, &Free).0;
     let err = |n: usize| {
-        let m = chain_mode(n, &RootCondition::Spring { beta: rat(1, 4) }, Free);
+        let m = chain_mode(n, &RootCondition::Spring { beta: rat(1, 4) }, &Free);
         let tip = (lam * (1.0 - m[n - 1].0)).cos();
         (m[0].1 - (lam * (1.0 - m[0].0)).cos() / tip).abs()
     };
@@ -478,10 +478,10 @@ mod properties {
         fn lowest_chain_root_is_the_lowest_root(n in 1usize..12, num in 1i64..40, tip in any::<bool>()) {
             let root = RootCondition::Spring { beta: rat(num, 8) };
             let tip = if tip { TipCondition::Clamped } else { Free };
-            let p = chain_polynomial(n, &root, tip);
+            let p = chain_polynomial(n, &root, &tip);
             let roots = real_roots(&p);
             prop_assert_eq!(roots.len(), n);
-            let low = lowest_chain_root(n, &root, tip, 40);
+            let low = lowest_chain_root(n, &root, &tip, 40);
             prop_assert!(low.lo < roots[0].hi && roots[0].lo <= low.hi);
             prop_assert!(roots[0].lo > int(0));
         }
@@ -577,14 +577,14 @@ fn certified_transcendental_bracket_holds_half_pi_and_pi_to_100_bits() {
     use aeropoly::domain::parse_rational;
     use aeropoly::physics::continuous::certified_root;
     let half_pi = parse_rational("1.5707963267948966192313216916397514").unwrap();
-    let (lo, hi) = certified_root(&int(0), Free, 100);
+    let (lo, hi) = certified_root(&int(0), &Free, 100);
     assert!(lo < half_pi && half_pi < hi, "{lo} {hi}");
     assert!(&hi - &lo <= Q::new(1.into(), num_bigint::BigInt::from(1) << 100usize));
     let pi = parse_rational("3.1415926535897932384626433832795029").unwrap();
-    let (lo, hi) = certified_root(&int(0), TipCondition::Clamped, 100);
+    let (lo, hi) = certified_root(&int(0), &TipCondition::Clamped, 100);
     assert!(lo < pi && pi < hi);
     // β = 1/4: 1.264591571287...; both ends satisfy the sign condition in f64 too.
-    let (lo, hi) = certified_root(&rat(1, 4), Free, 60);
+    let (lo, hi) = certified_root(&rat(1, 4), &Free, 60);
     let (l, h) = (q_to_f64(&lo), q_to_f64(&hi));
     assert!((l - 1.264_591_571_287_8).abs() < 1e-12 && h - l < 1e-15);
 }

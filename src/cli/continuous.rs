@@ -46,19 +46,19 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
     if !(8..=200).contains(&args.bits) {
         return Err(InputError("--bits must be from 8 to 200".into()));
     }
-    let rows = convergence(&sizes, &spec.root, spec.tip, args.bits);
+    let rows = convergence(&sizes, &spec.root, &spec.tip, args.bits);
     let beta = beta_of(&spec.root);
     let beta_q = match &spec.root {
         RootCondition::Clamped => aeropoly::domain::int(0),
         RootCondition::Spring { beta } => beta.clone(),
     };
-    let (lo_q, hi_q) = certified_root(&beta_q, spec.tip, 64);
+    let (lo_q, hi_q) = certified_root(&beta_q, &spec.tip, 64);
     let (lo, hi) = (q_to_f64(&lo_q).next_down(), q_to_f64(&hi_q).next_up());
     let lambda = 0.5 * (lo + hi);
     let exact_qbar = lambda * lambda;
     let best = rows.last().map(|r| r.richardson.unwrap_or(r.root.value()));
     let to_q = spec.qbar_to_q().map(|k| q_to_f64(&k));
-    let condition = match (&spec.root, spec.tip) {
+    let condition = match (&spec.root, &spec.tip) {
         (RootCondition::Clamped, TipCondition::Free) => "clamped root, free tip: cos λL = 0".to_string(),
         (RootCondition::Spring { beta }, TipCondition::Free) => {
             format!("root spring, β = {}, free tip: β λL tan λL = 1", format_rational(beta))
@@ -68,15 +68,28 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             "root spring, β = {}, supported tip: sin λL + β λL cos λL = 0",
             format_rational(beta)
         ),
+        (root, TipCondition::Spring { beta: t }) => {
+            let r = match root {
+                RootCondition::Clamped => aeropoly::domain::int(0),
+                RootCondition::Spring { beta } => beta.clone(),
+            };
+            format!(
+                "root β = {}, tip spring β = {} (β = GJ/(K L); the homework's kL/GJ = 1/β): (β_r β_t (λL)² − 1) sin λL − (β_r + β_t) λL cos λL = 0",
+                format_rational(&r),
+                format_rational(t)
+            )
+        }
     };
     let mode_formula = match spec.tip {
         TipCondition::Free => "θ(x)/θ(tip) = cos(λL(1 − x/L))",
         TipCondition::Clamped => "θ(x)/θ_max = sin(λL(1 − x/L))",
+        TipCondition::Spring { .. } => "θ(x)/θ_max ∝ β_r cos(λx) + sin(λx)/(λL)",
     };
     Ok(match args.format {
         PhysFormat::Json => json_string(&json!({
             "root": match &spec.root { RootCondition::Clamped => "clamped", RootCondition::Spring { .. } => "spring" },
-            "tip": match spec.tip { TipCondition::Free => "free", TipCondition::Clamped => "clamped" },
+            "tip": match spec.tip { TipCondition::Free => "free", TipCondition::Clamped => "clamped", TipCondition::Spring { .. } => "spring" },
+            "tip_beta": match &spec.tip { TipCondition::Spring { beta } => Some(num(q_to_f64(beta))), _ => None },
             "beta": num(beta),
             "transcendental": {
                 "lambda_l_lo": num(lo), "lambda_l_hi": num(hi), "qbar": num(exact_qbar),
@@ -91,8 +104,8 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             "extrapolated_qbar": best.map(num),
             "extrapolated_lambda_l": best.map(|b| num(b.sqrt())),
             "q_divergence": to_q.map(|k| num(k * exact_qbar)),
-            "chain_mode": chain_mode(spec.elements, &spec.root, spec.tip).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
-            "continuous_mode": analytic_mode(&spec.root, spec.tip, 11).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
+            "chain_mode": chain_mode(spec.elements, &spec.root, &spec.tip).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
+            "continuous_mode": analytic_mode(&spec.root, &spec.tip, 11).iter().map(|(x, t)| json!([num(*x), num(*t)])).collect::<Vec<_>>(),
         })),
         PhysFormat::Text => {
             let mut s = format!("{}\n", model.title);
@@ -144,22 +157,22 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             );
             let _ = writeln!(s, "{:>8}  {:>10}  {:>10}", "x/L", "chain", "continuous");
             let lam = 0.5 * (lo + hi);
-            let chain = chain_mode(spec.elements, &spec.root, spec.tip);
+            let chain = chain_mode(spec.elements, &spec.root, &spec.tip);
             let exact: Vec<f64> = chain
                 .iter()
                 .map(|(x, _)| {
                     let arg = lam * (1.0 - x);
-                    if spec.tip == TipCondition::Free {
-                        arg.cos()
-                    } else {
-                        arg.sin()
+                    match spec.tip {
+                        TipCondition::Free => arg.cos(),
+                        TipCondition::Clamped => arg.sin(),
+                        TipCondition::Spring { .. } => beta * (lam * x).cos() + (lam * x).sin() / lam,
                     }
                 })
                 .collect();
             // Scaled like the chain's: at the last centre, or the largest sample.
             let scale = match spec.tip {
                 TipCondition::Free => exact[exact.len() - 1],
-                TipCondition::Clamped => exact.iter().copied().fold(0.0, f64::max),
+                _ => exact.iter().copied().fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
             };
             for ((x, t), e) in chain.iter().zip(&exact) {
                 let _ = writeln!(s, "{x:>8.4}  {t:>10.5}  {:>10.5}", e / scale);

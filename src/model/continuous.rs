@@ -6,8 +6,10 @@
 //! [continuous]
 //! elements = 8          # N rigid segments joined by torsion springs
 //! root = "spring"       # "clamped" (default) or "spring"
-//! beta = 0.25           # β = GJ/(K_T b), for root = "spring"
-//! tip = "free"          # "free" (default) or "clamped" (a second support)
+//! beta = 0.25           # β = GJ/(K_T L), for root = "spring" …
+//! # stiffness_ratio = 4 #   … or its inverse K_T L/GJ (homework 2.9's β = kb/GJ)
+//! tip = "free"          # "free" (default), "clamped" (a second support) or
+//!                       # "spring" (a tip spring: tip_beta or tip_stiffness_ratio)
 //! length = 10           # optional physical data (any consistent units):
 //! GJ = 2.5e6            #   they give q = q̄·GJ/(c e c_lα L²)
 //! chord = 2
@@ -33,7 +35,10 @@ pub const CONTINUOUS_KEYS: &[&str] = &[
     "elements",
     "root",
     "beta",
+    "stiffness_ratio",
     "tip",
+    "tip_beta",
+    "tip_stiffness_ratio",
     "length",
     "GJ",
     "chord",
@@ -62,12 +67,18 @@ pub enum RootCondition {
 }
 
 /// How the tip of a continuous wing is held.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum TipCondition {
     /// Free: θ'(L) = 0 (the usual wing).
     Free,
     /// A second support, built in: θ(L) = 0.
     Clamped,
+    /// A second support through a torsion spring K_tip:
+    /// −GJ θ'(L) = K_tip θ(L), with β = GJ/(K_tip L) > 0.
+    Spring {
+        /// β = GJ/(K_tip L).
+        beta: Q,
+    },
 }
 
 /// A uniform continuous wing in torsion.
@@ -95,24 +106,27 @@ impl ContinuousSpec {
 /// K(q̄) = K_S − q̄ K_A and q̄ = q c e c_lα L²/GJ: springs GJ/h between
 /// segment centres (h = L/N), a root spring 2GJ/h from the wall to the first
 /// centre (in series with K_T for a spring root), for a clamped tip likewise
-/// 2GJ/h from the last centre to the tip support, lift on each segment.
+/// 2GJ/h from the last centre to the tip support (in series with K_tip for a
+/// spring tip), lift on each segment.
 /// Returns (diagonal of K_S, its off-diagonal (all −N), diagonal of K_A).
-pub fn chain_entries(n: usize, root: &RootCondition, tip: TipCondition) -> (Vec<Q>, Q, Vec<Q>) {
+pub fn chain_entries(n: usize, root: &RootCondition, tip: &TipCondition) -> (Vec<Q>, Q, Vec<Q>) {
     let nq = int(n as i64);
     let half_cell = int(2) * &nq;
+    // 1/(1/K_T + h/(2GJ)) in units GJ/L: 1/(β + 1/(2N)).
+    let in_series = |beta: &Q| int(1) / (beta + int(1) / &half_cell);
     let root_spring = match root {
-        RootCondition::Clamped => half_cell,
-        // 1/(1/K_T + h/(2GJ)) in units GJ/L: 1/(β + 1/(2N)).
-        RootCondition::Spring { beta } => Q::from_integer(1.into()) / (beta + int(1) / half_cell),
+        RootCondition::Clamped => half_cell.clone(),
+        RootCondition::Spring { beta } => in_series(beta),
+    };
+    let tip_spring = match tip {
+        TipCondition::Free => int(0),
+        TipCondition::Clamped => half_cell.clone(),
+        TipCondition::Spring { beta } => in_series(beta),
     };
     let diag = (0..n)
         .map(|i| {
             let left = if i == 0 { root_spring.clone() } else { nq.clone() };
-            let right = match (i + 1 < n, tip) {
-                (true, _) => nq.clone(),
-                (false, TipCondition::Free) => int(0),
-                (false, TipCondition::Clamped) => int(2) * &nq,
-            };
+            let right = if i + 1 < n { nq.clone() } else { tip_spring.clone() };
             left + right
         })
         .collect();
@@ -217,6 +231,35 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
     parse_rational(&text).map_err(|e| err(src, ModelErrorKind::Number(e), entry, Some(item)))
 }
 
+/// A spring's β = GJ/(K L) from `flex_key` (that convention) or from
+/// `stiff_key` (its inverse K L/GJ, the homework's β = kb/GJ), with the key
+/// used; giving both is an error, and either must be positive.
+fn flexibility(
+    src: &str,
+    table: &dyn toml_edit::TableLike,
+    flex_key: &'static str,
+    stiff_key: &'static str,
+) -> Result<Option<(Q, &'static str)>, ModelError> {
+    match (table.get(flex_key), table.get(stiff_key)) {
+        (None, None) => Ok(None),
+        (Some(_), Some(i)) => Err(invalid(
+            src,
+            format!("give `{flex_key}` = GJ/(K L) or `{stiff_key}` = K L/GJ, not both"),
+            &format!("continuous.{stiff_key}"),
+            i,
+        )),
+        (Some(i), None) | (None, Some(i)) => {
+            let key = if table.get(flex_key).is_some() { flex_key } else { stiff_key };
+            let entry = format!("continuous.{key}");
+            let v = number(src, i, &entry)?;
+            if v <= int(0) {
+                return Err(invalid(src, format!("`{key}` must be positive"), &entry, i));
+            }
+            Ok(Some((if key == flex_key { v } else { int(1) / v }, key)))
+        }
+    }
+}
+
 /// Reads `[continuous]` if present and, if so, returns a copy of the top
 /// table with the chain's `dofs`, `structural` and `aerodynamic` added.
 pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>, ModelError> {
@@ -258,23 +301,17 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
             )
         })?,
     };
-    let root = match (root_kind.as_str(), table.get("beta")) {
+    let root = match (root_kind.as_str(), flexibility(src, table, "beta", "stiffness_ratio")?) {
         ("clamped", None) => RootCondition::Clamped,
-        ("clamped", Some(i)) => {
+        ("clamped", Some((_, key))) => {
             return Err(invalid(
                 src,
-                "`beta` is for root = \"spring\"".into(),
-                "continuous.beta",
-                i,
+                format!("`{key}` is for root = \"spring\""),
+                &format!("continuous.{key}"),
+                table.get(key).unwrap_or(item),
             ));
         }
-        ("spring", Some(i)) => {
-            let beta = number(src, i, "continuous.beta")?;
-            if beta <= int(0) {
-                return Err(invalid(src, "`beta` must be positive".into(), "continuous.beta", i));
-            }
-            RootCondition::Spring { beta }
-        }
+        ("spring", Some((beta, _))) => RootCondition::Spring { beta },
         ("spring", None) => {
             return Err(err(src, ModelErrorKind::MissingKey("beta"), "continuous", Some(item)));
         }
@@ -287,20 +324,30 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
             ));
         }
     };
-    let tip = match table.get("tip") {
-        None => TipCondition::Free,
-        Some(i) => match i.as_str() {
-            Some("free") => TipCondition::Free,
-            Some("clamped") => TipCondition::Clamped,
-            _ => {
-                return Err(invalid(
-                    src,
-                    "`tip` must be \"free\" or \"clamped\" (a second support)".into(),
-                    "continuous.tip",
-                    i,
-                ));
-            }
-        },
+    let tip_flexibility = flexibility(src, table, "tip_beta", "tip_stiffness_ratio")?;
+    let tip = match (table.get("tip").map(|i| (i, i.as_str())), tip_flexibility) {
+        (None | Some((_, Some("free"))), None) => TipCondition::Free,
+        (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
+        (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
+        (Some((_, Some("spring"))), None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("tip_beta"), "continuous", Some(item)));
+        }
+        (Some((_, Some("free" | "clamped"))) | None, Some((_, key))) => {
+            return Err(invalid(
+                src,
+                format!("`{key}` is for tip = \"spring\""),
+                &format!("continuous.{key}"),
+                table.get(key).unwrap_or(item),
+            ));
+        }
+        (Some((i, _)), _) => {
+            return Err(invalid(
+                src,
+                "`tip` must be \"free\", \"clamped\" (a second support) or \"spring\" (a tip spring)".into(),
+                "continuous.tip",
+                i,
+            ));
+        }
     };
     let names = ["length", "GJ", "chord", "e", "lift_slope"];
     let given: Vec<Option<Q>> = names
@@ -342,7 +389,7 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
         physical,
     };
 
-    let (diag, off, aero) = chain_entries(elements, &spec.root, spec.tip);
+    let (diag, off, aero) = chain_entries(elements, &spec.root, &spec.tip);
     let mut out = top.clone();
     let mut dofs = toml_edit::Array::new();
     for i in 1..=elements {

@@ -41,6 +41,8 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
+use super::trig::sin_cos;
+
 use crate::domain::{Q, int, rat};
 use crate::model::{RootCondition, TipCondition, chain_entries};
 use crate::numeric::q_to_f64;
@@ -54,10 +56,10 @@ use crate::poly::UPoly;
 /// use aeropoly::physics::continuous::chain_polynomial;
 /// use aeropoly::poly::UPoly;
 /// // One segment, clamped: K = 2 − q̄.
-/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped, TipCondition::Free), UPoly::from_ints(&[2, -1]));
+/// assert_eq!(chain_polynomial(1, &RootCondition::Clamped, &TipCondition::Free), UPoly::from_ints(&[2, -1]));
 /// ```
-pub fn chain_polynomial(n: usize, root: &RootCondition, tip: TipCondition) -> UPoly<Q> {
-    let (diag, off, aero) = chain_entries(n, root, tip);
+pub fn chain_polynomial(n: usize, root: &RootCondition, tip: &TipCondition) -> UPoly<Q> {
+    let (diag, off, aero) = chain_entries(n, root, &tip);
     let b2 = UPoly::constant(&off * &off);
     let mut prev = UPoly::constant(int(1));
     let mut cur = UPoly::new(vec![diag[0].clone(), -aero[0].clone()]);
@@ -127,10 +129,10 @@ impl LowestRoot {
 /// use aeropoly::model::{RootCondition, TipCondition};
 /// use aeropoly::physics::continuous::lowest_chain_root;
 /// // One clamped segment: 2 − q̄, root 2.
-/// let r = lowest_chain_root(1, &RootCondition::Clamped, TipCondition::Free, 40);
+/// let r = lowest_chain_root(1, &RootCondition::Clamped, &TipCondition::Free, 40);
 /// assert!(r.lo < aeropoly::domain::int(2) && aeropoly::domain::int(2) <= r.hi);
 /// ```
-pub fn lowest_chain_root(n: usize, root: &RootCondition, tip: TipCondition, bits: u32) -> LowestRoot {
+pub fn lowest_chain_root(n: usize, root: &RootCondition, tip: &TipCondition, bits: u32) -> LowestRoot {
     let (diag, off, aero) = chain_entries(n, root, tip);
     // A zero minor at a test point: nudge the point (exact counts elsewhere).
     let count = |q: &Q| -> (Q, usize) {
@@ -184,7 +186,7 @@ pub struct ChainResult {
 
 /// Lowest chain roots for each N of `sizes` (each the double of the one
 /// before for the extrapolation to be Richardson's), with extrapolations.
-pub fn convergence(sizes: &[usize], root: &RootCondition, tip: TipCondition, bits: u32) -> Vec<ChainResult> {
+pub fn convergence(sizes: &[usize], root: &RootCondition, tip: &TipCondition, bits: u32) -> Vec<ChainResult> {
     let mut out: Vec<ChainResult> = Vec::new();
     for &n in sizes {
         let r = lowest_chain_root(n, root, tip, bits);
@@ -215,61 +217,19 @@ pub fn beta_of(root: &RootCondition) -> f64 {
     }
 }
 
-/// sin x and cos x for a dyadic x = X/2^p (|x| < 5), in fixed point with p
-/// fractional bits: `(S, C, E)` with |sin x − S/2^p| ≤ E/2^p and likewise for
-/// cos. Terms tₖ = xᵏ/k! are truncated integers; the bound E carries each
-/// truncation (one unit, amplified by later factors |x|/(k+1)) and the Lagrange
-/// remainder of the series.
-fn sin_cos_fixed(x_num: &BigInt, p: usize) -> (BigInt, BigInt, BigInt) {
-    let one = BigInt::one() << p;
-    let ax = x_num.abs();
-    let (mut s, mut c) = (BigInt::zero(), BigInt::zero());
-    let mut term = one.clone(); // ≈ xᵏ/k! · 2^p, with error ≤ err_k
-    let mut err_k = BigInt::zero();
-    let mut err = BigInt::zero();
-    let mut k: u64 = 0;
-    loop {
-        match k % 4 {
-            0 => c += &term,
-            1 => s += &term,
-            2 => c -= &term,
-            _ => s -= &term,
-        }
-        err += &err_k;
-        k += 1;
-        let div = &one * BigInt::from(k);
-        // term_{k} = term_{k−1}·x/k, truncated toward zero (error < 1 unit).
-        term = (&term * x_num) / &div;
-        err_k = (&err_k * &ax) / &div + 2;
-        // Once k > 2|x| later terms shrink by at least half each, so the omitted
-        // tail is at most twice the next term (with its error).
-        if BigInt::from(k) * &one > &ax * 2 && term.abs() + &err_k <= BigInt::from(4) {
-            err += (term.abs() + &err_k) * 2;
-            return (s, c, err);
-        }
-        if k > 10_000 {
-            // Unreachable for |x| < 5; keep a sound (huge) bound.
-            return (s, c, one);
-        }
-    }
-}
-
-/// The divergence condition g(x) at a dyadic x (negative below the root) and
-/// a bound on its error.
-fn condition(x: &Q, beta: &Q, tip: TipCondition, p: usize) -> (Q, Q) {
-    let scale = Q::from_integer(BigInt::one() << p);
-    let x_num = (x * &scale).to_integer(); // exact: x has denominator ≤ 2^p
-    let (s, c, e) = sin_cos_fixed(&x_num, p);
-    let (s, c, e) = (
-        Q::from_integer(s) / &scale,
-        Q::from_integer(c) / &scale,
-        Q::from_integer(e) / &scale,
-    );
-    let err = &e * (int(1) + (beta * x).abs());
-    match tip {
-        TipCondition::Free => (beta * x * &s - &c, err),
-        TipCondition::Clamped => (-(&s + beta * x * &c), err),
-    }
+/// The divergence condition g(x) at a dyadic x (negative below the lowest
+/// root) and a bound on its error. With r = β_root (0 clamped) and, for a
+/// spring tip, t = β_tip: free tip r x sin x − cos x; supported tip
+/// −(sin x + r x cos x); spring tip (r t x² − 1) sin x − (r + t) x cos x.
+fn condition(x: &Q, beta: &Q, tip: &TipCondition, p: usize) -> (Q, Q) {
+    let (s, c, e) = sin_cos(x, p);
+    let (cs, cc) = match tip {
+        TipCondition::Free => (beta * x, -int(1)),
+        TipCondition::Clamped => (-int(1), -(beta * x)),
+        TipCondition::Spring { beta: t } => (beta * t * x * x - int(1), -((beta + t) * x)),
+    };
+    let err = &e * (cs.abs() + cc.abs());
+    (&cs * &s + &cc * &c, err)
 }
 
 /// A rational bracket `(lo, hi)` of the lowest root λL of the divergence
@@ -282,19 +242,22 @@ fn condition(x: &Q, beta: &Q, tip: TipCondition, p: usize) -> (Q, Q) {
 /// use aeropoly::model::TipCondition;
 /// use aeropoly::numeric::q_to_f64;
 /// use aeropoly::physics::continuous::certified_root;
-/// let (lo, hi) = certified_root(&rat(1, 4), TipCondition::Free, 50);
+/// let (lo, hi) = certified_root(&rat(1, 4), &TipCondition::Free, 50);
 /// assert!(q_to_f64(&lo) < 1.26459158 && 1.26459157 < q_to_f64(&hi));
 /// ```
-pub fn certified_root(beta: &Q, tip: TipCondition, bits: u32) -> (Q, Q) {
+pub fn certified_root(beta: &Q, tip: &TipCondition, bits: u32) -> (Q, Q) {
+    // Mid points have denominators ≤ 2^(bits+8); 40 guard bits for the series.
+    let p = bits as usize + 48;
     // Dyadic ends inside (0, π) and (π/2, 3π/2) where the sign of g is known for
     // every β ≥ 0 (g < 0 on (0, π/2], g > 0 on [π/2, π) for a free tip;
-    // g < 0 on (0, π/2], g > 0 on (π, 3π/2) for a supported tip).
+    // g < 0 on (0, π/2], g > 0 on (π, 3π/2) for a supported tip). With springs
+    // at both ends the lowest root x₁ is the only one in (0, π) (see
+    // [`spring_tip_upper_end`]).
     let (mut lo, mut hi) = match tip {
         TipCondition::Free => (int(0), rat(201, 64)),
         TipCondition::Clamped => (rat(201, 128), rat(301, 64)),
+        TipCondition::Spring { .. } => (int(0), spring_tip_upper_end(beta, tip, p)),
     };
-    // Mid points have denominators ≤ 2^(bits+8); 40 guard bits for the series.
-    let p = bits as usize + 48;
     let width = Q::new(BigInt::one(), BigInt::one() << bits as usize);
     while &hi - &lo > width {
         let mid = (&lo + &hi) / int(2);
@@ -310,65 +273,91 @@ pub fn certified_root(beta: &Q, tip: TipCondition, bits: u32) -> (Q, Q) {
     (lo, hi)
 }
 
+/// The upper end of the first bracket for springs at both ends. With
+/// stiffness ratios b = 1/β, the eigen-condition is the phase equation
+/// x + atan(x/b_root) + atan(x/b_tip) = nπ (strictly increasing in x), so
+/// x₁ ∈ (0, π) and x₂ ∈ (π, 2π). If g(201/64) > 0 is certified, x₁ < 201/64
+/// and no other root is below it. Otherwise x₁ ≥ 201/64 − 2^−p, so the two
+/// phases sum to < 10⁻³ at x₁ and (atan being concave) to < 2·10⁻³ up to
+/// 2π: x₂ > 6 and 13/4 > π lies between the roots, with g(13/4) > 0.
+fn spring_tip_upper_end(beta: &Q, tip: &TipCondition, p: usize) -> Q {
+    let first = rat(201, 64);
+    let (g, err) = condition(&first, beta, tip, p);
+    if g > err { first } else { rat(13, 4) }
+}
+
 /// [`certified_root`] as floats, rounded outwards, with β given as a float
 /// (converted exactly); a bracket of width ~1e-15.
 ///
 /// ```
 /// use aeropoly::model::TipCondition;
 /// use aeropoly::physics::continuous::transcendental_root;
-/// let (lo, hi) = transcendental_root(0.0, TipCondition::Free);
+/// let (lo, hi) = transcendental_root(0.0, &TipCondition::Free);
 /// assert!(lo <= std::f64::consts::FRAC_PI_2 && std::f64::consts::FRAC_PI_2 <= hi && hi - lo < 1e-14);
-/// let (lo, _) = transcendental_root(0.25, TipCondition::Free);
+/// let (lo, _) = transcendental_root(0.25, &TipCondition::Free);
 /// assert!((lo - 1.2646).abs() < 5e-5);
-/// let (lo, hi) = transcendental_root(0.0, TipCondition::Clamped);
+/// let (lo, hi) = transcendental_root(0.0, &TipCondition::Clamped);
 /// assert!(lo <= std::f64::consts::PI && std::f64::consts::PI <= hi);
 /// ```
-pub fn transcendental_root(beta: f64, tip: TipCondition) -> (f64, f64) {
+pub fn transcendental_root(beta: f64, tip: &TipCondition) -> (f64, f64) {
     let b = crate::numeric::f64_to_q(beta.max(0.0)).unwrap_or_else(|| int(0));
-    let (lo, hi) = certified_root(&b, tip, 56);
+    let (lo, hi) = certified_root(&b, &tip, 56);
     (q_to_f64(&lo).next_down(), q_to_f64(&hi).next_up())
 }
 
 /// The analytic divergence value q̄_D = (λL)² of the continuous wing.
-pub fn analytic_qbar(root: &RootCondition, tip: TipCondition) -> f64 {
-    let (lo, hi) = transcendental_root(beta_of(root), tip);
+pub fn analytic_qbar(root: &RootCondition, tip: &TipCondition) -> f64 {
+    let (lo, hi) = transcendental_root(beta_of(root), &tip);
     let x = 0.5 * (lo + hi);
     x * x
 }
 
-/// The continuous divergence mode at `points` stations x/L: cos(λL(1 − x/L))
-/// for a free tip (1 at the tip), sin(λL(1 − x/L)) for a clamped tip (largest
-/// value 1, as λL ≥ π/2).
-pub fn analytic_mode(root: &RootCondition, tip: TipCondition, points: usize) -> Vec<(f64, f64)> {
-    let (lo, hi) = transcendental_root(beta_of(root), tip);
+/// The continuous divergence mode at `points` stations ξ = x/L:
+/// cos(λL(1 − ξ)) for a free tip (1 at the tip), sin(λL(1 − ξ)) for a
+/// clamped tip, and r cos(λLξ) + sin(λLξ)/(λL) (r = β_root, which meets the
+/// root condition θ′(0) = θ(0)/r) for a spring tip; the last two scaled to a
+/// largest value of 1.
+pub fn analytic_mode(root: &RootCondition, tip: &TipCondition, points: usize) -> Vec<(f64, f64)> {
+    let (lo, hi) = transcendental_root(beta_of(root), &tip);
     let lam = 0.5 * (lo + hi);
-    (0..points)
+    let r = beta_of(root);
+    let stations: Vec<f64> = (0..points)
         .map(|i| {
-            let x = if points > 1 {
+            if points > 1 {
                 i as f64 / (points - 1) as f64
             } else {
                 1.0
-            };
-            let arg = lam * (1.0 - x);
-            (
-                x,
-                if tip == TipCondition::Free {
-                    arg.cos()
-                } else {
-                    arg.sin()
-                },
-            )
+            }
         })
-        .collect()
+        .collect();
+    let values: Vec<f64> = stations
+        .iter()
+        .map(|&x| match tip {
+            TipCondition::Free => (lam * (1.0 - x)).cos(),
+            TipCondition::Clamped => (lam * (1.0 - x)).sin(),
+            TipCondition::Spring { .. } => r * (lam * x).cos() + (lam * x).sin() / lam,
+        })
+        .collect();
+    let scale = match tip {
+        TipCondition::Free => 1.0,
+        _ => largest(&values),
+    };
+    stations.into_iter().zip(values).map(|(x, v)| (x, v / scale)).collect()
+}
+
+/// The entry of largest magnitude (1 for an empty or zero list).
+fn largest(values: &[f64]) -> f64 {
+    let m = values.iter().copied().fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
+    if m == 0.0 { 1.0 } else { m }
 }
 
 /// The chain's divergence mode at its segment centres x/L = (i − ½)/N, by
 /// the three-term recurrence at the certified lowest root (floats, for
 /// display), scaled like [`analytic_mode`]: 1 at the tip for a free tip,
 /// largest component 1 otherwise. Pairs (x/L, θᵢ).
-pub fn chain_mode(n: usize, root: &RootCondition, tip: TipCondition) -> Vec<(f64, f64)> {
-    let (diag, off, aero) = chain_entries(n, root, tip);
-    let q = lowest_chain_root(n, root, tip, 60).value();
+pub fn chain_mode(n: usize, root: &RootCondition, tip: &TipCondition) -> Vec<(f64, f64)> {
+    let (diag, off, aero) = chain_entries(n, root, &tip);
+    let q = lowest_chain_root(n, root, &tip, 60).value();
     let b = q_to_f64(&off);
     let mut theta = vec![0.0; n];
     theta[0] = 1.0;
@@ -379,10 +368,7 @@ pub fn chain_mode(n: usize, root: &RootCondition, tip: TipCondition) -> Vec<(f64
     }
     let scale = match tip {
         TipCondition::Free => theta[n - 1],
-        TipCondition::Clamped => theta
-            .iter()
-            .copied()
-            .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
+        _ => largest(&theta),
     };
     (0..n)
         .map(|i| ((i as f64 + 0.5) / n as f64, theta[i] / scale))

@@ -14,3 +14,4 @@ pub mod flap;
 pub mod frequencies;
 pub mod matchpoint;
 pub mod nonlinear;
+pub mod trig;

@@ -31,7 +31,7 @@ fn critical(a: &Analysis) -> Vec<(String, f64)> {
 struct Physical {
     dimensional: Vec<(String, DimensionalRoot)>,
     condition_error: Option<String>,
-    continuous: Option<(usize, f64, f64)>,
+    continuous: Option<(usize, f64, f64, Option<f64>)>,
     omega2_at_zero: Option<Vec<f64>>,
 }
 
@@ -59,7 +59,12 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
         && let Some(r) = &a.roots
         && let Ok(i) = r.divergence
     {
-        p.continuous = Some((c.elements, r.real[i].root.value, analytic_qbar(&c.root, c.tip)));
+        p.continuous = Some((
+            c.elements,
+            r.real[i].root.value,
+            analytic_qbar(&c.root, &c.tip),
+            c.qbar_to_q().map(|k| q_to_f64(&k)),
+        ));
     }
     if let Some(m) = &model.mass
         && model.free_symbols().is_empty()
@@ -105,7 +110,7 @@ pub fn text(model: &Model, a: &Analysis) -> String {
         }
         s.push_str("  (table over altitude: `aeropoly matchpoint`)\n");
     }
-    if let Some((n, chain, exact)) = p.continuous {
+    if let Some((n, chain, exact, to_q)) = p.continuous {
         let _ = writeln!(
             s,
             "  continuous wing: this is its {n}-segment chain, q̄_D = {chain:.6} (λL = {:.6}); the continuous wing has q̄_D = {exact:.6} (λL = {:.6}), chain error {:.2} % (convergence: `aeropoly continuous`)",
@@ -113,6 +118,14 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             exact.sqrt(),
             100.0 * (chain - exact) / exact
         );
+        if let Some(k) = to_q {
+            let _ = writeln!(
+                s,
+                "  divergence dynamic pressure q_D = q̄_D·GJ/(c e c_lα L²) = {:.6} (continuous wing; chain {:.6})",
+                k * exact,
+                k * chain
+            );
+        }
     }
     if let Some(w2) = &p.omega2_at_zero {
         let list: Vec<String> = w2.iter().map(|x| format!("{x:.6}")).collect();
@@ -138,8 +151,9 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
             })),
         })).collect::<Vec<_>>(),
         "units": model.reference.as_ref().map(|r| r.units.pressure()),
-        "continuous": p.continuous.map(|(n, chain, exact)| json!({
-            "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact)
+        "continuous": p.continuous.map(|(n, chain, exact, to_q)| json!({
+            "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact),
+            "q_divergence": to_q.map(|k| f(k * exact)), "chain_q_divergence": to_q.map(|k| f(k * chain)),
         })),
         "omega2_at_zero": p.omega2_at_zero.map(|v| v.into_iter().map(f).collect::<Vec<_>>()),
     }))
