@@ -79,6 +79,18 @@ pub const EXAMPLES: &[Example] = &[
         "continuous wing between equal springs, kb/GJ = 1 (homework 2.9b): λb → 1.306542"
     ),
     example!(
+        "assumed_modes_one_shape",
+        "Rayleigh–Ritz, one shape 2u − u²: q̄_D = 5/2 ≥ π²/4"
+    ),
+    example!(
+        "assumed_modes_polynomial",
+        "Rayleigh–Ritz, shapes u, u², u³: 3, 2.485962, 2.467738 → π²/4 from above"
+    ),
+    example!(
+        "assumed_modes_spring_root",
+        "Rayleigh–Ritz on a root spring, β = 1/4, shapes 1, u, u²: 1.602199 ≥ 1.599192"
+    ),
+    example!(
         "typical_section_aileron",
         "typical section with a 20 % flap ([flap] E = 0.2): q_R/q_D = e/d = 0.5398"
     ),

@@ -2,6 +2,7 @@
 //! built-in example, `--set` bindings, and user-facing errors.
 
 pub mod analyze;
+pub mod assumed_modes;
 pub mod atmosphere;
 pub mod bench;
 pub mod check_equivalent;

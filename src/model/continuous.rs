@@ -234,7 +234,7 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
 /// A spring's β = GJ/(K L) from `flex_key` (that convention) or from
 /// `stiff_key` (its inverse K L/GJ, the homework's β = kb/GJ), with the key
 /// used; giving both is an error, and either must be positive.
-fn flexibility(
+pub(crate) fn flexibility(
     src: &str,
     table: &dyn toml_edit::TableLike,
     flex_key: &'static str,

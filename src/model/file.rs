@@ -219,6 +219,7 @@ const TOP_KEYS: &[&str] = &[
     "reference",
     "continuous",
     "flap",
+    "assumed_modes",
 ];
 const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -252,6 +253,8 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     let first = flapped.as_ref().unwrap_or(doc.as_table());
     let expanded = super::continuous::expand(first, src)?;
     let top = expanded.as_ref().map_or(first, |(t, _)| t);
+    let assumed = super::assumed_modes::expand(top, src)?;
+    let top = assumed.as_ref().map_or(top, |(t, _)| t);
     let mut model = Loader {
         src,
         max_dofs: if options.max_dofs == 0 {

@@ -1,6 +1,7 @@
 //! Aeroelastic models: the expression language, the TOML model file and the
 //! assembled [`Model`] with K(q̄) as a matrix of exact polynomials.
 
+mod assumed_modes;
 mod continuous;
 pub mod expr;
 mod file;
@@ -9,6 +10,7 @@ mod flap;
 mod model;
 mod reference;
 
+pub use assumed_modes::{ASSUMED_MODES_KEYS, AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes};
 pub use continuous::{
     CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
 };

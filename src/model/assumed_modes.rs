@@ -1,0 +1,462 @@
+//! The `[assumed_modes]` section: a Rayleigh–Ritz (assumed-mode) model of a
+//! wing in torsion, built by exact polynomial integration (the energy method
+//! of the chapter's §2.19.3).
+//!
+//! ```toml
+//! [assumed_modes]
+//! shapes = ["2*u - u^2"]   # fᵢ(u), u = x/L on 0 ≤ u ≤ 1, exact polynomials
+//! stiffness = "1"          # GJ(u)/GJ₀ (default 1)
+//! lift = "1"               # c e c_lα(u) / (c₀ e₀ c_lα₀) (default 1)
+//! root = "clamped"         # "clamped" (default) or "spring" (beta | stiffness_ratio)
+//! tip = "free"             # "free" (default), "clamped" or "spring" (tip_beta | tip_stiffness_ratio)
+//! ```
+//!
+//! **Maths.** With θ(x) = Σ aᵢ fᵢ(x/L), the strain energy
+//! U = ½∫ GJ θ′² dx (+ ½K_T θ(0)² for a root spring, ½K_tip θ(L)² at a tip
+//! spring) and the aerodynamic work W = ½ q ∫ c e c_lα θ² dx are quadratic
+//! forms in a; stationarity of U − W gives (K_S − q̄ K_A) a = 0 with
+//!
+//! ```text
+//! K_S,ij = ∫₀¹ s(u) fᵢ′ fⱼ′ du + fᵢ(0) fⱼ(0)/β_root + fᵢ(1) fⱼ(1)/β_tip,
+//! K_A,ij = ∫₀¹ a(u) fᵢ fⱼ du,          q̄ = q c₀ e₀ c_lα L²/GJ₀ = (λL)²,
+//! ```
+//!
+//! β = GJ₀/(K L) as in `[continuous]`. Every integrand is a polynomial, so
+//! the entries are exact rationals (∫₀¹ uᵏ du = 1/(k + 1)); the section is
+//! written into the document as `dofs`, `structural` and `aerodynamic`, and
+//! every analysis then works on the matrices unchanged. By the Rayleigh
+//! (min–max) principle each root over-estimates the corresponding exact
+//! eigenvalue when the shapes are admissible, and adding shapes can only
+//! lower it: one shape 2u − u² gives q̄ = 5/2 against π²/4 = 2.4674.
+//!
+//! **Boundary conditions.** Admissible shapes must meet the *essential*
+//! conditions (θ = 0 at a clamped end): a shape that does not is an error.
+//! The *natural* conditions (θ′(1) = 0 at a free tip, GJ θ′ = ±K θ at a
+//! spring) need not hold; which shapes meet them is reported in the model's
+//! description. Shapes must be linearly independent (K_A, their Gram matrix
+//! under the lift weight, non-singular).
+
+use toml_edit::{Item, Table, Value};
+
+use super::continuous::{RootCondition, TipCondition, err, flexibility, invalid, section};
+use super::expr::{Binding, Scope, parse_expression};
+use super::file::{ModelError, ModelErrorKind};
+use crate::domain::{Q, format_rational, int};
+use crate::poly::{MPoly, UPoly};
+
+/// Keys of `[assumed_modes]`.
+pub const ASSUMED_MODES_KEYS: &[&str] = &[
+    "description",
+    "shapes",
+    "stiffness",
+    "lift",
+    "root",
+    "beta",
+    "stiffness_ratio",
+    "tip",
+    "tip_beta",
+    "tip_stiffness_ratio",
+];
+
+/// Most shapes a section may give.
+pub const MAX_SHAPES: usize = 32;
+
+/// An assumed-mode model, read from `[assumed_modes]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AssumedModes {
+    /// The shapes fᵢ(u) as given (text) and as polynomials.
+    pub shapes: Vec<(String, UPoly<Q>)>,
+    /// GJ(u)/GJ₀.
+    pub stiffness: UPoly<Q>,
+    /// c e c_lα(u) relative to its reference.
+    pub lift: UPoly<Q>,
+    /// The root condition.
+    pub root: RootCondition,
+    /// The tip condition.
+    pub tip: TipCondition,
+}
+
+/// Whether each shape meets the natural boundary conditions.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NaturalConditions {
+    /// θ′(0) = θ(0)/β at a root spring (`None`: clamped root, essential only).
+    pub root: Option<bool>,
+    /// θ′(1) = 0 at a free tip, θ′(1) = −θ(1)/β at a tip spring (`None`: clamped tip).
+    pub tip: Option<bool>,
+}
+
+impl AssumedModes {
+    /// (K_S, K_A) by exact integration (see the module doc).
+    ///
+    /// ```
+    /// use aeropoly::domain::rat;
+    /// use aeropoly::model::{AssumedModes, RootCondition, TipCondition};
+    /// use aeropoly::poly::UPoly;
+    /// let m = AssumedModes {
+    ///     shapes: vec![("2*u - u^2".into(), UPoly::new(vec![rat(0, 1), rat(2, 1), rat(-1, 1)]))],
+    ///     stiffness: UPoly::constant(rat(1, 1)),
+    ///     lift: UPoly::constant(rat(1, 1)),
+    ///     root: RootCondition::Clamped,
+    ///     tip: TipCondition::Free,
+    /// };
+    /// let (ks, ka) = m.matrices();
+    /// assert_eq!((ks[0][0].clone(), ka[0][0].clone()), (rat(4, 3), rat(8, 15))); // q̄ = 5/2
+    /// ```
+    pub fn matrices(&self) -> (Vec<Vec<Q>>, Vec<Vec<Q>>) {
+        let n = self.shapes.len();
+        let f: Vec<&UPoly<Q>> = self.shapes.iter().map(|(_, p)| p).collect();
+        let df: Vec<UPoly<Q>> = f.iter().map(|p| p.derivative()).collect();
+        let spring = |beta: Option<&Q>, at: &Q, i: usize, j: usize| match beta {
+            Some(b) => f[i].eval(at) * f[j].eval(at) / b,
+            None => int(0),
+        };
+        let root_beta = match &self.root {
+            RootCondition::Spring { beta } => Some(beta),
+            RootCondition::Clamped => None,
+        };
+        let tip_beta = match &self.tip {
+            TipCondition::Spring { beta } => Some(beta),
+            _ => None,
+        };
+        let mut ks = vec![vec![int(0); n]; n];
+        let mut ka = vec![vec![int(0); n]; n];
+        for i in 0..n {
+            for j in i..n {
+                let s = integrate(&self.stiffness.mul(&df[i]).mul(&df[j]))
+                    + spring(root_beta, &int(0), i, j)
+                    + spring(tip_beta, &int(1), i, j);
+                let a = integrate(&self.lift.mul(f[i]).mul(f[j]));
+                ks[i][j] = s.clone();
+                ks[j][i] = s;
+                ka[i][j] = a.clone();
+                ka[j][i] = a;
+            }
+        }
+        (ks, ka)
+    }
+
+    /// Which natural boundary conditions each shape meets.
+    pub fn natural_conditions(&self) -> Vec<NaturalConditions> {
+        self.shapes
+            .iter()
+            .map(|(_, f)| {
+                let df = f.derivative();
+                let root = match &self.root {
+                    RootCondition::Clamped => None,
+                    RootCondition::Spring { beta } => Some(beta * df.eval(&int(0)) == f.eval(&int(0))),
+                };
+                let tip = match &self.tip {
+                    TipCondition::Free => Some(df.eval(&int(1)).eq(&int(0))),
+                    TipCondition::Clamped => None,
+                    TipCondition::Spring { beta } => Some(-(beta * df.eval(&int(1))) == f.eval(&int(1))),
+                };
+                NaturalConditions { root, tip }
+            })
+            .collect()
+    }
+
+    /// The same model with only the first `k` shapes.
+    pub fn first(&self, k: usize) -> AssumedModes {
+        AssumedModes {
+            shapes: self.shapes[..k.min(self.shapes.len())].to_vec(),
+            ..self.clone()
+        }
+    }
+
+    /// Whether stiffness and lift are uniform (then the continuous wing has
+    /// an exact transcendental divergence condition to compare with).
+    pub fn is_uniform(&self) -> bool {
+        self.stiffness.is_constant() && self.lift.is_constant()
+    }
+}
+
+/// ∫₀¹ p(u) du, exactly.
+pub fn integrate(p: &UPoly<Q>) -> Q {
+    p.coeffs()
+        .iter()
+        .enumerate()
+        .fold(int(0), |acc, (k, c)| acc + c / int(k as i64 + 1))
+}
+
+/// `u` is the only name: the spanwise coordinate x/L.
+struct Spanwise;
+
+impl Scope for Spanwise {
+    fn resolve(&self, name: &str) -> Option<Binding> {
+        (name == "u").then_some(Binding::Var(0))
+    }
+    fn known_names(&self) -> Vec<String> {
+        vec!["u".into()]
+    }
+}
+
+fn to_upoly(p: &MPoly) -> UPoly<Q> {
+    let mut coeffs: Vec<Q> = Vec::new();
+    for (m, c) in p.terms() {
+        let k = m.exp(0) as usize;
+        if coeffs.len() <= k {
+            coeffs.resize(k + 1, int(0));
+        }
+        coeffs[k] += c;
+    }
+    UPoly::new(coeffs)
+}
+
+/// A polynomial in u from a TOML string or number.
+fn polynomial(src: &str, item: &Item, entry: &str) -> Result<UPoly<Q>, ModelError> {
+    if let Some(s) = item.as_str() {
+        return parse_expression(s, &Spanwise)
+            .map(|p| to_upoly(&p))
+            .map_err(|e| err(src, ModelErrorKind::Expression(e), entry, Some(item)));
+    }
+    super::continuous::number(src, item, entry).map(UPoly::constant)
+}
+
+/// The rank of a small rational matrix (Gaussian elimination).
+fn rank(mut m: Vec<Vec<Q>>) -> usize {
+    let n = m.len();
+    let mut r = 0;
+    for c in 0..n {
+        let Some(p) = (r..n).find(|&i| m[i][c] != int(0)) else {
+            continue;
+        };
+        m.swap(r, p);
+        for i in r + 1..n {
+            let factor = &m[i][c] / &m[r][c];
+            for j in c..n {
+                let sub = &factor * &m[r][j];
+                m[i][j] -= sub;
+            }
+        }
+        r += 1;
+    }
+    r
+}
+
+/// Reads `[assumed_modes]` from the top table, if present.
+pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> {
+    let Some((item, table)) = section(top, src, "assumed_modes", ASSUMED_MODES_KEYS)? else {
+        return Ok(None);
+    };
+    let shapes_item = table
+        .get("shapes")
+        .ok_or_else(|| err(src, ModelErrorKind::MissingKey("shapes"), "assumed_modes", Some(item)))?;
+    let Some(list) = shapes_item.as_array() else {
+        return Err(invalid(
+            src,
+            "`shapes` must be an array of polynomials in u".into(),
+            "assumed_modes.shapes",
+            shapes_item,
+        ));
+    };
+    if list.is_empty() || list.len() > MAX_SHAPES {
+        return Err(invalid(
+            src,
+            format!("give from 1 to {MAX_SHAPES} shapes"),
+            "assumed_modes.shapes",
+            shapes_item,
+        ));
+    }
+    let root_kind = table.get("root").map(|i| (i, i.as_str()));
+    let root = match (root_kind, flexibility(src, table, "beta", "stiffness_ratio")?) {
+        (None | Some((_, Some("clamped"))), None) => RootCondition::Clamped,
+        (Some((_, Some("spring"))), Some((beta, _))) => RootCondition::Spring { beta },
+        (Some((_, Some("spring"))), None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("beta"), "assumed_modes", Some(item)));
+        }
+        (None | Some((_, Some("clamped"))), Some((_, key))) => {
+            return Err(invalid(
+                src,
+                format!("`{key}` is for root = \"spring\""),
+                &format!("assumed_modes.{key}"),
+                table.get(key).unwrap_or(item),
+            ));
+        }
+        (Some((i, _)), _) => {
+            return Err(invalid(
+                src,
+                "`root` must be \"clamped\" or \"spring\"".into(),
+                "assumed_modes.root",
+                i,
+            ));
+        }
+    };
+    let tip_kind = table.get("tip").map(|i| (i, i.as_str()));
+    let tip = match (tip_kind, flexibility(src, table, "tip_beta", "tip_stiffness_ratio")?) {
+        (None | Some((_, Some("free"))), None) => TipCondition::Free,
+        (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
+        (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
+        (Some((_, Some("spring"))), None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("tip_beta"), "assumed_modes", Some(item)));
+        }
+        (None | Some((_, Some("free" | "clamped"))), Some((_, key))) => {
+            return Err(invalid(
+                src,
+                format!("`{key}` is for tip = \"spring\""),
+                &format!("assumed_modes.{key}"),
+                table.get(key).unwrap_or(item),
+            ));
+        }
+        (Some((i, _)), _) => {
+            return Err(invalid(
+                src,
+                "`tip` must be \"free\", \"clamped\" or \"spring\"".into(),
+                "assumed_modes.tip",
+                i,
+            ));
+        }
+    };
+    let weight = |key: &str| -> Result<UPoly<Q>, ModelError> {
+        match table.get(key) {
+            None => Ok(UPoly::constant(int(1))),
+            Some(i) => {
+                let entry = format!("assumed_modes.{key}");
+                let p = polynomial(src, i, &entry)?;
+                // Positive at the ends is necessary; a sign change inside is the user's model.
+                if p.eval(&int(0)) <= int(0) || p.eval(&int(1)) <= int(0) {
+                    return Err(invalid(src, format!("`{key}` must be positive on 0 ≤ u ≤ 1"), &entry, i));
+                }
+                Ok(p)
+            }
+        }
+    };
+    let stiffness = weight("stiffness")?;
+    let lift = weight("lift")?;
+    let mut shapes = Vec::new();
+    for (k, v) in list.iter().enumerate() {
+        let entry = format!("assumed_modes.shapes[{}]", k + 1);
+        let item_k = Item::Value(v.clone());
+        let p = polynomial(src, &item_k, &entry).map_err(|mut e| {
+            if e.location.is_none() {
+                e.location = v.span().map(|s| super::file::Location::of_offset(src, s.start));
+            }
+            e
+        })?;
+        let located = |msg: String| ModelError {
+            kind: ModelErrorKind::InvalidValue(msg),
+            entry: entry.clone(),
+            location: v.span().map(|s| super::file::Location::of_offset(src, s.start)),
+        };
+        if p.is_zero() {
+            return Err(located("a shape must not be zero".into()));
+        }
+        if root == RootCondition::Clamped && p.eval(&int(0)) != int(0) {
+            return Err(located(format!(
+                "not admissible for a clamped root: f(0) = {} must be 0",
+                format_rational(&p.eval(&int(0)))
+            )));
+        }
+        if tip == TipCondition::Clamped && p.eval(&int(1)) != int(0) {
+            return Err(located(format!(
+                "not admissible for a clamped tip: f(1) = {} must be 0",
+                format_rational(&p.eval(&int(1)))
+            )));
+        }
+        let text = v.as_str().map(str::to_string).unwrap_or_else(|| format_rational(&p.eval(&int(0))));
+        shapes.push((text, p));
+    }
+    let model = AssumedModes {
+        shapes,
+        stiffness,
+        lift,
+        root,
+        tip,
+    };
+    let (_, ka) = model.matrices();
+    if rank(ka) < model.shapes.len() {
+        return Err(invalid(
+            src,
+            "the shapes are linearly dependent (their Gram matrix K_A is singular)".into(),
+            "assumed_modes.shapes",
+            shapes_item,
+        ));
+    }
+    Ok(Some(model))
+}
+
+/// Reads `[assumed_modes]` if present and, if so, returns a copy of the top
+/// table with `dofs` (a1, a2, …), `structural`, `aerodynamic` and, unless
+/// the file has one, a `description` reporting the boundary conditions.
+pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, AssumedModes)>, ModelError> {
+    let Some(model) = read(top, src)? else {
+        return Ok(None);
+    };
+    for key in ["dofs", "stiffness", "structural", "aerodynamic", "element", "continuous"] {
+        if let Some(i) = top.get(key) {
+            return Err(invalid(
+                src,
+                format!("a model with [assumed_modes] builds its own matrices: remove `{key}`"),
+                key,
+                i,
+            ));
+        }
+    }
+    let (ks, ka) = model.matrices();
+    let n = ks.len();
+    let matrix = |m: &[Vec<Q>]| {
+        let mut rows = toml_edit::Array::new();
+        for row in m {
+            let mut r = toml_edit::Array::new();
+            for x in row {
+                r.push(format_rational(x));
+            }
+            rows.push(r);
+        }
+        Item::Value(Value::Array(rows))
+    };
+    let mut dofs = toml_edit::Array::new();
+    for i in 1..=n {
+        dofs.push(format!("a{i}"));
+    }
+    let mut out = top.clone();
+    out.insert("dofs", Item::Value(Value::Array(dofs)));
+    out.insert("structural", matrix(&ks));
+    out.insert("aerodynamic", matrix(&ka));
+    if top.get("description").is_none() {
+        out.insert("description", Item::Value(Value::from(describe(&model))));
+    }
+    Ok(Some((out, model)))
+}
+
+/// One paragraph: the shapes, which boundary conditions they meet, and what
+/// the roots mean.
+pub fn describe(model: &AssumedModes) -> String {
+    let natural = model.natural_conditions();
+    let yes_no = |b: Option<bool>| match b {
+        Some(true) => "meets",
+        Some(false) => "does not meet",
+        None => "",
+    };
+    let mut parts = Vec::new();
+    for ((text, _), nc) in model.shapes.iter().zip(&natural) {
+        let mut s = format!("f = {text}: essential conditions met");
+        if let Some(b) = nc.root {
+            s += &format!("; {} the natural root condition θ′(0) = θ(0)/β", yes_no(Some(b)));
+        }
+        if let Some(b) = nc.tip {
+            let which = match model.tip {
+                TipCondition::Spring { .. } => "θ′(1) = −θ(1)/β_tip",
+                _ => "θ′(1) = 0",
+            };
+            s += &format!("; {} the natural tip condition {which}", yes_no(Some(b)));
+        }
+        parts.push(s);
+    }
+    format!(
+        "Rayleigh–Ritz model with {} assumed shape{} (u = x/L, q̄ = q c e c_lα L²/GJ): {}. The roots over-estimate the continuous wing's (upper bounds); `aeropoly assumed-modes` compares them with the exact value.",
+        model.shapes.len(),
+        if model.shapes.len() == 1 { "" } else { "s" },
+        parts.join("; ")
+    )
+}
+
+/// The `[assumed_modes]` section of a model file's text, if it has one
+/// (for commands that report on the shapes beyond the matrix model).
+pub fn read_assumed_modes(src: &str) -> Result<Option<AssumedModes>, ModelError> {
+    let doc = toml_edit::Document::parse(src).map_err(|e| ModelError {
+        kind: ModelErrorKind::Toml(e.message().trim().to_string()),
+        entry: "file".into(),
+        location: e.span().map(|s| super::file::Location::of_offset(src, s.start)),
+    })?;
+    read(doc.as_table(), src)
+}
