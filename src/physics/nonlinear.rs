@@ -128,3 +128,106 @@ pub fn post_buckled_branch(law: &CubicLaw, qbar: f64) -> Option<f64> {
     let t = (qbar - 1.0) / a3;
     (t.is_finite() && t > 0.0).then(|| t.sqrt())
 }
+
+/// One branch of the equilibrium curve P̄(θ) at fixed q̄: a θ interval
+/// between tangent-stiffness zeros on which dP̄/dθ keeps one sign.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Branch {
+    /// Lower end in θ (`None`: −∞), a tangent-stiffness zero.
+    pub from: Option<RealRoot>,
+    /// Upper end in θ (`None`: +∞).
+    pub to: Option<RealRoot>,
+    /// Stability on the branch, from the exact sign of dP̄/dθ at a rational
+    /// point inside it.
+    pub stability: Stability,
+}
+
+/// Where the tangent stiffness dP̄/dθ = a₁ + 3a₃θ² vanishes and what the
+/// load does there, at one q̄.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Folds {
+    /// dP̄/dθ as a polynomial in θ.
+    pub tangent: UPoly<Q>,
+    /// Its real roots θ_f, certified (±√(−a₁/(3a₃)) when a₁a₃ < 0).
+    pub tangent_zeros: Vec<RealRoot>,
+    /// The fold polynomial in P̄: 27a₃P̄² + 4a₁³ (the cubic's discriminant
+    /// up to the factor −a₃: two equilibria merge exactly at its roots).
+    pub fold_polynomial: UPoly<Q>,
+    /// Its real roots, the fold loads P̄_f = (2a₁/3)θ_f, certified.
+    pub fold_loads: Vec<RealRoot>,
+    /// The branches between the tangent zeros, ascending in θ.
+    pub branches: Vec<Branch>,
+}
+
+/// Tangent-stiffness zeros, fold loads and branch stability of `law` at
+/// `qbar` (§2.12: at q̄ = 3/2 the chapter's cubic has dP̄/dθ = 0 at
+/// θ = ±1/√48 and folds at P̄ = ∓1/√432 ≈ ∓0.048113).
+///
+/// For f(θ) = a₃θ³ + a₁θ − P̄ two equilibria merge where f = f′ = 0; with
+/// f′ = 3a₃θ² + a₁ = 0 this gives P̄ = θ(a₁ + a₃θ²) = (2a₁/3)θ and so
+/// P̄² = −4a₁³/(27a₃): the roots of 27a₃P̄² + 4a₁³. Between the folds
+/// (|P̄| < |P̄_f|) there are three equilibria, beyond them one.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::numeric::q_to_f64;
+/// use aeropoly::physics::nonlinear::{CubicLaw, Stability, folds};
+/// let f = folds(&CubicLaw::aerodynamic_softening(), &rat(3, 2));
+/// let t = q_to_f64(&f.tangent_zeros[1].midpoint());
+/// assert!((t - 1.0 / 48f64.sqrt()).abs() < 1e-12);
+/// let p = q_to_f64(&f.fold_loads[1].midpoint());
+/// assert!((p - 0.048_113).abs() < 1e-6);
+/// let s: Vec<Stability> = f.branches.iter().map(|b| b.stability).collect();
+/// assert_eq!(s, [Stability::Stable, Stability::Unstable, Stability::Stable]);
+/// ```
+pub fn folds(law: &CubicLaw, qbar: &Q) -> Folds {
+    let a1 = int(1) - qbar;
+    let a3 = &law.kappa + &law.sigma * qbar;
+    let tangent = UPoly::new(vec![a1.clone(), int(0), int(3) * &a3]);
+    let tangent_zeros = real_roots(&tangent);
+    let fold_polynomial = UPoly::new(vec![int(4) * &a1 * &a1 * &a1, int(0), int(27) * &a3]);
+    let fold_loads = if a3 == int(0) {
+        Vec::new()
+    } else {
+        real_roots(&fold_polynomial)
+    };
+    // A rational point inside each branch: below the first zero, between
+    // consecutive brackets, above the last.
+    let mut ends: Vec<Option<RealRoot>> = vec![None];
+    ends.extend(tangent_zeros.iter().cloned().map(Some));
+    ends.push(None);
+    let branches = ends
+        .windows(2)
+        .map(|w| {
+            let sample = match (&w[0], &w[1]) {
+                (None, None) => int(0),
+                (None, Some(b)) => &b.lo - int(1),
+                (Some(a), None) => &a.hi + int(1),
+                (Some(a), Some(b)) => (&a.hi + &b.lo) / int(2),
+            };
+            let stability = match sign_at(&tangent, &sample) {
+                Ordering::Greater => Stability::Stable,
+                Ordering::Less => Stability::Unstable,
+                Ordering::Equal => Stability::Neutral,
+            };
+            Branch {
+                from: w[0].clone(),
+                to: w[1].clone(),
+                stability,
+            }
+        })
+        .collect();
+    Folds {
+        tangent,
+        tangent_zeros,
+        fold_polynomial,
+        fold_loads,
+        branches,
+    }
+}
+
+/// P̄(θ) = a₁θ + a₃θ³ as a float, for drawing the equilibrium curves.
+pub fn load_at(law: &CubicLaw, qbar: f64, theta: f64) -> f64 {
+    let a3 = q_to_f64(&law.kappa) + q_to_f64(&law.sigma) * qbar;
+    (1.0 - qbar) * theta + a3 * theta.powi(3)
+}
