@@ -46,6 +46,8 @@ enum Command {
     Equilibria(cli::equilibria::EquilibriaArgs),
     /// Thin-aerofoil flap coefficients for a flap-to-chord ratio.
     Flap(cli::flap::FlapArgs),
+    /// The flap-to-chord ratio E for a target flap load position (certified bracket).
+    FlapDesign(cli::flap_design::FlapDesignArgs),
     /// An `[assumed_modes]` (Rayleigh–Ritz) model: estimates per number of shapes vs the exact wing.
     AssumedModes(cli::assumed_modes::AssumedModesArgs),
     /// Sweep one free parameter: roots, classes, divergence and reversal per value.
@@ -77,6 +79,7 @@ fn run(cli: Cli) -> Result<(String, u8), InputError> {
         Some(Command::Equilibria(a)) => cli::equilibria::run(a),
         Some(Command::Flap(a)) => cli::flap::run(a),
         Some(Command::AssumedModes(a)) => cli::assumed_modes::run(a),
+        Some(Command::FlapDesign(a)) => cli::flap_design::run(a),
         Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Map(args)) => cli::sweep::run_map(args),
         Some(Command::Bench(args)) => cli::bench::run(args),

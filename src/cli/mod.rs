@@ -9,6 +9,7 @@ pub mod check_equivalent;
 pub mod continuous;
 pub mod equilibria;
 pub mod flap;
+pub mod flap_design;
 pub mod frequencies;
 pub mod guard;
 pub mod matchpoint;

@@ -72,3 +72,100 @@ impl Flap {
 pub fn exact_decimal(x: f64, digits: usize) -> Option<Q> {
     rounded_decimal(x, digits)
 }
+
+/// A flap-to-chord ratio E found for a target flap load position, with a
+/// certified bracket.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlapDesign {
+    /// The target d/c (flap load behind the aerodynamic centre).
+    pub d_over_c: Q,
+    /// E lies in [`e_lo`, `e_hi`] (rational, certified).
+    pub e_lo: Q,
+    /// Upper end of the bracket.
+    pub e_hi: Q,
+    /// The midpoint as a float.
+    pub e: f64,
+}
+
+/// Why no flap meets a target.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FlapDesignError {
+    /// d/c of a plain flap lies strictly between 0 (E → 1) and 1/4 (E → 0).
+    #[error("no flap puts its load at d/c = {0}: d/c of a plain flap is strictly between 0 (E → 1) and 1/4 (E → 0)")]
+    OutOfRange(String),
+}
+
+/// The flap-to-chord ratio E whose load acts at `d_over_c` behind the
+/// aerodynamic centre (inverse of Eqn. d/c(E) = (1 − E)√(E(1 − E))/(acos(1 − 2E) + 2√(E(1 − E)))).
+///
+/// With E = sin²φ (0 < φ < π/2), acos(1 − 2E) = 2φ and √(E(1 − E)) = sin φ cos φ,
+/// so d/c = t becomes h(φ) = sin φ cos³φ − 2t(φ + sin φ cos φ) = 0. h > 0 near 0
+/// (h ≈ (1 − 4t)φ) and h(π/2) = −πt < 0, and d/c decreases with E, so the
+/// root is unique. Bisection on dyadic φ with signs certified by
+/// `physics::trig` (fixed-point Taylor series with rigorous bounds) brackets
+/// φ to 2^−bits; E = sin²φ is increasing, so the bracket maps to rational
+/// bounds on E through the certified sines at its ends.
+///
+/// ```
+/// use aeropoly::domain::rat;
+/// use aeropoly::numeric::q_to_f64;
+/// use aeropoly::physics::flap::{design_for_d_over_c, flap};
+/// // A shear centre at 35 % chord: the flap load there is d/c = 0.10.
+/// let d = design_for_d_over_c(&rat(1, 10), 50).unwrap();
+/// assert!((flap(d.e).unwrap().centre_of_pressure - 0.1).abs() < 1e-12);
+/// assert!(q_to_f64(&d.e_lo) <= d.e && d.e <= q_to_f64(&d.e_hi));
+/// assert!(design_for_d_over_c(&rat(1, 4), 50).is_err());
+/// ```
+pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDesignError> {
+    use crate::domain::{int, rat};
+    let t = d_over_c.clone();
+    // Below 2^−40 the root φ is too close to π/2 for the starting end below.
+    if t <= Q::new(1.into(), num_bigint::BigInt::from(1u64 << 40)) || t >= rat(1, 4) {
+        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+    }
+    let p = bits as usize + 48;
+    let two = int(2);
+    // h(φ) and a rigorous bound on its error: products of values within e of
+    // sin, cos (magnitudes ≤ 1 + e) err by at most (number of factors)·e·(1 + e)^(k−1).
+    let h = |phi: &Q| -> (Q, Q, Q, Q) {
+        let (s, c, e) = super::trig::sin_cos(phi, p);
+        let value = &s * &c * &c * &c - &two * &t * (phi + &s * &c);
+        let one_e = int(1) + &e;
+        let err = int(4) * &e * &one_e * &one_e * &one_e + int(4) * &t * &e * &one_e;
+        (value, err, s, e)
+    };
+    let mut lo = int(0);
+    let mut hi = rat(201, 128); // < π/2, where h < 0 for every t > 2^−40
+    let (g, err, _, _) = h(&hi);
+    if -g <= err {
+        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+    }
+    let width = Q::new(1.into(), num_bigint::BigInt::from(1u8) << bits as usize);
+    while &hi - &lo > width {
+        let mid = (&lo + &hi) / &two;
+        let (g, err, _, _) = h(&mid);
+        if g > err {
+            lo = mid;
+        } else if -&g > err {
+            hi = mid;
+        } else {
+            break; // within the error bound of the root
+        }
+    }
+    if lo == int(0) {
+        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+    }
+    // E = sin²φ is increasing on (0, π/2): bound sin at the ends outwards.
+    let (_, _, s_lo, e_l) = h(&lo);
+    let (_, _, s_hi, e_h) = h(&hi);
+    let sl = (&s_lo - &e_l).max(int(0));
+    let sh = (&s_hi + &e_h).min(int(1));
+    let (e_lo, e_hi) = (&sl * &sl, &sh * &sh);
+    let e = crate::numeric::q_to_f64(&((&e_lo + &e_hi) / &two));
+    Ok(FlapDesign {
+        d_over_c: t,
+        e_lo,
+        e_hi,
+        e,
+    })
+}
