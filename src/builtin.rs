@@ -79,6 +79,18 @@ pub const EXAMPLES: &[Example] = &[
         "continuous wing between equal springs, kb/GJ = 1 (homework 2.9b): λb → 1.306542"
     ),
     example!(
+        "typical_section_wind_tunnel",
+        "§2.7 wind-tunnel section, q_D0 = 100 psf: V_D0 = 290.1 ft/s, α_I = −0.2476"
+    ),
+    example!(
+        "continuous_two_supports",
+        "continuous wing built in at both ends (homework 2.9a): λb → π"
+    ),
+    example!(
+        "two_segments_three_springs",
+        "two segments between three equal springs (homework 2.4): q̄_D = 1, mode (1, 1)"
+    ),
+    example!(
         "assumed_modes_one_shape",
         "Rayleigh–Ritz, one shape 2u − u²: q̄_D = 5/2 ≥ π²/4"
     ),
