@@ -33,7 +33,9 @@ pub fn run(args: AssumedModesArgs) -> Result<String, InputError> {
         .ok_or_else(|| InputError("the model has no [assumed_modes] section".into()))?;
     let rows = estimates(&spec);
     let exact = exact_qbar(&spec, 64);
-    let exact_mid = exact.as_ref().map(|(lo, hi)| q_to_f64(&((lo + hi) / aeropoly::domain::int(2))));
+    let exact_mid = exact
+        .as_ref()
+        .map(|(lo, hi)| q_to_f64(&((lo + hi) / aeropoly::domain::int(2))));
     let natural = spec.natural_conditions();
     // Upper bound, certified: the estimate's bracket lies above the exact one.
     let above = |lo: &Q| exact.as_ref().map(|(_, hi)| lo > hi);
@@ -59,7 +61,10 @@ pub fn run(args: AssumedModesArgs) -> Result<String, InputError> {
                 s,
                 "Rayleigh–Ritz (assumed modes), u = x/L, q̄ = q c e c_lα L²/GJ; K_S = ∫ GJ fᵢ′fⱼ′ (+ springs), K_A = ∫ c e c_lα fᵢfⱼ, exact.\n"
             );
-            let _ = writeln!(s, "Shapes and boundary conditions (essential ones are required and met):");
+            let _ = writeln!(
+                s,
+                "Shapes and boundary conditions (essential ones are required and met):"
+            );
             for ((t, _), nc) in spec.shapes.iter().zip(&natural) {
                 let mark = |b: Option<bool>| match b {
                     Some(true) => "met",
@@ -93,7 +98,9 @@ pub fn run(args: AssumedModesArgs) -> Result<String, InputError> {
                             r.shapes,
                             v,
                             v.sqrt(),
-                            exact_mid.map(|e| format!("{:.3e}", v - e)).unwrap_or_else(|| "-".into()),
+                            exact_mid
+                                .map(|e| format!("{:.3e}", v - e))
+                                .unwrap_or_else(|| "-".into()),
                             match above(&x.lo) {
                                 Some(true) => "yes",
                                 Some(false) => "no (check the shapes)",

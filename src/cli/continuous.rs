@@ -172,7 +172,10 @@ pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
             // Scaled like the chain's: at the last centre, or the largest sample.
             let scale = match spec.tip {
                 TipCondition::Free => exact[exact.len() - 1],
-                _ => exact.iter().copied().fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
+                _ => exact
+                    .iter()
+                    .copied()
+                    .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m }),
             };
             for ((x, t), e) in chain.iter().zip(&exact) {
                 let _ = writeln!(s, "{x:>8.4}  {t:>10.5}  {:>10.5}", e / scale);

@@ -178,7 +178,9 @@ fn fold_text(s: &mut String, fold: &Folds) {
     let _ = writeln!(s, "Branches of P̄(θ):");
     for b in &fold.branches {
         let end = |r: &Option<aeropoly::algo::RealRoot>, inf: &str| {
-            r.as_ref().map(|r| format!("{:.6}", mid(r))).unwrap_or_else(|| inf.to_string())
+            r.as_ref()
+                .map(|r| format!("{:.6}", mid(r)))
+                .unwrap_or_else(|| inf.to_string())
         };
         let _ = writeln!(
             s,
@@ -207,8 +209,13 @@ fn chart(law: &CubicLaw, qbars: &[Q], theta_max: f64) -> Chart {
         let mut stable_pieces = Vec::new();
         let mut unstable_pieces = Vec::new();
         for b in &f.branches {
-            let lo = b.from.as_ref().map_or(-theta_max, |r| q_to_f64(&r.midpoint()).max(-theta_max));
-            let hi = b.to.as_ref().map_or(theta_max, |r| q_to_f64(&r.midpoint()).min(theta_max));
+            let lo = b
+                .from
+                .as_ref()
+                .map_or(-theta_max, |r| q_to_f64(&r.midpoint()).max(-theta_max));
+            let hi =
+                b.to.as_ref()
+                    .map_or(theta_max, |r| q_to_f64(&r.midpoint()).min(theta_max));
             if lo >= hi {
                 continue;
             }

@@ -68,7 +68,11 @@ pub fn run(args: FlapDesignArgs) -> Result<String, InputError> {
                 ),
             )
         }
-        _ => return Err(InputError("give --d-over-c, --centre-of-pressure or --reversal-ratio".into())),
+        _ => {
+            return Err(InputError(
+                "give --d-over-c, --centre-of-pressure or --reversal-ratio".into(),
+            ));
+        }
     };
     let d = design_for_d_over_c(&target, args.bits).map_err(|e| InputError(e.to_string()))?;
     let check = flap(d.e).map(|f| f.centre_of_pressure);

@@ -262,7 +262,12 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
         (None | Some((_, Some("clamped"))), None) => RootCondition::Clamped,
         (Some((_, Some("spring"))), Some((beta, _))) => RootCondition::Spring { beta },
         (Some((_, Some("spring"))), None) => {
-            return Err(err(src, ModelErrorKind::MissingKey("beta"), "assumed_modes", Some(item)));
+            return Err(err(
+                src,
+                ModelErrorKind::MissingKey("beta"),
+                "assumed_modes",
+                Some(item),
+            ));
         }
         (None | Some((_, Some("clamped"))), Some((_, key))) => {
             return Err(invalid(
@@ -287,7 +292,12 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
         (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
         (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
         (Some((_, Some("spring"))), None) => {
-            return Err(err(src, ModelErrorKind::MissingKey("tip_beta"), "assumed_modes", Some(item)));
+            return Err(err(
+                src,
+                ModelErrorKind::MissingKey("tip_beta"),
+                "assumed_modes",
+                Some(item),
+            ));
         }
         (None | Some((_, Some("free" | "clamped"))), Some((_, key))) => {
             return Err(invalid(
@@ -314,7 +324,12 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
                 let p = polynomial(src, i, &entry)?;
                 // Positive at the ends is necessary; a sign change inside is the user's model.
                 if p.eval(&int(0)) <= int(0) || p.eval(&int(1)) <= int(0) {
-                    return Err(invalid(src, format!("`{key}` must be positive on 0 ≤ u ≤ 1"), &entry, i));
+                    return Err(invalid(
+                        src,
+                        format!("`{key}` must be positive on 0 ≤ u ≤ 1"),
+                        &entry,
+                        i,
+                    ));
                 }
                 Ok(p)
             }
@@ -352,7 +367,10 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
                 format_rational(&p.eval(&int(1)))
             )));
         }
-        let text = v.as_str().map(str::to_string).unwrap_or_else(|| format_rational(&p.eval(&int(0))));
+        let text = v
+            .as_str()
+            .map(str::to_string)
+            .unwrap_or_else(|| format_rational(&p.eval(&int(0))));
         shapes.push((text, p));
     }
     let model = AssumedModes {
@@ -381,7 +399,14 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, AssumedModes)>, M
     let Some(model) = read(top, src)? else {
         return Ok(None);
     };
-    for key in ["dofs", "stiffness", "structural", "aerodynamic", "element", "continuous"] {
+    for key in [
+        "dofs",
+        "stiffness",
+        "structural",
+        "aerodynamic",
+        "element",
+        "continuous",
+    ] {
         if let Some(i) = top.get(key) {
             return Err(invalid(
                 src,

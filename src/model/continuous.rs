@@ -249,7 +249,11 @@ pub(crate) fn flexibility(
             i,
         )),
         (Some(i), None) | (None, Some(i)) => {
-            let key = if table.get(flex_key).is_some() { flex_key } else { stiff_key };
+            let key = if table.get(flex_key).is_some() {
+                flex_key
+            } else {
+                stiff_key
+            };
             let entry = format!("continuous.{key}");
             let v = number(src, i, &entry)?;
             if v <= int(0) {
@@ -330,7 +334,12 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
         (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
         (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
         (Some((_, Some("spring"))), None) => {
-            return Err(err(src, ModelErrorKind::MissingKey("tip_beta"), "continuous", Some(item)));
+            return Err(err(
+                src,
+                ModelErrorKind::MissingKey("tip_beta"),
+                "continuous",
+                Some(item),
+            ));
         }
         (Some((_, Some("free" | "clamped"))) | None, Some((_, key))) => {
             return Err(invalid(

@@ -347,7 +347,10 @@ pub fn analytic_mode(root: &RootCondition, tip: &TipCondition, points: usize) ->
 
 /// The entry of largest magnitude (1 for an empty or zero list).
 fn largest(values: &[f64]) -> f64 {
-    let m = values.iter().copied().fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
+    let m = values
+        .iter()
+        .copied()
+        .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
     if m == 0.0 { 1.0 } else { m }
 }
 

@@ -13,6 +13,6 @@ pub mod dimensional;
 pub mod flap;
 pub mod frequencies;
 pub mod matchpoint;
-pub mod rayleigh_ritz;
 pub mod nonlinear;
+pub mod rayleigh_ritz;
 pub mod trig;

@@ -54,7 +54,9 @@ pub fn estimates(model: &AssumedModes) -> Vec<RitzEstimate> {
                 .collect();
             let m = Matrix::from_rows(rows).expect("a square matrix");
             let characteristic = determinant(&m);
-            let lowest = real_roots(&characteristic).into_iter().find(|r| r.lo >= int(0) && r.hi > int(0));
+            let lowest = real_roots(&characteristic)
+                .into_iter()
+                .find(|r| r.lo >= int(0) && r.hi > int(0));
             RitzEstimate {
                 shapes: k,
                 characteristic,
