@@ -35,11 +35,6 @@ fn roots(a: &Analysis) -> Vec<f64> {
     a.roots.as_ref().unwrap().real.iter().map(|r| r.root.value).collect()
 }
 
-fn divergence(a: &Analysis) -> f64 {
-    let r = a.roots.as_ref().unwrap();
-    r.real[*r.divergence.as_ref().unwrap()].root.value
-}
-
 /// `x` rounds to the printed `printed` at its number of decimals.
 fn prints_as(x: f64, printed: &str) -> bool {
     let decimals = printed.split('.').nth(1).map_or(0, str::len) as i32;

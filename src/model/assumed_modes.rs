@@ -221,11 +221,11 @@ fn rank(mut m: Vec<Vec<Q>>) -> usize {
             continue;
         };
         m.swap(r, p);
-        for i in r + 1..n {
-            let factor = &m[i][c] / &m[r][c];
-            for j in c..n {
-                let sub = &factor * &m[r][j];
-                m[i][j] -= sub;
+        let pivot = m[r].clone();
+        for row in m.iter_mut().skip(r + 1) {
+            let factor = &row[c] / &pivot[c];
+            for (x, y) in row.iter_mut().zip(&pivot).skip(c) {
+                *x -= &factor * y;
             }
         }
         r += 1;

@@ -59,7 +59,7 @@ use crate::poly::UPoly;
 /// assert_eq!(chain_polynomial(1, &RootCondition::Clamped, &TipCondition::Free), UPoly::from_ints(&[2, -1]));
 /// ```
 pub fn chain_polynomial(n: usize, root: &RootCondition, tip: &TipCondition) -> UPoly<Q> {
-    let (diag, off, aero) = chain_entries(n, root, &tip);
+    let (diag, off, aero) = chain_entries(n, root, tip);
     let b2 = UPoly::constant(&off * &off);
     let mut prev = UPoly::constant(int(1));
     let mut cur = UPoly::new(vec![diag[0].clone(), -aero[0].clone()]);
@@ -301,13 +301,13 @@ fn spring_tip_upper_end(beta: &Q, tip: &TipCondition, p: usize) -> Q {
 /// ```
 pub fn transcendental_root(beta: f64, tip: &TipCondition) -> (f64, f64) {
     let b = crate::numeric::f64_to_q(beta.max(0.0)).unwrap_or_else(|| int(0));
-    let (lo, hi) = certified_root(&b, &tip, 56);
+    let (lo, hi) = certified_root(&b, tip, 56);
     (q_to_f64(&lo).next_down(), q_to_f64(&hi).next_up())
 }
 
 /// The analytic divergence value q̄_D = (λL)² of the continuous wing.
 pub fn analytic_qbar(root: &RootCondition, tip: &TipCondition) -> f64 {
-    let (lo, hi) = transcendental_root(beta_of(root), &tip);
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
     let x = 0.5 * (lo + hi);
     x * x
 }
@@ -318,7 +318,7 @@ pub fn analytic_qbar(root: &RootCondition, tip: &TipCondition) -> f64 {
 /// root condition θ′(0) = θ(0)/r) for a spring tip; the last two scaled to a
 /// largest value of 1.
 pub fn analytic_mode(root: &RootCondition, tip: &TipCondition, points: usize) -> Vec<(f64, f64)> {
-    let (lo, hi) = transcendental_root(beta_of(root), &tip);
+    let (lo, hi) = transcendental_root(beta_of(root), tip);
     let lam = 0.5 * (lo + hi);
     let r = beta_of(root);
     let stations: Vec<f64> = (0..points)
@@ -359,8 +359,8 @@ fn largest(values: &[f64]) -> f64 {
 /// display), scaled like [`analytic_mode`]: 1 at the tip for a free tip,
 /// largest component 1 otherwise. Pairs (x/L, θᵢ).
 pub fn chain_mode(n: usize, root: &RootCondition, tip: &TipCondition) -> Vec<(f64, f64)> {
-    let (diag, off, aero) = chain_entries(n, root, &tip);
-    let q = lowest_chain_root(n, root, &tip, 60).value();
+    let (diag, off, aero) = chain_entries(n, root, tip);
+    let q = lowest_chain_root(n, root, tip, 60).value();
     let b = q_to_f64(&off);
     let mut theta = vec![0.0; n];
     theta[0] = 1.0;
