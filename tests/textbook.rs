@@ -444,6 +444,22 @@ fn row_hw_2_9b_two_springs() {
     assert!(all_agree(&run("continuous_two_springs").1));
 }
 
+#[test]
+fn row_hw_2_10_wing_fuselage_tail() {
+    let a = analyze(&file_example("wing_fuselage_tail"), &AnalysisOptions::default());
+    assert!(!a.checks.is_empty() && all_agree(&a));
+    let path = format!("{}/examples/wing_fuselage_tail.toml", env!("CARGO_MANIFEST_DIR"));
+    let src = std::fs::read_to_string(path).unwrap();
+    let options = aeropoly::model::LoadOptions {
+        overrides: vec![("R".into(), int(2))],
+        ..Default::default()
+    };
+    let a = analyze(&parse_model(&src, &options).unwrap(), &AnalysisOptions::default());
+    let r = a.roots.as_ref().unwrap();
+    assert_eq!(r.real[*r.divergence.as_ref().unwrap()].root.exact, Some(rat(1, 2)));
+    assert_eq!(a.outputs[0].reversal.as_ref().unwrap().exact, Some(int(1)));
+}
+
 // ---- the table and this file agree -----------------------------------------
 
 #[test]
