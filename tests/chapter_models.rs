@@ -205,3 +205,35 @@ proptest! {
         prop_assert_eq!(equilibria(&law, &qbar, &(&p.hi + &eps)).len(), 1);
     }
 }
+
+#[test]
+fn equal_springs_table_spans_free_to_built_in() {
+    let o = aeropoly(&[
+        "continuous",
+        "--example",
+        "continuous_two_springs",
+        "--equal-springs",
+        "0.01,1,1e4",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let q: Vec<f64> = v["equal_springs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["qbar"].as_f64().unwrap())
+        .collect();
+    // Soft springs: a rigid wing on 2k, q̄_D ≈ 2kb/GJ; stiff: built in, π².
+    assert!((q[0] - 0.02).abs() < 2e-4 && (q[1] - 1.707053).abs() < 1e-6);
+    assert!((q[2] - std::f64::consts::PI.powi(2)).abs() < 2e-2 && q[2] < std::f64::consts::PI.powi(2));
+    let bad = aeropoly(&[
+        "continuous",
+        "--example",
+        "continuous_two_springs",
+        "--equal-springs",
+        "0",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+}

@@ -24,13 +24,64 @@ pub struct ContinuousArgs {
     /// Relative precision of each certified root, in bits.
     #[arg(long, default_value_t = 50)]
     bits: u32,
+    /// Instead: a table of the divergence of a wing between two equal springs for these
+    /// stiffness ratios kb/GJ (homework 2.9's β; aeropoly's β = GJ/(kb) is the inverse).
+    #[arg(long, value_delimiter = ',', value_parser = aeropoly::domain::parse_rational)]
+    equal_springs: Vec<aeropoly::domain::Q>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = PhysFormat::Text)]
     format: PhysFormat,
 }
 
+/// λb and q̄_D = (λb)² of a uniform wing between equal springs, per stiffness ratio kb/GJ.
+fn equal_springs_table(ratios: &[aeropoly::domain::Q], format: PhysFormat) -> Result<String, InputError> {
+    use aeropoly::domain::{int, rat};
+    if ratios.len() > 200 {
+        return Err(InputError("--equal-springs: at most 200 values".into()));
+    }
+    let mut rows = Vec::new();
+    for s in ratios {
+        if *s <= int(0) || *s > int(1_000_000) || *s < rat(1, 1_000_000) {
+            return Err(InputError(format!(
+                "--equal-springs {}: kb/GJ must be in [1e-6, 1e6]",
+                format_rational(s)
+            )));
+        }
+        let beta = int(1) / s;
+        let (lo, hi) = certified_root(&beta, &TipCondition::Spring { beta: beta.clone() }, 56);
+        let (lo, hi) = (q_to_f64(&lo).next_down(), q_to_f64(&hi).next_up());
+        let x = 0.5 * (lo + hi);
+        rows.push((q_to_f64(s), lo, hi, x * x));
+    }
+    Ok(match format {
+        PhysFormat::Json => json_string(&json!({
+            "equal_springs": rows.iter().map(|(s, lo, hi, q)| json!({
+                "stiffness_ratio": num(*s), "beta": num(1.0 / s),
+                "lambda_l_lo": num(*lo), "lambda_l_hi": num(*hi), "qbar": num(*q),
+            })).collect::<Vec<_>>(),
+        })),
+        PhysFormat::Text => {
+            let mut out = String::from(
+                "Uniform wing between equal torsion springs k: 2βx cos x + (β² − x²) sin x = 0, x = λb, β = kb/GJ\n",
+            );
+            let _ = writeln!(
+                out,
+                "{:>12}  {:>12}  {:>34}  {:>14}",
+                "kb/GJ", "GJ/(kb)", "λb (certified)", "q̄_D = (λb)²"
+            );
+            for (s, lo, hi, q) in &rows {
+                let _ = writeln!(out, "{s:>12.6}  {:>12.6}  [{lo:.14}, {hi:.14}]  {q:>14.10}", 1.0 / s);
+            }
+            out
+        }
+    })
+}
+
 /// Runs `continuous`.
 pub fn run(args: ContinuousArgs) -> Result<String, InputError> {
+    if !args.equal_springs.is_empty() {
+        return equal_springs_table(&args.equal_springs, args.format);
+    }
     let model = args.model.load()?;
     let Some(spec) = model.continuous.clone() else {
         return Err(InputError("the model has no [continuous] section".into()));
