@@ -104,7 +104,7 @@ fn two_springs_reduce_to_the_one_spring_cases() {
     // A very stiff pair: x₁ just below π (the second starting bracket).
     let near_pi = certified_root(&rat(1, 100_000), &TipCondition::Spring { beta: rat(1, 100_000) }, 50);
     let x = q_to_f64(&near_pi.0);
-    assert!(x < std::f64::consts::PI && x > 3.1415, "{x}");
+    assert!(x < std::f64::consts::PI && x > std::f64::consts::PI - 1e-4, "{x}");
 }
 
 #[test]
