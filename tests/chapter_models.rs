@@ -80,6 +80,13 @@ fn assumed_modes_command_reports_bounds_and_conditions() {
     assert!(s.contains("natural tip θ′(1) = 0: met"), "{s}");
     let o = aeropoly(&["analyze", "--example", "assumed_modes_polynomial"]);
     assert!(stdout(&o).contains("does not meet the natural tip condition"));
+    // The analyze report compares the estimate with the continuous wing.
+    let o = aeropoly(&["analyze", "--example", "assumed_modes_one_shape"]);
+    assert!(
+        stdout(&o).contains("q̄_D = 2.500000 (λL = 1.581139); the continuous wing has q̄_D = 2.467401"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]

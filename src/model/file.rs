@@ -266,6 +266,7 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     .load(top, &options.overrides)?;
     model.reference = super::reference::parse_reference(top, src)?;
     model.continuous = expanded.map(|(_, spec)| spec);
+    model.assumed_modes = assumed.map(|(_, spec)| spec);
     Ok(model)
 }
 
@@ -981,6 +982,7 @@ impl Loader<'_> {
             mass,
             reference: None,
             continuous: None,
+            assumed_modes: None,
         })
     }
 

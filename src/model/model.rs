@@ -1,6 +1,7 @@
 //! The assembled model: K(q̄) as a matrix of exact polynomials plus load
 //! cases, outputs and crossovers, independent of how it was written down.
 
+use super::assumed_modes::AssumedModes;
 use super::continuous::ContinuousSpec;
 use super::reference::Reference;
 use crate::domain::Q;
@@ -114,6 +115,8 @@ pub struct Model {
     pub reference: Option<Reference>,
     /// The continuous wing this chain model was built from (`[continuous]`).
     pub continuous: Option<ContinuousSpec>,
+    /// The assumed shapes this Rayleigh–Ritz model was built from (`[assumed_modes]`).
+    pub assumed_modes: Option<AssumedModes>,
 }
 
 impl Model {
@@ -146,6 +149,7 @@ impl Model {
             mass: None,
             reference: None,
             continuous: None,
+            assumed_modes: None,
         }
     }
 

@@ -14,6 +14,7 @@ use crate::numeric::q_to_f64;
 use crate::physics::continuous::analytic_qbar;
 use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition};
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
+use crate::physics::rayleigh_ritz::exact_qbar;
 
 /// The divergence and reversal roots: (what, q̄).
 fn critical(a: &Analysis) -> Vec<(String, f64)> {
@@ -33,10 +34,13 @@ struct Physical {
     condition_error: Option<String>,
     continuous: Option<(usize, f64, f64, Option<f64>)>,
     omega2_at_zero: Option<Vec<f64>>,
+    /// (shapes, Rayleigh–Ritz q̄_D, exact continuous q̄_D if uniform).
+    assumed_modes: Option<(usize, f64, Option<f64>)>,
 }
 
 fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
-    if model.reference.is_none() && model.continuous.is_none() && model.mass.is_none() {
+    if model.reference.is_none() && model.continuous.is_none() && model.mass.is_none() && model.assumed_modes.is_none()
+    {
         return None;
     }
     let mut p = Physical {
@@ -44,6 +48,7 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
         condition_error: None,
         continuous: None,
         omega2_at_zero: None,
+        assumed_modes: None,
     };
     if let Some(r) = &model.reference {
         let fc = flight_condition(r).unwrap_or_else(|e| {
@@ -65,6 +70,13 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
             analytic_qbar(&c.root, &c.tip),
             c.qbar_to_q().map(|k| q_to_f64(&k)),
         ));
+    }
+    if let Some(am) = &model.assumed_modes
+        && let Some(r) = &a.roots
+        && let Ok(i) = r.divergence
+    {
+        let exact = exact_qbar(am, 53).map(|(lo, hi)| q_to_f64(&((lo + hi) / int(2))));
+        p.assumed_modes = Some((am.shapes.len(), r.real[i].root.value, exact));
     }
     if let Some(m) = &model.mass
         && model.free_symbols().is_empty()
@@ -127,6 +139,21 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             );
         }
     }
+    if let Some((n, estimate, exact)) = p.assumed_modes {
+        let _ = match exact {
+            Some(e) => writeln!(
+                s,
+                "  assumed modes: with {n} shape(s) q̄_D = {estimate:.6} (λL = {:.6}); the continuous wing has q̄_D = {e:.6} (λL = {:.6}), estimate {:+.3} % (an upper bound; per number of shapes: `aeropoly assumed-modes`)",
+                estimate.sqrt(),
+                e.sqrt(),
+                100.0 * (estimate - e) / e
+            ),
+            None => writeln!(
+                s,
+                "  assumed modes: with {n} shape(s) q̄_D = {estimate:.6}, an upper bound on the wing's (non-uniform: no closed form to compare with)"
+            ),
+        };
+    }
     if let Some(w2) = &p.omega2_at_zero {
         let list: Vec<String> = w2.iter().map(|x| format!("{x:.6}")).collect();
         let _ = writeln!(
@@ -154,6 +181,9 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
         "continuous": p.continuous.map(|(n, chain, exact, to_q)| json!({
             "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact),
             "q_divergence": to_q.map(|k| f(k * exact)), "chain_q_divergence": to_q.map(|k| f(k * chain)),
+        })),
+        "assumed_modes": p.assumed_modes.map(|(n, estimate, exact)| json!({
+            "shapes": n, "estimate_qbar": f(estimate), "continuous_qbar": exact.map(f),
         })),
         "omega2_at_zero": p.omega2_at_zero.map(|v| v.into_iter().map(f).collect::<Vec<_>>()),
     }))
