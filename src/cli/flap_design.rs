@@ -92,10 +92,10 @@ pub fn run(args: FlapDesignArgs) -> Result<String, InputError> {
             );
             let _ = writeln!(
                 s,
-                "E = {:.12}  (certified in [{:.15}, {:.15}])",
+                "E = {:.12}  (certified in [{:.15}, {:.15}]; exact bracket in --format json)",
                 d.e,
-                q_to_f64(&d.e_lo),
-                q_to_f64(&d.e_hi)
+                q_to_f64(&d.e_lo).next_down(),
+                q_to_f64(&d.e_hi).next_up()
             );
             if let Some(c) = check {
                 let _ = writeln!(s, "check: d/c at this E = {c:.12}");
