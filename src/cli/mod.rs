@@ -2,12 +2,14 @@
 //! built-in example, `--set` bindings, and user-facing errors.
 
 pub mod analyze;
+pub mod assumed_modes;
 pub mod atmosphere;
 pub mod bench;
 pub mod check_equivalent;
 pub mod continuous;
 pub mod equilibria;
 pub mod flap;
+pub mod flap_design;
 pub mod frequencies;
 pub mod generate;
 pub mod guard;

@@ -220,6 +220,7 @@ pub(crate) const TOP_KEYS: &[&str] = &[
     "reference",
     "continuous",
     "flap",
+    "assumed_modes",
 ];
 pub(crate) const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 pub(crate) const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -253,6 +254,8 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     let first = flapped.as_ref().unwrap_or(doc.as_table());
     let expanded = super::continuous::expand(first, src)?;
     let top = expanded.as_ref().map_or(first, |(t, _)| t);
+    let assumed = super::assumed_modes::expand(top, src)?;
+    let top = assumed.as_ref().map_or(top, |(t, _)| t);
     let mut model = Loader {
         src,
         max_dofs: if options.max_dofs == 0 {
@@ -264,6 +267,7 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     .load(top, &options.overrides)?;
     model.reference = super::reference::parse_reference(top, src)?;
     model.continuous = expanded.map(|(_, spec)| spec);
+    model.assumed_modes = assumed.map(|(_, spec)| spec);
     Ok(model)
 }
 
@@ -979,6 +983,7 @@ impl Loader<'_> {
             mass,
             reference: None,
             continuous: None,
+            assumed_modes: None,
         })
     }
 

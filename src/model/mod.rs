@@ -1,6 +1,7 @@
 //! Aeroelastic models: the expression language, the TOML model file and the
 //! assembled [`Model`] with K(q̄) as a matrix of exact polynomials.
 
+mod assumed_modes;
 mod continuous;
 pub mod expr;
 mod file;
@@ -10,6 +11,9 @@ mod model;
 mod reference;
 pub mod schema;
 
+pub use assumed_modes::{
+    ASSUMED_MODES_KEYS, AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes,
+};
 pub use continuous::{
     CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
 };

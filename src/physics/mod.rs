@@ -14,3 +14,5 @@ pub mod flap;
 pub mod frequencies;
 pub mod matchpoint;
 pub mod nonlinear;
+pub mod rayleigh_ritz;
+pub mod trig;
