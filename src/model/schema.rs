@@ -13,6 +13,7 @@
 
 use serde_json::{Map, Value, json};
 
+use super::assumed_modes::ASSUMED_MODES_KEYS;
 use super::continuous::CONTINUOUS_KEYS;
 use super::file::{
     CROSSOVER_KEYS, ELEMENT_KEYS, EXPECTED_KEYS, EXPECTED_OUTPUT_KEYS, INPUT_KEYS, OUTPUT_KEYS, TOP_KEYS,
@@ -75,6 +76,11 @@ pub const SECTIONS: &[Section] = &[
         name: "continuous",
         doc: "A uniform wing in torsion, expanded into a chain model (replaces dofs and matrices).",
         keys: CONTINUOUS_KEYS,
+    },
+    Section {
+        name: "assumed_modes",
+        doc: "A Rayleigh–Ritz model of a wing in torsion from polynomial shapes in u = x/L (replaces dofs and matrices).",
+        keys: ASSUMED_MODES_KEYS,
     },
     Section {
         name: "reference",
@@ -232,6 +238,12 @@ pub const KEYS: &[Key] = &[
     ),
     key(
         "top",
+        "assumed_modes",
+        Ty::Table("assumed_modes"),
+        "A Rayleigh–Ritz wing from assumed polynomial shapes.",
+    ),
+    key(
+        "top",
         "flap",
         Ty::Table("flap"),
         "Flap coefficients from thin-aerofoil theory.",
@@ -317,9 +329,27 @@ pub const KEYS: &[Key] = &[
     ),
     key(
         "continuous",
+        "stiffness_ratio",
+        Ty::Constant,
+        "K_T L/GJ > 0 (the inverse of beta), for root = \"spring\".",
+    ),
+    key(
+        "continuous",
         "tip",
-        Ty::OneOf(&["free", "clamped"]),
+        Ty::OneOf(&["free", "clamped", "spring"]),
         "The tip condition (default free).",
+    ),
+    key(
+        "continuous",
+        "tip_beta",
+        Ty::Constant,
+        "β = GJ/(K_tip L) > 0, for tip = \"spring\".",
+    ),
+    key(
+        "continuous",
+        "tip_stiffness_ratio",
+        Ty::Constant,
+        "K_tip L/GJ > 0 (the inverse of tip_beta), for tip = \"spring\".",
     ),
     key(
         "continuous",
@@ -336,6 +366,61 @@ pub const KEYS: &[Key] = &[
         "Distance from the aerodynamic centre to the elastic axis.",
     ),
     key("continuous", "lift_slope", Ty::Constant, "Lift-curve slope c_lα."),
+    key("assumed_modes", "description", Ty::Text, "What the model is."),
+    required(
+        "assumed_modes",
+        "shapes",
+        Ty::Constants,
+        "The assumed shapes fᵢ(u), polynomials in u on 0 ≤ u ≤ 1.",
+    ),
+    key(
+        "assumed_modes",
+        "stiffness",
+        Ty::Scalar,
+        "GJ(u)/GJ₀, a polynomial in u (default 1).",
+    ),
+    key(
+        "assumed_modes",
+        "lift",
+        Ty::Scalar,
+        "c e c_lα(u) relative to its reference, a polynomial in u (default 1).",
+    ),
+    key(
+        "assumed_modes",
+        "root",
+        Ty::OneOf(&["clamped", "spring"]),
+        "How the root is held (default clamped).",
+    ),
+    key(
+        "assumed_modes",
+        "beta",
+        Ty::Constant,
+        "β = GJ₀/(K_T L) > 0, for root = \"spring\".",
+    ),
+    key(
+        "assumed_modes",
+        "stiffness_ratio",
+        Ty::Constant,
+        "K_T L/GJ₀ > 0 (the inverse of beta), for root = \"spring\".",
+    ),
+    key(
+        "assumed_modes",
+        "tip",
+        Ty::OneOf(&["free", "clamped", "spring"]),
+        "The tip condition (default free).",
+    ),
+    key(
+        "assumed_modes",
+        "tip_beta",
+        Ty::Constant,
+        "β = GJ₀/(K_tip L) > 0, for tip = \"spring\".",
+    ),
+    key(
+        "assumed_modes",
+        "tip_stiffness_ratio",
+        Ty::Constant,
+        "K_tip L/GJ₀ > 0 (the inverse of tip_beta), for tip = \"spring\".",
+    ),
     required("reference", "qbar_to_q", Ty::Constant, "Dynamic pressure q per unit q̄."),
     key(
         "reference",
@@ -455,10 +540,10 @@ pub fn model_schema() -> Value {
     head.insert("$id".into(), json!(SCHEMA_ID));
     head.insert("title".into(), json!("aeropoly model file"));
     head.extend(std::mem::take(obj));
-    // A model gives its dofs, or a [continuous] wing that makes them.
+    // A model gives its dofs, or a [continuous] or [assumed_modes] wing that makes them.
     head.insert(
         "anyOf".into(),
-        json!([{"required": ["dofs"]}, {"required": ["continuous"]}]),
+        json!([{"required": ["dofs"]}, {"required": ["continuous"]}, {"required": ["assumed_modes"]}]),
     );
     head.insert("definitions".into(), Value::Object(definitions));
     Value::Object(head)
