@@ -1,9 +1,9 @@
 //! The stability index against independent checks on random models:
-//! floating-point eigenvalues of K(s) at each sample point (skipped where
-//! they are too close to call), and the definite-pencil shortcut against the
-//! exact sample-point count.
+//! floating-point eigenvalues of K_S⁻¹K(s) at each sample point (skipped
+//! where they are too close to call), and the root-counting shortcut against
+//! the energy criterion (exact inertia of K(s)) where both apply.
 
-use aeropoly::analysis::{AnalysisOptions, analyze, stability_indices};
+use aeropoly::analysis::{AnalysisOptions, IndexMethod, analyze, negative_eigenvalues, stability_indices};
 use aeropoly::domain::{Q, int};
 use aeropoly::matrix::Matrix;
 use aeropoly::model::Model;
@@ -38,11 +38,13 @@ fn k_of(ks: &Matrix<Q>, ka: &Matrix<Q>) -> Matrix<UPoly<Q>> {
     k
 }
 
-/// Negative real eigenvalues by floating point, or `None` if any eigenvalue
-/// is too close to the real axis or to zero to decide.
+/// Negative real eigenvalues of K(0)⁻¹K(s) by floating point, or `None` if
+/// any eigenvalue is too close to the real axis or to zero to decide.
 fn float_index(k: &Matrix<UPoly<Q>>, s: &Q) -> Option<usize> {
     let n = k.rows();
-    let m = DMatrix::from_fn(n, n, |i, j| q_to_f64(&k.get(i, j).eval(s)));
+    let k0 = DMatrix::from_fn(n, n, |i, j| q_to_f64(&k.get(i, j).eval(&Q::from_integer(0.into()))));
+    let ks = DMatrix::from_fn(n, n, |i, j| q_to_f64(&k.get(i, j).eval(s)));
+    let m = k0.try_inverse()? * ks;
     let scale = m.amax().max(1.0);
     let mut count = 0;
     for z in m.complex_eigenvalues().iter() {
@@ -83,7 +85,8 @@ proptest! {
         let roots = analysis.roots.expect("numeric model");
         let k = k_of(&ks, &ka);
         // K_S is positive definite: stable at q̄ = 0.
-        prop_assert_eq!(aeropoly::analysis::negative_eigenvalues(&ks), 0);
+        prop_assert_eq!(negative_eigenvalues(&ks), 0);
+        prop_assert_eq!(roots.index_method, IndexMethod::RootCount);
         for iv in &roots.intervals {
             if let Some(f) = float_index(&k, &iv.sample) {
                 prop_assert_eq!(iv.index, f, "sample {}", iv.sample);
@@ -107,21 +110,22 @@ proptest! {
     }
 
     #[test]
-    fn definite_pencil_shortcut_agrees_with_sample_points((n, b, a) in dims()) {
+    fn root_count_agrees_with_the_energy_criterion((n, b, a) in dims()) {
+        // K_S ≻ 0 and K_A symmetric: K(q̄) is an energy gradient, and the
+        // reference pencil's root count must equal the inertia of K(s).
         let ks = spd(n, &b);
-        // A symmetric definite K_A: CᵀC + I (or its negative).
-        let ka_pos = spd(n, &a);
-        for ka in [ka_pos.clone(), ka_pos.scale(&int(-1))] {
-            let k = k_of(&ks, &ka);
-            let delta = aeropoly::matrix::determinant(&k);
-            let roots = aeropoly::algo::real_roots(&delta);
-            let fast = stability_indices(&k, Some((&ks, &ka)), &delta, &roots);
-            let slow = stability_indices(&k, None, &delta, &roots);
-            prop_assert_eq!(fast.method, aeropoly::analysis::IndexMethod::DefinitePencil);
-            prop_assert_eq!(slow.method, aeropoly::analysis::IndexMethod::SymmetricSamples);
-            prop_assert_eq!(&fast.intervals, &slow.intervals);
-            prop_assert_eq!(&fast.below, &slow.below);
-            prop_assert_eq!(&fast.above, &slow.above);
+        let am = matrix(n, &a);
+        let ka = am.add(&am.transpose());
+        let k = k_of(&ks, &ka);
+        let delta = aeropoly::matrix::determinant(&k);
+        prop_assume!(delta.degree().is_some_and(|d| d > 0));
+        let roots = aeropoly::algo::real_roots(&delta);
+        let ix = stability_indices(&k, &delta, &roots, &[]);
+        prop_assert_eq!(ix.method, IndexMethod::RootCount);
+        for (s, &i) in ix.samples.iter().zip(&ix.intervals) {
+            let ksample = k.map(|p| p.eval(s));
+            prop_assert_eq!(negative_eigenvalues(&ksample), i, "sample {}", s);
         }
+        prop_assert!(ix.undecidable.iter().all(|&u| !u));
     }
 }

@@ -16,11 +16,11 @@
 
 use num_traits::{One, Signed, Zero};
 
-use super::ParamPoly;
+use super::{IndexMethod, ParamPoly, Reduced};
 use crate::domain::{Q, format_rational};
 use crate::matrix::{Matrix, null_space};
 use crate::model::Model;
-use crate::poly::MPoly;
+use crate::poly::{MPoly, UPoly};
 
 /// The rational point where K is sampled to find a dependence.
 fn sample_point(k: usize) -> Q {
@@ -184,6 +184,50 @@ pub fn degenerate(model: &Model, characteristic: &ParamPoly) -> Vec<String> {
                 format_rational(&minor)
             ));
         }
+    }
+    out
+}
+
+/// The warning that says which constraints were eliminated and what is left.
+pub fn constraints_eliminated(model: &Model, reduced: &Reduced, reduced_det: &UPoly<Q>) -> String {
+    let var = &model.variable;
+    let mut msg = format!(
+        "constraint equations of {} eliminated exactly: stability is judged on the stiffness of {} once the constraints hold, det K_r = Δ / det D = {} (det D = {})",
+        named(model, &model.constraints),
+        named(model, &reduced.kept),
+        reduced_det.to_text(var),
+        reduced.block_det.to_text(var)
+    );
+    if reduced.block_det.degree().is_some_and(|d| d > 0) {
+        msg.push_str("; the roots of det D are where the constraints cannot be solved, not stability roots");
+    }
+    if reduced_det.coeff(0).is_zero() && !reduced_det.is_zero() {
+        msg.push_str("; K_r(0) is singular: a rigid-body freedom remains that no constraint fixes");
+    }
+    msg
+}
+
+/// What the reader must know about the stability criterion the analysis
+/// used (module doc of `stability`): nothing when the index is fixed by the
+/// physics alone.
+pub fn criterion(model: &Model, k: &Matrix<UPoly<Q>>, method: IndexMethod, reduced: bool) -> Vec<String> {
+    let k0 = k.map(|p| p.coeff(0));
+    let mut out = Vec::new();
+    match method {
+        IndexMethod::AsWritten => out.push(format!(
+            "K(0) is singular and K is not symmetric{}: the unloaded structure is no reference for its rigid freedoms, so the stability index counts the negative real eigenvalues of K({}) as the equations are written — it changes if an equation is multiplied by −1. Declare trim or equilibrium equations as `constraints`, or write the equations as the gradient of an energy (K symmetric, K(0) positive semi-definite)",
+            if reduced { " (after eliminating the constraints)" } else { "" },
+            model.variable
+        )),
+        IndexMethod::EnergyNegated => out.push(
+            "K is symmetric and K(0) is negative semi-definite: the equations are read as an energy gradient with every sign reversed, and the index is the inertia of −K"
+                .to_string(),
+        ),
+        IndexMethod::Energy if k0.is_zero() && !k.is_zero() => out.push(
+            "K(0) = 0: there is no structural stiffness to orient the equations, so the energy criterion takes K as written (symmetric); multiplying every equation by −1 would reverse the verdict"
+                .to_string(),
+        ),
+        _ => {}
     }
     out
 }

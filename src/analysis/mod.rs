@@ -9,6 +9,7 @@
 
 mod check;
 mod closed_form;
+mod constraints;
 pub mod diagnostics;
 mod equivalence;
 mod fast;
@@ -25,10 +26,14 @@ pub use check::{Check, CheckStatus, check_expected};
 pub use closed_form::{
     ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
 };
+pub use constraints::{ConstraintError, Reduced, eliminate_constraints};
 pub use equivalence::{Difference, equivalence};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
-pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
+pub use stability::{
+    IndexMethod, StabilityIndices, complex_pair_threshold, index_method, negative_eigenvalues, sample_points,
+    stability_indices,
+};
 
 use crate::algo::{Isolated, RealRoot, real_roots, real_roots_with_precision, refine_root};
 use crate::domain::Q;
@@ -200,8 +205,12 @@ pub struct Interval {
     pub to: Option<f64>,
     /// The rational point where the index was counted.
     pub sample: Q,
-    /// Negative real eigenvalues of K there.
+    /// The stability index there (see [`IndexMethod`] for the criterion).
     pub index: usize,
+    /// A complex pair of eigenvalues with negative real part lies in this
+    /// interval: a static analysis cannot decide stability there (a dynamic
+    /// one would), whatever the index says.
+    pub undecidable: bool,
 }
 
 /// The certified roots of Δ and what they mean.
@@ -413,7 +422,10 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
 
     // K_S singular: a rigid-body freedom.
     // With K = K_S − q̄ K_A, det K_S = Δ(0) unless Δ ≡ 0.
-    if let Some((ks, _)) = &model.parts
+    // Declared constraints account for a singular K(0) themselves (see
+    // `diagnostics::constraints_eliminated`).
+    if !model.constraints.is_empty() {
+    } else if let Some((ks, _)) = &model.parts
         && let Some(ksq) = constant_matrix(ks)
         && (if singular {
             determinant_auto(&ksq.map(|c| UPoly::constant(c.clone()))).is_zero()
@@ -519,6 +531,13 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     analysis
 }
 
+fn names(model: &Model, idx: &[usize]) -> String {
+    idx.iter()
+        .map(|&i| model.dofs[i].as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn characteristic_roots(
     model: &Model,
     k: &Matrix<UPoly<Q>>,
@@ -530,21 +549,93 @@ fn characteristic_roots(
         .parts
         .as_ref()
         .and_then(|(ks, ka)| Some((constant_matrix(ks)?, constant_matrix(ka)?)));
-    let raw = fast::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta));
-    let ix = stability_indices(k, parts.as_ref().map(|(a, b)| (a, b)), delta, &raw);
-    if !stability::check_signs(delta, &ix.samples, &ix.intervals) {
-        warnings.push("internal check failed: sign Δ ≠ (−1)^index on some interval; please report this model".into());
+    // Declared constraints are eliminated exactly: stability is judged on
+    // the Schur complement K_r, with det K_r = Δ / det D.
+    let reduced = if model.constraints.is_empty() {
+        None
+    } else {
+        match eliminate_constraints(k, &model.constraints) {
+            Ok(r) => Some(r),
+            Err(e) => {
+                warnings.push(format!(
+                    "the declared constraints ({}) were not eliminated: {e}; stability is judged on the full K",
+                    names(model, &model.constraints)
+                ));
+                None
+            }
+        }
+    };
+    let (k_stab, delta_stab) = match &reduced {
+        Some(r) => {
+            let d = determinant_auto(&r.stiffness);
+            warnings.push(diagnostics::constraints_eliminated(model, r, &d));
+            (r.stiffness.clone(), d)
+        }
+        None => (k.clone(), delta.clone()),
+    };
+    let delta = &delta_stab;
+    let raw = if reduced.is_some() {
+        real_roots(delta)
+    } else {
+        fast::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta))
+    };
+    // The exact count says when every root is real: no float search then.
+    let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
+        Vec::new()
+    } else {
+        complex_roots(delta)
+    };
+    let ix = stability_indices(&k_stab, delta, &raw, &complex);
+    if !stability::check_signs(delta, &ix) {
+        warnings.push("internal check failed: sign Δ ≠ ε·(−1)^index on some interval; please report this model".into());
     }
+    warnings.extend(diagnostics::criterion(model, &k_stab, ix.method, reduced.is_some()));
+    let value = |i: usize| CertifiedRoot::from_real(&raw[i]).value;
+    let name_interval = |i: usize| {
+        let from = i
+            .checked_sub(1)
+            .map_or("−∞".to_string(), |j| format!("q̄ = {}", value(j)));
+        let to = if i < raw.len() {
+            format!("q̄ = {}", value(i))
+        } else {
+            "+∞".to_string()
+        };
+        format!("between {from} and {to}")
+    };
     for i in 0..ix.intervals.len() {
         let (start, end) = (i.checked_sub(1).map(|j| ix.above[j]), ix.below.get(i).copied());
         if start.is_some_and(|x| x != ix.intervals[i]) || end.is_some_and(|x| x != ix.intervals[i]) {
             warnings.push(format!(
-                "the stability index varies inside interval {} (between roots {} and {}): a pair of real eigenvalues of K turns complex there without Δ vanishing",
-                i + 1,
-                i,
-                i + 1
+                "the stability index varies inside the interval {} ({} next to its ends, {} inside): a pair of real eigenvalues turns complex there without Δ vanishing",
+                name_interval(i),
+                [start, end].iter().flatten().map(|x| x.to_string()).collect::<Vec<_>>().join(" and "),
+                ix.intervals[i]
             ));
         }
+    }
+    if ix.method == IndexMethod::RootCount {
+        for z in &complex {
+            if let Some((side, t)) = complex_pair_threshold(z) {
+                let range = if side == std::cmp::Ordering::Greater {
+                    format!("q̄ > {t:.6}")
+                } else {
+                    format!("q̄ < {t:.6}")
+                };
+                warnings.push(format!(
+                    "for {range} the complex roots {:.6} ± {:.6}i of Δ give K(0)⁻¹K(q̄) a complex pair of eigenvalues with negative real part: a static analysis cannot decide stability there (a dynamic analysis would); those intervals are marked undecidable",
+                    z.re, z.im
+                ));
+            }
+        }
+    } else if ix.undecidable.iter().any(|&u| u) {
+        let list: Vec<String> = (0..ix.undecidable.len())
+            .filter(|&i| ix.undecidable[i])
+            .map(name_interval)
+            .collect();
+        warnings.push(format!(
+            "a complex pair of eigenvalues with negative real part appears {}: a static analysis cannot decide stability there (a dynamic analysis would)",
+            list.join(", ")
+        ));
     }
     let idx = &ix.intervals;
     let (samples, index_method) = (&ix.samples, ix.method);
@@ -632,16 +723,12 @@ fn characteristic_roots(
             to: real.get(i).map(|r| r.root.value),
             sample: samples[i].clone(),
             index: idx[i],
+            undecidable: ix.undecidable[i],
         })
         .collect();
     RootAnalysis {
         real,
-        // The exact count says when every root is real: no float search then.
-        complex: if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
-            Vec::new()
-        } else {
-            complex_roots(delta)
-        },
+        complex,
         intervals,
         index_method,
         divergence,

@@ -1,62 +1,112 @@
-//! The stability index: the number of negative real eigenvalues of K(q̄) on
-//! each interval between consecutive real roots of Δ(q̄) = det K(q̄).
+//! The stability index on each interval between consecutive real roots of
+//! Δ(q̄) = det K(q̄): a definition that belongs to the physics, not to the way
+//! the equations were typed.
 //!
-//! The sign of Δ alone cannot give it (two negative eigenvalues also make
-//! Δ > 0), so it is counted exactly at one rational sample point per
-//! interval, by the cheapest certified method that applies:
+//! **Definition.** Let K₀ = K(0) be the unloaded structure.
 //!
-//! 1. **Definite pencil**: K = K_S − q̄ K_A with K_S, K_A symmetric and K_A
-//!    definite. Then K(s) is congruent to C − sI (C = L⁻¹K_S L⁻ᵀ, K_A = LLᵀ),
-//!    so by Sylvester's law of inertia the index at s is the number of roots
-//!    of Δ below s (K_A ≻ 0) or above s (K_A ≺ 0), with multiplicity: no
-//!    matrix work per interval at all.
-//! 2. **Symmetric K(s)**: exact LDLᵀ inertia of the rational matrix K(s).
-//! 3. **General**: the negative real roots, with multiplicity, of the
-//!    characteristic polynomial det(λI − K(s)), isolated exactly.
+//! * *Energy criterion.* Where the equations are the gradient of an energy —
+//!   K(q̄) symmetric and K₀ positive semi-definite — the index is the inertia
+//!   of K(q̄): its number of negative eigenvalues. It judges rigid-body
+//!   freedoms (K₀ singular) correctly: a free mode the airload destabilises
+//!   is unstable at once, one it stiffens is not. A symmetric K with K₀
+//!   negative semi-definite is the same energy with every equation negated:
+//!   the index is then the inertia of −K(q̄).
+//! * *Reference pencil.* Otherwise, with K₀ non-singular, the unloaded
+//!   structure is the reference: the index is the number of real negative
+//!   eigenvalues (with algebraic multiplicity) of the pencil (K(q̄), K₀), i.e.
+//!   of K₀⁻¹K(q̄). Scaling, permuting or combining equations (K → PK) and
+//!   changing dofs (K → KT) leave it unchanged, since
+//!   det(PK(q̄)T − μPK₀T) = det P det T det(K(q̄) − μK₀); where both
+//!   criteria apply they agree (Sylvester's law of inertia for K₀ ≻ 0).
+//! * *As written.* K₀ singular and K not an energy gradient: no reference
+//!   exists for the rigid freedoms; the index counts the negative real
+//!   eigenvalues of K(q̄) itself, and the analysis says so in a warning.
 //!
-//! Each result is checked against sign Δ(s) = (−1)^index.
+//! **Counting.** By the cheapest exact method that applies:
 //!
-//! For a non-symmetric K the index need not be constant between roots of Δ:
-//! two negative real eigenvalues may merge into a complex pair (Δ keeps its
-//! sign). Roots are then classified by the counts just below and above them.
+//! 1. [`IndexMethod::RootCount`] — a linear pencil K = K₀ + q̄K₁ with K₀
+//!    non-singular: the eigenvalues of K₀⁻¹K(q̄) are 1 − q̄/r over the roots r
+//!    of Δ (and 1 for each zero eigenvalue of K₀⁻¹K₁), so the index at q̄ is
+//!    the number of roots of Δ strictly between 0 and q̄, with multiplicity.
+//!    No matrix work per interval.
+//! 2. [`IndexMethod::Energy`] / [`IndexMethod::EnergyNegated`] — exact LDLᵀ
+//!    inertia of ±K(s) at one rational point s per interval (a symmetric K
+//!    has real eigenvalues, which change sign only at roots of Δ).
+//! 3. [`IndexMethod::PencilSamples`] — K₀ non-singular, entries of higher
+//!    degree: the negative real roots, with multiplicity, of
+//!    det(K(s) − μK₀) (a linear pencil in μ: multimodular Hessenberg
+//!    determinant), isolated exactly by Descartes' rule.
+//! 4. [`IndexMethod::AsWritten`] — the same count on det(λI − K(s)).
+//!
+//! Methods 3 and 4 also count just below and above each root: two negative
+//! real eigenvalues can merge into a complex pair between roots without Δ
+//! vanishing. Each result is checked against sign Δ(s) = ε·(−1)^index, with
+//! ε the sign of Δ(0) for the pencil, (−1)ⁿ for −K and 1 otherwise.
+//!
+//! **What statics cannot decide.** A complex pair of eigenvalues with
+//! negative real part is neither a static divergence nor stable: only a
+//! dynamic analysis (masses, damping) can judge it. Such intervals are
+//! flagged `undecidable`; for a linear pencil the pair 1 − q̄/z, 1 − q̄/z̄ from
+//! a complex root z of Δ has negative real part exactly for q̄·Re(1/z) > 1.
 
 use std::cmp::Ordering;
 
 use num_traits::{Signed, Zero};
 
 use crate::algo::{
-    RealRoot, count_real_roots_in, root_bound_log2, signs_at, simplest_rational_between, square_free_decomposition,
+    RealRoot, count_real_roots_in, root_bound_log2, sign_at, signs_at, simplest_rational_between,
+    square_free_decomposition, square_free_part,
 };
 use crate::domain::Q;
-use crate::matrix::{Matrix, charpoly, symmetric_inertia};
+use crate::matrix::{Matrix, charpoly, determinant_auto, symmetric_inertia};
+use crate::numeric::{ComplexRoot, complex_roots, q_to_f64};
 use crate::poly::UPoly;
 
-/// How the indices were obtained.
+/// Which criterion defines the index and how it was counted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum IndexMethod {
-    /// Counting roots of a symmetric pencil with definite K_A.
-    DefinitePencil,
-    /// K(q̄) symmetric: exact inertia at one point of each interval.
-    SymmetricSamples,
-    /// K(q̄) not symmetric: exact counts at a point of each interval and
-    /// just below and above each root.
-    NearRoots,
+    /// Reference pencil, linear in q̄, K(0) non-singular: roots of Δ between
+    /// 0 and q̄, no per-interval work.
+    RootCount,
+    /// Energy criterion (K symmetric, K(0) ⪰ 0): inertia of K(s) per interval.
+    Energy,
+    /// Energy criterion with every equation negated (K symmetric, K(0) ⪯ 0):
+    /// inertia of −K(s) per interval.
+    EnergyNegated,
+    /// Reference pencil of higher degree in q̄: negative real roots of
+    /// det(K(s) − μK(0)) per interval and next to each root.
+    PencilSamples,
+    /// K(0) singular and K not an energy gradient: negative real eigenvalues
+    /// of K(s) as written, per interval and next to each root.
+    AsWritten,
 }
 
 impl IndexMethod {
     /// A short description for reports.
     pub fn describe(self) -> &'static str {
         match self {
-            IndexMethod::DefinitePencil => {
-                "symmetric pencil with definite K_A: Sylvester inertia, no per-interval work"
+            IndexMethod::RootCount => {
+                "negative real eigenvalues of K(0)⁻¹K(q̄) (the unloaded structure is the reference); a linear pencil: the number of roots of Δ between 0 and q̄, no per-interval work"
             }
-            IndexMethod::SymmetricSamples => {
-                "K symmetric: exact LDLᵀ inertia of K(s) at a rational point s of each interval"
+            IndexMethod::Energy => {
+                "energy criterion (K symmetric, K(0) positive semi-definite): exact LDLᵀ inertia of K(s) at a rational point s of each interval"
             }
-            IndexMethod::NearRoots => {
-                "K not symmetric: exact count of negative real eigenvalues (characteristic polynomial of K(s)) at a point of each interval and just below and above each root"
+            IndexMethod::EnergyNegated => {
+                "energy criterion with the equations negated (K symmetric, K(0) negative semi-definite): exact LDLᵀ inertia of −K(s) at a rational point s of each interval"
+            }
+            IndexMethod::PencilSamples => {
+                "negative real eigenvalues of K(0)⁻¹K(q̄) (the unloaded structure is the reference), counted exactly from det(K(s) − μK(0)) at a point of each interval and just below and above each root"
+            }
+            IndexMethod::AsWritten => {
+                "K(0) singular and K not symmetric: negative real eigenvalues of K(s) as the equations are written, at a point of each interval and just below and above each root"
             }
         }
+    }
+
+    /// Whether the index depends only on the physics (not on the sign and
+    /// order of the equations).
+    pub fn is_invariant(self) -> bool {
+        self != IndexMethod::AsWritten
     }
 }
 
@@ -118,27 +168,109 @@ pub fn negative_eigenvalues(a: &Matrix<Q>) -> usize {
         .sum()
 }
 
-/// Whether `m` is a definite constant matrix: `Some(true)` for positive,
-/// `Some(false)` for negative definite.
-fn definiteness(m: &Matrix<Q>) -> Option<bool> {
-    if m.first_asymmetry().is_some() {
-        return None;
+/// The unloaded structure K(0).
+fn at_zero(k: &Matrix<UPoly<Q>>) -> Matrix<Q> {
+    k.map(|p| p.coeff(0))
+}
+
+fn is_linear(k: &Matrix<UPoly<Q>>) -> bool {
+    (0..k.rows()).all(|i| (0..k.cols()).all(|j| k.get(i, j).degree().is_none_or(|d| d <= 1)))
+}
+
+/// Numbers of negative and positive eigenvalues of a symmetric matrix.
+fn signature(m: &Matrix<Q>) -> (usize, usize) {
+    match symmetric_inertia(m) {
+        Some(i) => (i.negative, i.positive),
+        None => (
+            negative_eigenvalues(m),
+            negative_eigenvalues(&m.scale(&-Q::from_integer(1.into()))),
+        ),
     }
-    let inertia = symmetric_inertia(m)?;
-    let n = m.rows();
-    if inertia.positive == n {
-        Some(true)
-    } else if inertia.negative == n {
-        Some(false)
-    } else {
-        None
+}
+
+/// The criterion and counting method for K(q̄) (`delta` = det K, not ≡ 0).
+///
+/// ```
+/// use aeropoly::{analysis::{IndexMethod, index_method}, matrix::Matrix, poly::UPoly};
+/// // The typical section written with its equation negated: K = [q̄ − 1].
+/// let k = Matrix::from_rows(vec![vec![UPoly::from_ints(&[-1, 1])]]).unwrap();
+/// assert_eq!(index_method(&k, &UPoly::from_ints(&[-1, 1])), IndexMethod::RootCount);
+/// ```
+pub fn index_method(k: &Matrix<UPoly<Q>>, delta: &UPoly<Q>) -> IndexMethod {
+    let k0 = at_zero(k);
+    let regular = !delta.coeff(0).is_zero();
+    let linear = is_linear(k);
+    if k.first_asymmetry().is_none() {
+        let (neg, pos) = signature(&k0);
+        if regular && linear {
+            return IndexMethod::RootCount;
+        }
+        if neg == 0 {
+            return IndexMethod::Energy;
+        }
+        if pos == 0 {
+            return IndexMethod::EnergyNegated;
+        }
+    }
+    match (regular, linear) {
+        (true, true) => IndexMethod::RootCount,
+        (true, false) => IndexMethod::PencilSamples,
+        (false, _) => IndexMethod::AsWritten,
+    }
+}
+
+/// The number of negative real roots of `chi` with multiplicity, and whether
+/// it has a non-real root with negative real part (a float judgement, used
+/// for a label only).
+fn negative_roots(chi: &UPoly<Q>) -> (usize, bool) {
+    let mut count = 0;
+    let mut all_real = true;
+    for f in square_free_decomposition(chi) {
+        let bound = Q::from_integer(num_bigint::BigInt::from(1) << (root_bound_log2(&f.factor).max(0) as usize + 1));
+        count += f.multiplicity * count_real_roots_in(&f.factor, &-&bound, &Q::zero());
+        let real_total = count_real_roots_in(&f.factor, &-&bound, &bound);
+        if f.factor.degree().is_some_and(|d| real_total < d) {
+            all_real = false;
+        }
+    }
+    let complex_left = !all_real && complex_roots(chi).iter().any(|z| z.re < -1e-9 * z.re.hypot(z.im));
+    (count, complex_left)
+}
+
+/// Negative real eigenvalues of the pencil (a, k0) — of k0⁻¹a — with
+/// multiplicity, and whether a complex pair has negative real part.
+fn pencil_negative(a: &Matrix<Q>, k0: &Matrix<Q>) -> (usize, bool) {
+    let n = a.rows();
+    let mut m = Matrix::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            m.set(i, j, UPoly::new(vec![a.get(i, j).clone(), -k0.get(i, j).clone()]));
+        }
+    }
+    negative_roots(&determinant_auto(&m))
+}
+
+/// The count at one point by a sampling method.
+fn count_at(method: IndexMethod, k: &Matrix<UPoly<Q>>, k0: &Matrix<Q>, s: &Q) -> (usize, bool) {
+    let ks = eval_matrix(k, s);
+    match method {
+        IndexMethod::Energy => (negative_eigenvalues(&ks), false),
+        IndexMethod::EnergyNegated => (negative_eigenvalues(&ks.scale(&-Q::from_integer(1.into()))), false),
+        IndexMethod::PencilSamples => pencil_negative(&ks, k0),
+        IndexMethod::AsWritten | IndexMethod::RootCount => {
+            if ks.first_asymmetry().is_none() {
+                (negative_eigenvalues(&ks), false)
+            } else {
+                negative_roots(&charpoly(&ks))
+            }
+        }
     }
 }
 
 /// The stability indices of a model: per interval and next to each root.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StabilityIndices {
-    /// How they were counted.
+    /// The criterion and how it was counted.
     pub method: IndexMethod,
     /// One rational sample point per interval (`roots.len() + 1`).
     pub samples: Vec<Q>,
@@ -148,6 +280,136 @@ pub struct StabilityIndices {
     pub below: Vec<usize>,
     /// Per root, the index just above it.
     pub above: Vec<usize>,
+    /// Per interval: a complex pair of eigenvalues has negative real part
+    /// there (anywhere in the interval for [`IndexMethod::RootCount`], at the
+    /// sample point otherwise), so statics cannot decide stability.
+    pub undecidable: Vec<bool>,
+    /// The sign of Δ where the index is even.
+    pub even_sign: Ordering,
+}
+
+/// Where a complex pair of eigenvalues of K₀⁻¹K(q̄) of a linear pencil has
+/// negative real part: for the complex root z of Δ, q̄·Re(1/z) > 1, i.e.
+/// q̄ > t (`Ordering::Greater`) or q̄ < t (`Ordering::Less`) with
+/// t = |z|²/Re z; `None` when Re z = 0 (never).
+pub fn complex_pair_threshold(z: &ComplexRoot) -> Option<(Ordering, f64)> {
+    if z.re == 0.0 {
+        return None;
+    }
+    let t = (z.re * z.re + z.im * z.im) / z.re;
+    Some((if z.re > 0.0 { Ordering::Greater } else { Ordering::Less }, t))
+}
+
+/// The index on each interval and beside each root, by the definition in
+/// the module doc.
+///
+/// `k` is K(q̄), `delta` = det K (not ≡ 0), `roots` its certified real roots
+/// ascending and `complex` its non-real roots (one per pair; only read for a
+/// linear pencil, to flag what statics cannot decide).
+pub fn stability_indices(
+    k: &Matrix<UPoly<Q>>,
+    delta: &UPoly<Q>,
+    roots: &[RealRoot],
+    complex: &[ComplexRoot],
+) -> StabilityIndices {
+    let samples = sample_points(roots);
+    let method = index_method(k, delta);
+    let n = k.rows();
+    let even_sign = match method {
+        IndexMethod::RootCount | IndexMethod::PencilSamples => sign_at(delta, &Q::zero()),
+        IndexMethod::EnergyNegated if n % 2 == 1 => Ordering::Less,
+        _ => Ordering::Greater,
+    };
+    if method == IndexMethod::RootCount {
+        let below_zero = roots.iter().filter(|r| is_negative_root(delta, r)).count();
+        let mult = |a: usize, b: usize| roots[a..b].iter().map(|r| r.multiplicity).sum::<usize>();
+        let idx: Vec<usize> = (0..=roots.len())
+            .map(|i| {
+                if i > below_zero {
+                    mult(below_zero, i)
+                } else {
+                    mult(i, below_zero)
+                }
+            })
+            .collect();
+        let value = |r: &RealRoot| q_to_f64(&r.midpoint());
+        let undecidable = (0..=roots.len())
+            .map(|i| {
+                let from = i.checked_sub(1).map(|j| value(&roots[j]));
+                let to = roots.get(i).map(value);
+                complex
+                    .iter()
+                    .filter_map(complex_pair_threshold)
+                    .any(|(side, t)| match side {
+                        Ordering::Greater => to.is_none_or(|x| x > t),
+                        _ => from.is_none_or(|x| x < t),
+                    })
+            })
+            .collect();
+        return StabilityIndices {
+            method,
+            below: idx[..roots.len()].to_vec(),
+            above: idx[1..].to_vec(),
+            samples,
+            intervals: idx,
+            undecidable,
+            even_sign,
+        };
+    }
+    let k0 = at_zero(k);
+    let counted: Vec<(usize, bool)> = samples.iter().map(|s| count_at(method, k, &k0, s)).collect();
+    let intervals: Vec<usize> = counted.iter().map(|c| c.0).collect();
+    let undecidable: Vec<bool> = counted.iter().map(|c| c.1).collect();
+    let (below, above) = if matches!(method, IndexMethod::Energy | IndexMethod::EnergyNegated) {
+        (intervals[..roots.len()].to_vec(), intervals[1..].to_vec())
+    } else {
+        let near = near_points(roots);
+        (
+            near.iter().map(|(b, _)| count_at(method, k, &k0, b).0).collect(),
+            near.iter().map(|(_, a)| count_at(method, k, &k0, a).0).collect(),
+        )
+    };
+    StabilityIndices {
+        method,
+        below,
+        above,
+        samples,
+        intervals,
+        undecidable,
+        even_sign,
+    }
+}
+
+/// Whether a certified root of `delta` (with Δ(0) ≠ 0) is negative.
+fn is_negative_root(delta: &UPoly<Q>, r: &RealRoot) -> bool {
+    if let Some(x) = &r.exact {
+        return x.is_negative();
+    }
+    if !r.hi.is_positive() {
+        return true;
+    }
+    if !r.lo.is_negative() {
+        return false;
+    }
+    // The bracket holds 0 (not a root): the root is in (lo, 0) iff the
+    // square-free part changes sign there.
+    let f = square_free_part(delta);
+    sign_at(&f, &r.lo) != sign_at(&f, &Q::zero())
+}
+
+/// sign Δ(s) = ε·(−1)^index at every sample point (ε = `ix.even_sign`).
+pub fn check_signs(delta: &UPoly<Q>, ix: &StabilityIndices) -> bool {
+    signs_at(delta, &ix.samples)
+        .into_iter()
+        .zip(&ix.intervals)
+        .all(|(s, &i)| {
+            let expect = if i % 2 == 0 {
+                ix.even_sign
+            } else {
+                ix.even_sign.reverse()
+            };
+            s == expect
+        })
 }
 
 /// Points just below and just above each root and outside every other
@@ -175,69 +437,4 @@ fn near_points(roots: &[RealRoot]) -> Vec<(Q, Q)> {
             (below, above)
         })
         .collect()
-}
-
-/// The stability index on each interval and beside each root.
-///
-/// `k` is K(q̄); `parts` is (K_S, K_A) when K = K_S − q̄ K_A with constant
-/// matrices. When K(q̄) is symmetric its eigenvalues are real and change sign
-/// only at roots of Δ, so one sample per interval decides everything. When it
-/// is not, two negative real eigenvalues can merge into a complex pair between
-/// roots without Δ vanishing, so the index next to each root is counted
-/// separately (at the ends of its refined bracket).
-pub fn stability_indices(
-    k: &Matrix<UPoly<Q>>,
-    parts: Option<(&Matrix<Q>, &Matrix<Q>)>,
-    delta: &UPoly<Q>,
-    roots: &[RealRoot],
-) -> StabilityIndices {
-    let samples = sample_points(roots);
-    if let Some((ks, ka)) = parts
-        && ks.first_asymmetry().is_none()
-        && let Some(positive) = definiteness(ka)
-    {
-        let total: usize = roots.iter().map(|r| r.multiplicity).sum();
-        let mut idx = Vec::with_capacity(samples.len());
-        let mut below = 0;
-        idx.push(if positive { 0 } else { total });
-        for r in roots {
-            below += r.multiplicity;
-            idx.push(if positive { below } else { total - below });
-        }
-        debug_assert!(check_signs(delta, &samples, &idx));
-        return StabilityIndices {
-            method: IndexMethod::DefinitePencil,
-            below: idx[..roots.len()].to_vec(),
-            above: idx[1..].to_vec(),
-            samples,
-            intervals: idx,
-        };
-    }
-    let count = |s: &Q| negative_eigenvalues(&eval_matrix(k, s));
-    let intervals: Vec<usize> = samples.iter().map(count).collect();
-    if k.first_asymmetry().is_none() {
-        return StabilityIndices {
-            method: IndexMethod::SymmetricSamples,
-            below: intervals[..roots.len()].to_vec(),
-            above: intervals[1..].to_vec(),
-            samples,
-            intervals,
-        };
-    }
-    let near = near_points(roots);
-    StabilityIndices {
-        method: IndexMethod::NearRoots,
-        below: near.iter().map(|(b, _)| count(b)).collect(),
-        above: near.iter().map(|(_, a)| count(a)).collect(),
-        samples,
-        intervals,
-    }
-}
-
-/// sign Δ(s) = (−1)^index at every sample point.
-pub fn check_signs(delta: &UPoly<Q>, samples: &[Q], idx: &[usize]) -> bool {
-    signs_at(delta, samples).into_iter().zip(idx).all(|(s, &i)| {
-        let expect = if i % 2 == 0 { Ordering::Greater } else { Ordering::Less };
-        s == expect
-    })
 }

@@ -126,6 +126,9 @@ pub enum ModelErrorKind {
         /// A hint (a suggestion, or how to ground a spring).
         hint: Option<String>,
     },
+    /// Every equation declared a constraint.
+    #[error("every equation is declared a constraint: at least one dof must keep its own equation")]
+    AllConstraints,
     /// An element with no matrix.
     #[error("an element needs `structural`, `aerodynamic` or `stiffness`")]
     EmptyElement,
@@ -219,6 +222,8 @@ const TOP_KEYS: &[&str] = &[
     "reference",
     "continuous",
     "flap",
+    // Equations that are constraints (src/analysis/constraints.rs).
+    "constraints",
 ];
 const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -956,6 +961,11 @@ impl Loader<'_> {
             None => None,
         };
 
+        let constraints = match top.get("constraints") {
+            Some(item) => self.constraints(item, &dofs)?,
+            None => Vec::new(),
+        };
+
         let mass = match top.get("mass") {
             Some(item) => Some(self.matrix(item, "mass", n, &ModelScope { names: &names })?),
             None => None,
@@ -978,7 +988,37 @@ impl Loader<'_> {
             mass,
             reference: None,
             continuous: None,
+            constraints,
         })
+    }
+
+    /// `constraints = ["dof", …]`: dofs whose equation is a constraint.
+    fn constraints(&self, item: &Item, dofs: &[String]) -> Result<Vec<usize>, ModelError> {
+        let mut out = Vec::new();
+        for (d, span) in self.string_list(item, "constraints")? {
+            match dofs.iter().position(|x| *x == d) {
+                Some(i) if !out.contains(&i) => out.push(i),
+                Some(_) => {
+                    return Err(self.err(
+                        ModelErrorKind::DuplicateName {
+                            name: d,
+                            previous: "a constraint",
+                        },
+                        "constraints",
+                        span,
+                    ));
+                }
+                None => {
+                    let hint = closest(&d, dofs).map(|s| format!("did you mean `{s}`?"));
+                    return Err(self.err(ModelErrorKind::UnknownDof { name: d, hint }, "constraints", span));
+                }
+            }
+        }
+        if out.len() == dofs.len() {
+            return Err(self.err(ModelErrorKind::AllConstraints, "constraints", item.span()));
+        }
+        out.sort_unstable();
+        Ok(out)
     }
 
     fn printed(&self, v: &Value, entry: &str) -> Result<PrintedNumber, ModelError> {

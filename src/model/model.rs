@@ -114,6 +114,10 @@ pub struct Model {
     pub reference: Option<Reference>,
     /// The continuous wing this chain model was built from (`[continuous]`).
     pub continuous: Option<ContinuousSpec>,
+    /// Dofs whose equation (row) is a declared constraint, solved for that
+    /// dof and eliminated before stability is judged (`constraints = [...]`),
+    /// ascending.
+    pub constraints: Vec<usize>,
 }
 
 impl Model {
@@ -146,6 +150,7 @@ impl Model {
             mass: None,
             reference: None,
             continuous: None,
+            constraints: Vec::new(),
         }
     }
 

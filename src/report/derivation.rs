@@ -392,8 +392,10 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         }
         b.push(Block::Para(vec![
             t("The stability index is the number of negative real eigenvalues of "),
+            m(format!("K(0)^{{-1}}K({v})")),
+            t(" (the inertia of "),
             m(format!("K({v})")),
-            t(" (0 = stable). It is counted exactly at a rational point of each interval, not read from the sign of "),
+            t(" where K is an energy gradient; 0 = stable). It is counted exactly, not read from the sign of "),
             m("\\Delta"),
             t(format!(" ({}).", r.index_method.describe())),
         ]));
@@ -407,7 +409,11 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
                     vec![m(format!("{from} < {v} < {to}"))],
                     vec![m(latex_q(&iv.sample))],
                     vec![t(iv.index.to_string())],
-                    vec![t(if iv.index == 0 { "stable" } else { "unstable" })],
+                    vec![t(match (iv.undecidable, iv.index) {
+                        (true, _) => "undecidable by statics",
+                        (false, 0) => "stable",
+                        (false, _) => "unstable",
+                    })],
                 ]
             })
             .collect();

@@ -155,6 +155,7 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                         "to": iv.to.map(float),
                         "sample": format_rational(&iv.sample),
                         "index": iv.index,
+                        "undecidable": iv.undecidable,
                     })).collect::<Vec<_>>(),
                 }),
             );

@@ -189,7 +189,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 );
             }
         }
-        let _ = writeln!(o, "Stability index (negative real eigenvalues of K; 0 = stable):");
+        let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
         for iv in &r.intervals {
             let from = iv.from.map_or("-∞".to_string(), fmt_f);
             let to = iv.to.map_or("+∞".to_string(), fmt_f);
@@ -197,7 +197,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 o,
                 "  {from} < {var} < {to}: index {}{}",
                 iv.index,
-                if iv.index == 0 { " (stable)" } else { " (unstable)" }
+                match (iv.undecidable, iv.index) {
+                    (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",
+                    (false, 0) => " (stable)",
+                    (false, _) => " (unstable)",
+                }
             );
         }
         let _ = writeln!(o, "  method: {}", r.index_method.describe());
