@@ -79,7 +79,9 @@ fn staggered_pair_discriminant_and_critical_sweep_angles() {
         .collect();
     let res = s.run(&pts);
     assert!(res[1..400].iter().all(|p| p.roots.is_empty() && p.divergence.is_none()));
-    assert_eq!(res[0].roots, [(1.0, RootClass::Touch)]); // the merged root at t = 0.1
+    // The merged double root at t = 0.1: both eigenvalues of K(0)⁻¹K(q̄) pass
+    // through zero together (index 0 → 2), a divergence at q̄ = 1.
+    assert_eq!(res[0].roots, [(1.0, RootClass::Entry)]);
 }
 
 #[test]

@@ -5,7 +5,12 @@
 //! Δ and the output numerators are computed once, symbolically. At each
 //! point a **fast path** evaluates their coefficients in `f64` and, when
 //! the degree in q̄ is at most 2, solves by the cancellation-free quadratic
-//! formula (Press et al., *Numerical Recipes*, §5.6). The stability index
+//! formula (Press et al., *Numerical Recipes*, §5.6). For a model linear in
+//! q̄ the stability index is, by its definition (module `stability`), the
+//! number of roots of Δ between 0 and q̄, so the classes follow from the
+//! roots alone; other models go to the exact path. The f64 eigenvalue
+//! counts of K below only screen out points that are not clear-cut: the
+//! index of K(s)
 //! just below and just above each root is counted in `f64` twice: in the
 //! limit (K(r) has one zero eigenvalue, of the sign of Δ(q̄)/Π(others)
 //! beside r) and at r ∓ (0.4 and 1)·2⁻²⁰·max(1, |r|), around where the exact
@@ -80,6 +85,9 @@ pub struct Sweeper<'m> {
     delta: Vec<FPoly>,
     /// Δ(0) is identically zero: always take the exact path.
     delta_zero_root: bool,
+    /// Every entry of K has degree ≤ 1 in q̄ and no constraint is declared:
+    /// the index is a root count (see [`super::IndexMethod::RootCount`]).
+    linear: bool,
     numerators: Vec<(usize, Vec<FPoly>)>,
     k: Vec<FPoly>,
     output_names: Vec<String>,
@@ -277,6 +285,8 @@ impl<'m> Sweeper<'m> {
         Sweeper {
             model,
             delta_zero_root: a.characteristic.coeff(0).is_zero(),
+            linear: model.constraints.is_empty()
+                && (0..n).all(|i| (0..n).all(|j| model.stiffness.get(i, j).degree_in(0) <= 1)),
             delta,
             numerators,
             k,
@@ -291,11 +301,18 @@ impl<'m> Sweeper<'m> {
     }
 
     fn fast(&self, x: &[f64]) -> Option<SweepPoint> {
-        if self.delta_zero_root {
+        if self.delta_zero_root || !self.linear {
             return None;
         }
         let c: Vec<f64> = self.delta.iter().map(|p| p.eval(x)).collect();
         let (roots, complex_pairs) = low_degree_roots(&c)?;
+        // The roots are simple and clear of 0 (`low_degree_roots`): the index
+        // on interval i is the number of roots between 0 and that interval.
+        let below_zero = roots.iter().filter(|r| **r < 0.0).count();
+        let index = |i: usize| i.abs_diff(below_zero);
+        let by_count: Vec<RootClass> = (0..roots.len())
+            .map(|i| RootClass::of(index(i), index(i + 1)))
+            .collect();
         // Indices just below and above each root, in the limit (as the exact
         // path counts them): for a non-symmetric K the index may change
         // inside an interval, so no interval sample point would do.
@@ -331,7 +348,7 @@ impl<'m> Sweeper<'m> {
             if near != limit || (count(r - 0.4 * delta)?, count(r + 0.4 * delta)?) != limit {
                 return None;
             }
-            classified.push((*r, RootClass::of(near.0, near.1)));
+            classified.push((*r, by_count[i]));
         }
         let roots = classified;
         let divergence = roots
