@@ -217,6 +217,33 @@ fn check_equivalent_compares_characteristic_polynomials() {
 }
 
 #[test]
+fn check_equivalent_reports_the_same_delta_with_another_verdict() {
+    // Steady roll: Δ = −q̄ either way, but only the declared constraint
+    // removes the spurious divergence at q̄ = 0.
+    let roll = "dofs = [\"theta\", \"w\"]\nstiffness = [[\"1 - qbar\", \"qbar\"], [\"qbar\", \"-qbar\"]]\n";
+    let a = temp_model("roll_plain.toml", roll);
+    let b = temp_model("roll_constrained.toml", &format!("constraints = [\"w\"]\n{roll}"));
+    let o = aeropoly(&["check-equivalent", &a, &b]);
+    assert_eq!(o.status.code(), Some(3), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("but the stability verdicts differ: A: qbar_D = 0, B: no divergence"),
+        "{}",
+        stdout(&o)
+    );
+    // Equations swapped: the same Δ and now the same verdict.
+    let x = temp_model(
+        "seg.toml",
+        "dofs = [\"a\", \"b\"]\nstiffness = [[\"5 - qbar\", -2], [-2, \"2 - qbar\"]]\n",
+    );
+    let y = temp_model(
+        "seg_swapped.toml",
+        "dofs = [\"a\", \"b\"]\nstiffness = [[-2, \"2 - qbar\"], [\"5 - qbar\", -2]]\n",
+    );
+    let o = aeropoly(&["check-equivalent", &x, &y]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+}
+
+#[test]
 fn timeout_stops_a_long_computation_with_a_clear_message() {
     // Six dofs of degree-300 entries: the determinant takes far longer than the limit.
     let n = 6;

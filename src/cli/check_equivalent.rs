@@ -1,13 +1,14 @@
 //! `aeropoly check-equivalent A.toml B.toml`: do two models (two derivations
 //! of one structure, perhaps in different coordinates) have the same
-//! characteristic polynomial up to a constant factor? Exit 0 if they do, 3 if
-//! they do not (with the first difference), 2 for bad input.
+//! characteristic polynomial up to a constant factor and the same stability
+//! verdict (classes, indices, divergence)? Exit 0 if they do, 3 if they do
+//! not (with the first difference), 2 for bad input.
 
 use std::path::PathBuf;
 
 use super::guard::Limits;
 use super::{InputError, describe, parse_binding, read_source};
-use aeropoly::analysis::{AnalysisOptions, Difference, ParamPoly, analyze, equivalence};
+use aeropoly::analysis::{Analysis, AnalysisOptions, Difference, ParamPoly, RootAnalysis, analyze, equivalence};
 use aeropoly::domain::{Q, format_rational};
 use aeropoly::model::{Model, parse_model};
 use aeropoly::poly::Symbols;
@@ -46,6 +47,47 @@ fn text(p: &ParamPoly, m: &Model) -> String {
     p.to_text(&m.variable, &m.symbols)
 }
 
+/// The first difference in the stability verdicts of two analyses with the
+/// same Δ: classes, interval indices or divergence (`None` when they agree,
+/// or when symbols are left free and there is no verdict).
+fn verdict_difference(a: &Analysis, b: &Analysis, var: &str) -> Option<String> {
+    let (ra, rb) = (a.roots.as_ref()?, b.roots.as_ref()?);
+    let divergence = |r: &RootAnalysis| match r.divergence {
+        Ok(i) => format!("{var}_D = {}", r.real[i].root.value),
+        Err(_) => "no divergence".to_string(),
+    };
+    let apart = |x: f64, y: f64| (x - y).abs() > 1e-12 * x.abs().max(1.0);
+    let moved = ra
+        .divergence
+        .ok()
+        .zip(rb.divergence.ok())
+        .is_some_and(|(i, j)| apart(ra.real[i].root.value, rb.real[j].root.value));
+    if ra.divergence.is_ok() != rb.divergence.is_ok() || moved {
+        return Some(format!("A: {}, B: {}", divergence(ra), divergence(rb)));
+    }
+    for (x, y) in ra.real.iter().zip(&rb.real) {
+        if x.class != y.class {
+            return Some(format!(
+                "the root {var} = {} is {} for A but {} for B",
+                x.root.value,
+                x.class.name(),
+                y.class.name()
+            ));
+        }
+    }
+    for (x, y) in ra.intervals.iter().zip(&rb.intervals) {
+        if x.index != y.index {
+            return Some(format!(
+                "the stability index at {var} = {} is {} for A but {} for B",
+                format_rational(&x.sample),
+                x.index,
+                y.index
+            ));
+        }
+    }
+    None
+}
+
 /// Runs `check-equivalent`.
 pub fn run(args: CheckEquivalentArgs) -> Result<Verdict, InputError> {
     let limits = args.limits.clone();
@@ -64,11 +106,13 @@ fn verdict(args: &CheckEquivalentArgs) -> Result<Verdict, InputError> {
             b.free_symbols().join(", ")
         )));
     }
-    let options = AnalysisOptions::default();
-    let (da, db) = (
-        analyze(&a, &options).characteristic,
-        analyze(&b, &options).characteristic,
-    );
+    let options = AnalysisOptions {
+        all_modes_up_to: 0,
+        symbolic: false,
+        ..Default::default()
+    };
+    let (aa, ab) = (analyze(&a, &options), analyze(&b, &options));
+    let (da, db) = (aa.characteristic.clone(), ab.characteristic.clone());
     let mut out = format!(
         "A: {name_a}\n   Δ_A = {}\nB: {name_b}\n   Δ_B = {}\n",
         text(&da, &a),
@@ -76,13 +120,22 @@ fn verdict(args: &CheckEquivalentArgs) -> Result<Verdict, InputError> {
     );
     let sy: &Symbols = &a.symbols;
     let equivalent = match equivalence(&da, &db) {
-        Ok(c) => {
-            out.push_str(&format!(
-                "equivalent: Δ_B = c·Δ_A with c = {} (the same roots with the same multiplicities)\n",
-                format_rational(&c)
-            ));
-            true
-        }
+        Ok(c) => match verdict_difference(&aa, &ab, &a.variable) {
+            None => {
+                out.push_str(&format!(
+                    "equivalent: Δ_B = c·Δ_A with c = {} (the same roots with the same multiplicities, the same stability verdict)\n",
+                    format_rational(&c)
+                ));
+                true
+            }
+            Some(why) => {
+                out.push_str(&format!(
+                    "NOT equivalent: Δ_B = c·Δ_A with c = {}, but the stability verdicts differ: {why}\n",
+                    format_rational(&c)
+                ));
+                false
+            }
+        },
         Err(d) => {
             let why = match d {
                 Difference::OneIsZero { which } => {
