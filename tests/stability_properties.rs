@@ -47,7 +47,10 @@ fn float_index(k: &Matrix<UPoly<Q>>, s: &Q) -> Option<usize> {
     let m = k0.try_inverse()? * ks;
     let scale = m.amax().max(1.0);
     let mut count = 0;
-    for z in m.complex_eigenvalues().iter() {
+    // A bounded Schur iteration: nalgebra's unbounded one can cycle on a
+    // non-normal matrix.
+    let schur = m.try_schur(1e-14, 100_000)?;
+    for z in schur.complex_eigenvalues().iter() {
         let tiny = 1e-7 * scale;
         if z.im.abs() < tiny && z.re.abs() < tiny {
             return None;

@@ -52,10 +52,11 @@
 use std::cmp::Ordering;
 
 use num_traits::{Signed, Zero};
+use rayon::prelude::*;
 
 use crate::algo::{
-    RealRoot, count_real_roots_in, root_bound_log2, sign_at, signs_at, simplest_rational_between,
-    square_free_decomposition, square_free_part,
+    Isolated, RealRoot, count_real_roots_in, isolate_real_roots, root_bound_log2, sign_at, signs_at,
+    simplest_rational_between, square_free_decomposition, square_free_part,
 };
 use crate::domain::Q;
 use crate::matrix::{Matrix, charpoly, determinant_auto, symmetric_inertia};
@@ -150,10 +151,13 @@ pub fn eval_matrix(k: &Matrix<UPoly<Q>>, s: &Q) -> Matrix<Q> {
 /// assert_eq!(negative_eigenvalues(&a), 1); // eigenvalues 0 and −5
 /// ```
 pub fn negative_eigenvalues(a: &Matrix<Q>) -> usize {
-    if a.first_asymmetry().is_none()
-        && let Some(inertia) = symmetric_inertia(a)
-    {
-        return inertia.negative;
+    if a.first_asymmetry().is_none() {
+        if let Some(count) = jacobi_negative(a) {
+            return count;
+        }
+        if let Some(inertia) = symmetric_inertia(a) {
+            return inertia.negative;
+        }
     }
     // Counting needs isolation only, not refinement: per square-free factor,
     // the roots in (−2^B, 0) with B a root bound.
@@ -197,14 +201,13 @@ fn signature(m: &Matrix<Q>) -> (usize, usize) {
 /// assert_eq!(index_method(&k, &UPoly::from_ints(&[-1, 1])), IndexMethod::RootCount);
 /// ```
 pub fn index_method(k: &Matrix<UPoly<Q>>, delta: &UPoly<Q>) -> IndexMethod {
-    let k0 = at_zero(k);
     let regular = !delta.coeff(0).is_zero();
     let linear = is_linear(k);
+    if regular && linear {
+        return IndexMethod::RootCount;
+    }
     if k.first_asymmetry().is_none() {
-        let (neg, pos) = signature(&k0);
-        if regular && linear {
-            return IndexMethod::RootCount;
-        }
+        let (neg, pos) = signature(&at_zero(k));
         if neg == 0 {
             return IndexMethod::Energy;
         }
@@ -212,34 +215,83 @@ pub fn index_method(k: &Matrix<UPoly<Q>>, delta: &UPoly<Q>) -> IndexMethod {
             return IndexMethod::EnergyNegated;
         }
     }
-    match (regular, linear) {
-        (true, true) => IndexMethod::RootCount,
-        (true, false) => IndexMethod::PencilSamples,
-        (false, _) => IndexMethod::AsWritten,
+    if regular {
+        IndexMethod::PencilSamples
+    } else {
+        IndexMethod::AsWritten
     }
 }
 
-/// The number of negative real roots of `chi` with multiplicity, and whether
-/// it has a non-real root with negative real part (a float judgement, used
-/// for a label only).
-fn negative_roots(chi: &UPoly<Q>) -> (usize, bool) {
+/// The number of negative real roots of `chi` with multiplicity and, when
+/// `flag` is set, whether it has a non-real root with negative real part (a
+/// float judgement, used for a label only).
+fn negative_roots(chi: &UPoly<Q>, flag: bool) -> (usize, bool) {
     let mut count = 0;
     let mut all_real = true;
     for f in square_free_decomposition(chi) {
-        let bound = Q::from_integer(num_bigint::BigInt::from(1) << (root_bound_log2(&f.factor).max(0) as usize + 1));
-        count += f.multiplicity * count_real_roots_in(&f.factor, &-&bound, &Q::zero());
-        let real_total = count_real_roots_in(&f.factor, &-&bound, &bound);
-        if f.factor.degree().is_some_and(|d| real_total < d) {
+        // One isolation per square-free factor gives both counts; f(0) ≠ 0
+        // unless 0 is met exactly, so a bracket around 0 is settled by signs.
+        let roots = isolate_real_roots(&f.factor.primitive_ints());
+        let negative = roots
+            .iter()
+            .filter(|r| match r {
+                Isolated::Exact(x) => x.is_negative(),
+                Isolated::Open(lo, hi) => {
+                    !hi.is_positive() || (lo.is_negative() && sign_at(&f.factor, lo) != sign_at(&f.factor, &Q::zero()))
+                }
+            })
+            .count();
+        count += f.multiplicity * negative;
+        if f.factor.degree().is_some_and(|d| roots.len() < d) {
             all_real = false;
         }
     }
-    let complex_left = !all_real && complex_roots(chi).iter().any(|z| z.re < -1e-9 * z.re.hypot(z.im));
+    let complex_left = flag && !all_real && complex_roots(chi).iter().any(|z| z.re < -1e-9 * z.re.hypot(z.im));
     (count, complex_left)
+}
+
+/// Negative eigenvalues of a symmetric rational matrix by Jacobi's rule: with
+/// all leading principal minors D₁ … Dₙ non-zero, the number of negative
+/// eigenvalues is the number of sign changes in 1, D₁, …, Dₙ (the pivots of
+/// LDLᵀ are D_k/D_{k−1}). The minors come exactly from integer fraction-free
+/// (Bareiss) elimination of the denominator-cleared matrix, which keeps every
+/// intermediate an integer minor — no rational gcds. `None` when some minor
+/// vanishes (callers then pivot: [`negative_eigenvalues`]).
+fn jacobi_negative(a: &Matrix<Q>) -> Option<usize> {
+    use num_bigint::BigInt;
+    use num_integer::Integer;
+    let n = a.rows();
+    let lcm = (0..n)
+        .flat_map(|i| a.row(i).iter())
+        .fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
+    let mut m: Vec<Vec<BigInt>> = (0..n)
+        .map(|i| a.row(i).iter().map(|x| x.numer() * (&lcm / x.denom())).collect())
+        .collect();
+    let mut prev = BigInt::from(1);
+    let mut changes = 0;
+    let mut last_negative = false;
+    for k in 0..n {
+        let pivot = m[k][k].clone();
+        if pivot.is_zero() {
+            return None;
+        }
+        let negative = pivot.is_negative();
+        changes += usize::from(negative != last_negative);
+        last_negative = negative;
+        for i in (k + 1)..n {
+            for j in (k + 1)..n {
+                let v = (&pivot * &m[i][j] - &m[i][k] * &m[k][j]) / &prev;
+                m[i][j] = v;
+            }
+        }
+        prev = pivot;
+    }
+    Some(changes)
 }
 
 /// Negative real eigenvalues of the pencil (a, k0) — of k0⁻¹a — with
 /// multiplicity, and whether a complex pair has negative real part.
-fn pencil_negative(a: &Matrix<Q>, k0: &Matrix<Q>) -> (usize, bool) {
+fn pencil_negative(a: &Matrix<Q>, k0: &Matrix<Q>, flag: bool) -> (usize, bool) {
     let n = a.rows();
     let mut m = Matrix::zeros(n, n);
     for i in 0..n {
@@ -247,21 +299,22 @@ fn pencil_negative(a: &Matrix<Q>, k0: &Matrix<Q>) -> (usize, bool) {
             m.set(i, j, UPoly::new(vec![a.get(i, j).clone(), -k0.get(i, j).clone()]));
         }
     }
-    negative_roots(&determinant_auto(&m))
+    negative_roots(&determinant_auto(&m), flag)
 }
 
-/// The count at one point by a sampling method.
-fn count_at(method: IndexMethod, k: &Matrix<UPoly<Q>>, k0: &Matrix<Q>, s: &Q) -> (usize, bool) {
+/// The count at one point by a sampling method (and, with `flag`, whether a
+/// complex pair has negative real part there).
+fn count_at(method: IndexMethod, k: &Matrix<UPoly<Q>>, k0: &Matrix<Q>, s: &Q, flag: bool) -> (usize, bool) {
     let ks = eval_matrix(k, s);
     match method {
         IndexMethod::Energy => (negative_eigenvalues(&ks), false),
         IndexMethod::EnergyNegated => (negative_eigenvalues(&ks.scale(&-Q::from_integer(1.into()))), false),
-        IndexMethod::PencilSamples => pencil_negative(&ks, k0),
+        IndexMethod::PencilSamples => pencil_negative(&ks, k0, flag),
         IndexMethod::AsWritten | IndexMethod::RootCount => {
             if ks.first_asymmetry().is_none() {
                 (negative_eigenvalues(&ks), false)
             } else {
-                negative_roots(&charpoly(&ks))
+                negative_roots(&charpoly(&ks), flag)
             }
         }
     }
@@ -357,17 +410,24 @@ pub fn stability_indices(
         };
     }
     let k0 = at_zero(k);
-    let counted: Vec<(usize, bool)> = samples.iter().map(|s| count_at(method, k, &k0, s)).collect();
+    // Independent exact counts: one task each (rayon).
+    let counted: Vec<(usize, bool)> = samples.par_iter().map(|s| count_at(method, k, &k0, s, true)).collect();
     let intervals: Vec<usize> = counted.iter().map(|c| c.0).collect();
     let undecidable: Vec<bool> = counted.iter().map(|c| c.1).collect();
     let (below, above) = if matches!(method, IndexMethod::Energy | IndexMethod::EnergyNegated) {
         (intervals[..roots.len()].to_vec(), intervals[1..].to_vec())
     } else {
         let near = near_points(roots);
-        (
-            near.iter().map(|(b, _)| count_at(method, k, &k0, b).0).collect(),
-            near.iter().map(|(_, a)| count_at(method, k, &k0, a).0).collect(),
-        )
+        let counts: Vec<(usize, usize)> = near
+            .par_iter()
+            .map(|(b, a)| {
+                (
+                    count_at(method, k, &k0, b, false).0,
+                    count_at(method, k, &k0, a, false).0,
+                )
+            })
+            .collect();
+        counts.into_iter().unzip()
     };
     StabilityIndices {
         method,
