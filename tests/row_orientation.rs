@@ -223,6 +223,19 @@ fn the_text_report_labels_undecidable_intervals() {
     let out = stdout(&aeropoly(&["analyze", &f.display().to_string()]));
     assert!(out.contains("index 0 (undecidable by statics"), "{out}");
     assert!(!out.contains("(stable)"), "{out}");
+    // The plot tells the same story.
+    let svg = dir.join("pair.svg");
+    let o = aeropoly(&[
+        "plot",
+        &f.display().to_string(),
+        "--what",
+        "det",
+        "-o",
+        &svg.display().to_string(),
+    ]);
+    assert!(o.status.success(), "{}", common::stderr(&o));
+    let chart = std::fs::read_to_string(&svg).unwrap();
+    assert!(chart.contains("undecidable by statics"), "{chart}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -220,13 +220,16 @@ pub fn pretty(text: &str) -> String {
 }
 
 fn unstable_bands(chart: &mut Chart, r: &crate::analysis::RootAnalysis, opacity: f64) {
-    for iv in r.intervals.iter().filter(|iv| iv.index > 0) {
+    // Intervals statics cannot decide are never drawn as stable: grey when
+    // the index is 0, and captioned either way (as in the interval list).
+    for iv in r.intervals.iter().filter(|iv| iv.index > 0 || iv.undecidable) {
+        let undecided = if iv.undecidable { ", undecidable by statics" } else { "" };
         chart.bands.push(Band {
             x0: iv.from.unwrap_or(f64::NEG_INFINITY),
             x1: iv.to.unwrap_or(f64::INFINITY),
-            color: ENTRY.into(),
-            opacity: (opacity * iv.index as f64).min(0.35),
-            caption: Some(format!("index {}", iv.index)),
+            color: if iv.index > 0 { ENTRY.into() } else { "#888888".into() },
+            opacity: (opacity * iv.index.max(1) as f64).min(0.35),
+            caption: Some(format!("index {}{undecided}", iv.index)),
         });
     }
     if !chart.bands.is_empty() {
