@@ -126,6 +126,9 @@ pub enum ModelErrorKind {
         /// A hint (a suggestion, or how to ground a spring).
         hint: Option<String>,
     },
+    /// Every equation declared a constraint.
+    #[error("every equation is declared a constraint: at least one dof must keep its own equation")]
+    AllConstraints,
     /// An element with no matrix.
     #[error("an element needs `structural`, `aerodynamic` or `stiffness`")]
     EmptyElement,
@@ -221,6 +224,8 @@ pub(crate) const TOP_KEYS: &[&str] = &[
     "continuous",
     "flap",
     "assumed_modes",
+    // Equations that are constraints (src/analysis/constraints.rs).
+    "constraints",
 ];
 pub(crate) const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
 pub(crate) const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
@@ -961,6 +966,11 @@ impl Loader<'_> {
             None => None,
         };
 
+        let constraints = match top.get("constraints") {
+            Some(item) => self.constraints(item, &dofs)?,
+            None => Vec::new(),
+        };
+
         let mass = match top.get("mass") {
             Some(item) => Some(self.matrix(item, "mass", n, &ModelScope { names: &names })?),
             None => None,
@@ -984,7 +994,37 @@ impl Loader<'_> {
             reference: None,
             continuous: None,
             assumed_modes: None,
+            constraints,
         })
+    }
+
+    /// `constraints = ["dof", …]`: dofs whose equation is a constraint.
+    fn constraints(&self, item: &Item, dofs: &[String]) -> Result<Vec<usize>, ModelError> {
+        let mut out = Vec::new();
+        for (d, span) in self.string_list(item, "constraints")? {
+            match dofs.iter().position(|x| *x == d) {
+                Some(i) if !out.contains(&i) => out.push(i),
+                Some(_) => {
+                    return Err(self.err(
+                        ModelErrorKind::DuplicateName {
+                            name: d,
+                            previous: "a constraint",
+                        },
+                        "constraints",
+                        span,
+                    ));
+                }
+                None => {
+                    let hint = closest(&d, dofs).map(|s| format!("did you mean `{s}`?"));
+                    return Err(self.err(ModelErrorKind::UnknownDof { name: d, hint }, "constraints", span));
+                }
+            }
+        }
+        if out.len() == dofs.len() {
+            return Err(self.err(ModelErrorKind::AllConstraints, "constraints", item.span()));
+        }
+        out.sort_unstable();
+        Ok(out)
     }
 
     fn printed(&self, v: &Value, entry: &str) -> Result<PrintedNumber, ModelError> {

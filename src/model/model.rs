@@ -117,6 +117,10 @@ pub struct Model {
     pub continuous: Option<ContinuousSpec>,
     /// The assumed shapes this Rayleigh–Ritz model was built from (`[assumed_modes]`).
     pub assumed_modes: Option<AssumedModes>,
+    /// Dofs whose equation (row) is a declared constraint, solved for that
+    /// dof and eliminated before stability is judged (`constraints = [...]`),
+    /// ascending.
+    pub constraints: Vec<usize>,
 }
 
 impl Model {
@@ -150,6 +154,7 @@ impl Model {
             reference: None,
             continuous: None,
             assumed_modes: None,
+            constraints: Vec::new(),
         }
     }
 

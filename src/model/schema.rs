@@ -238,6 +238,12 @@ pub const KEYS: &[Key] = &[
     ),
     key(
         "top",
+        "constraints",
+        Ty::Names,
+        "Dofs whose equation is a constraint (no structural stiffness), eliminated before stability is judged.",
+    ),
+    key(
+        "top",
         "assumed_modes",
         Ty::Table("assumed_modes"),
         "A Rayleigh–Ritz wing from assumed polynomial shapes.",
