@@ -49,7 +49,8 @@ fn json_report_follows_the_contract() {
         serde_json::json!(["2/5", "-27/10", "9/10"])
     );
     assert_eq!(v["outputs"]["lift"]["rigid"], serde_json::json!(["2/5"]));
-    assert!((v["outputs"]["lift"]["reversal"].as_f64().unwrap() - 0.1563).abs() < 1e-4);
+    assert!((v["outputs"]["lift"]["reversal"]["value"].as_f64().unwrap() - 0.1563).abs() < 1e-4);
+    assert_eq!(v["outputs"]["lift"]["reversal"]["multiplicity"], 1);
     assert_eq!(v["responses"]["outboard"]["theta1"], serde_json::json!(["0", "-1/2"]));
     let roots = v["real_roots"].as_array().unwrap();
     assert_eq!(roots.len(), 2);

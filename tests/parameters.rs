@@ -91,8 +91,14 @@ fn feedback_gain_critical_values_and_closed_form() {
     assert_eq!(merge.polynomial, UPoly::from_ints(&[25, 28, 4]));
     let k: Vec<f64> = merge.values.iter().map(|v| v.root.value).collect();
     assert!((k[0] + 5.9495).abs() < 1e-4 && (k[1] + 1.0505).abs() < 1e-4, "{k:?}");
-    assert!((merge.values[1].qbar.unwrap() - 2.449).abs() < 1e-3);
-    assert!((merge.values[1].qbar.unwrap() - 6f64.sqrt()).abs() < 1e-12);
+    let Some(aeropoly::analysis::Merged::Roots(merged)) = &merge.values[1].merged else {
+        panic!("the merged root is certified")
+    };
+    // q̄ = √6, certified: the bracket's ends square to either side of 6.
+    let r = &merged[0].root;
+    let six = aeropoly::domain::int(6);
+    assert!(&r.lo * &r.lo < six && six < &r.hi * &r.hi);
+    assert_eq!(merged[0].multiplicity, 2);
     let cf = a.symbolic.characteristic.as_ref().unwrap();
     assert_eq!(
         cf.roots_text("qbar", &m.symbols),
@@ -193,9 +199,12 @@ fn cli_reports_critical_values_in_json_and_sweeps_and_maps() {
     assert_eq!(c["parameter"], "t");
     assert_eq!(c["kind"], "merge");
     assert_eq!(c["polynomial"], serde_json::json!(["5", "-60", "100"]));
-    assert_eq!(c["values"], serde_json::json!([0.1, 0.5]));
-    assert_eq!(c["qbar"], serde_json::json!([1.0, -1.0]));
-    assert!((c["angle_deg"][1].as_f64().unwrap() - 26.565).abs() < 1e-3);
+    assert_eq!(c["roots"][0]["exact"], "1/10");
+    assert_eq!(c["roots"][1]["exact"], "1/2");
+    assert_eq!(c["roots"][0]["merged"][0]["exact"], "1");
+    assert_eq!(c["roots"][1]["merged"][0]["exact"], "-1");
+    assert_eq!(c["roots"][1]["merged"][0]["multiplicity"], 2);
+    assert!((c["roots"][1]["angle_deg"].as_f64().unwrap() - 26.565).abs() < 1e-3);
     assert_eq!(v["critical"][1]["kind"], "leading");
     assert_eq!(v["critical"][2]["kind"], "constant");
     assert_eq!(

@@ -12,6 +12,7 @@ mod closed_form;
 pub mod diagnostics;
 mod equivalence;
 mod fast;
+mod merged;
 mod modes;
 mod params;
 mod stability;
@@ -26,6 +27,7 @@ pub use closed_form::{
     ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
 };
 pub use equivalence::{Difference, equivalence};
+pub use merged::{Merged, MergedRoot, merged_roots};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
@@ -93,7 +95,9 @@ pub struct CertifiedRoot {
 }
 
 impl CertifiedRoot {
-    fn from_real(r: &RealRoot) -> Self {
+    /// The certified root of an isolated [`RealRoot`], its value rounded
+    /// from the bracket's midpoint.
+    pub fn from_real(r: &RealRoot) -> Self {
         let value = match &r.exact {
             Some(x) => q_to_f64(x),
             None => q_to_f64(&((&r.lo + &r.hi) / Q::from_integer(2.into()))),

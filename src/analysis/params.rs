@@ -8,22 +8,20 @@
 //!   turns complex; divergence may appear or disappear). The discriminant is
 //!   (−1)^{n(n−1)/2} Res(Δ, ∂Δ/∂q̄)/cₙ, a polynomial in p
 //!   ([`crate::matrix::discriminant`]); the merged root is the common root of
-//!   Δ and ∂Δ/∂q̄ at that p, found exactly at a 120-bit rational approximation
-//!   of p (the real root of ∂Δ/∂q̄ where |Δ| is least);
+//!   Δ and ∂Δ/∂q̄ at that p, certified exactly by [`super::merged`] (or
+//!   reported as not certified);
 //! * **leading**: cₙ(p) = 0 — a root escapes to infinity;
 //! * **constant**: c₀(p) = 0 — a root passes through q̄ = 0.
 //!
 //! Each polynomial's real roots are certified by [`real_roots_with_precision`].
 
-use num_traits::Zero;
-
 use super::closed_form::{ClosedForm, closed_form};
+use super::merged::{Merged, merged_roots};
 use super::{Analysis, AnalysisOptions, CertifiedRoot, ParamPoly, to_param};
-use crate::algo::{real_roots, real_roots_with_precision};
+use crate::algo::real_roots_with_precision;
 use crate::domain::Q;
 use crate::matrix::discriminant;
 use crate::model::Model;
-use crate::numeric::q_to_f64;
 use crate::poly::{MPoly, UPoly};
 
 /// What happens at a critical parameter value.
@@ -62,9 +60,10 @@ impl CriticalKind {
 pub struct CriticalValue {
     /// The parameter value, certified.
     pub root: CertifiedRoot,
-    /// The q̄ of the root concerned (merged root; 0 for `constant`; `None`
-    /// for `leading` or when the merged root is not real).
-    pub qbar: Option<f64>,
+    /// For `merge`: the merged roots of Δ at this value, certified exactly
+    /// (or why not). `None` for the other kinds (`constant`: the root
+    /// concerned is q̄ = 0; `leading`: it escapes to infinity).
+    pub merged: Option<Merged>,
     /// atan(value) in degrees, when the parameter is declared a tangent.
     pub angle_deg: Option<f64>,
 }
@@ -99,19 +98,6 @@ fn in_parameter(c: &MPoly) -> Option<UPoly<Q>> {
     c.to_rational_upoly(1)
 }
 
-fn merged_root(delta: &ParamPoly, p: &Q) -> Option<f64> {
-    let d: UPoly<Q> = delta.map(|c| c.substitute(1, p).as_constant().unwrap_or_else(Q::zero));
-    let dd = d.derivative();
-    real_roots(&dd)
-        .iter()
-        .map(|r| r.midpoint())
-        .min_by(|a, b| {
-            let (fa, fb) = (q_to_f64(&d.eval(a)).abs(), q_to_f64(&d.eval(b)).abs());
-            fa.total_cmp(&fb)
-        })
-        .map(|r| q_to_f64(&r))
-}
-
 /// The critical polynomials of Δ in its single free parameter (variable 1).
 pub fn critical_values(delta: &ParamPoly, parameter: &str, angle: bool) -> Vec<Critical> {
     let Some(n) = delta.degree().filter(|&n| n >= 1) else {
@@ -133,15 +119,16 @@ pub fn critical_values(delta: &ParamPoly, parameter: &str, angle: bool) -> Vec<C
         } else {
             real_roots_with_precision(&poly, 120)
                 .iter()
-                .map(|r| {
+                .enumerate()
+                .map(|(i, r)| {
                     let root = CertifiedRoot::from_real(r);
-                    let qbar = match kind {
-                        CriticalKind::Merge => merged_root(delta, &r.midpoint()),
-                        CriticalKind::Leading => None,
-                        CriticalKind::Constant => Some(0.0),
-                    };
+                    let merged = (kind == CriticalKind::Merge).then(|| merged_roots(delta, &poly, i, r));
                     let angle_deg = angle.then(|| root.value.atan().to_degrees());
-                    CriticalValue { root, qbar, angle_deg }
+                    CriticalValue {
+                        root,
+                        merged,
+                        angle_deg,
+                    }
                 })
                 .collect()
         };

@@ -5,18 +5,10 @@
 
 use serde_json::{Map, Value, json};
 
-use super::{coefficient_strings, primitive};
-use crate::analysis::{Analysis, CertifiedRoot, NoDivergence};
+use super::{coefficient_strings, json_float as float, primitive, root_json, roots_json};
+use crate::analysis::{Analysis, NoDivergence};
 use crate::domain::format_rational;
 use crate::model::Model;
-
-fn root_value(r: &CertifiedRoot) -> Value {
-    json!(r.value)
-}
-
-fn float(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
 
 /// The JSON report of an analysis.
 pub fn report(model: &Model, a: &Analysis) -> Value {
@@ -70,11 +62,9 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
         m.insert("text".into(), json!(o.numerator.to_text(var, syms)));
         m.insert(
             "real_roots".into(),
-            o.real_roots
-                .as_ref()
-                .map_or(Value::Null, |rs| Value::Array(rs.iter().map(root_value).collect())),
+            o.real_roots.as_ref().map_or(Value::Null, |rs| roots_json(rs)),
         );
-        m.insert("reversal".into(), o.reversal.as_ref().map_or(Value::Null, root_value));
+        m.insert("reversal".into(), o.reversal.as_ref().map_or(Value::Null, root_json));
         outputs.insert(o.name.clone(), Value::Object(m));
     }
     out.insert("outputs".into(), Value::Object(outputs));
@@ -88,7 +78,7 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                         "outputs": c.outputs,
                         "coefficients": coefficient_strings(&c.poly, syms),
                         "text": c.poly.to_text(var, syms),
-                        "real_roots": c.real_roots.as_ref().map(|rs| rs.iter().map(root_value).collect::<Vec<_>>()),
+                        "real_roots": c.real_roots.as_ref().map(|rs| roots_json(rs)),
                     })
                 })
                 .collect(),
@@ -162,11 +152,14 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                 Ok(i) => {
                     let c = &r.real[i];
                     let mut m = Map::new();
+                    m.insert("value".into(), float(c.root.value));
                     m.insert("qbar".into(), float(c.root.value));
                     m.insert(
                         "bracket".into(),
                         json!([format_rational(&c.root.lo), format_rational(&c.root.hi)]),
                     );
+                    m.insert("exact".into(), json!(c.root.exact.as_ref().map(format_rational)));
+                    m.insert("multiplicity".into(), json!(c.root.multiplicity));
                     if let Some(mode) = &c.mode {
                         m.insert(
                             "mode".into(),

@@ -11,8 +11,9 @@ pub mod symbolic;
 pub mod text;
 
 use num_traits::Zero;
+use serde_json::{Value, json};
 
-use crate::analysis::ParamPoly;
+use crate::analysis::{CertifiedRoot, ParamPoly};
 use crate::domain::{Q, format_rational};
 use crate::poly::{MPoly, Symbols, UPoly};
 
@@ -46,4 +47,26 @@ pub fn poly_text(p: &ParamPoly, var: &str, symbols: &Symbols) -> String {
 /// A polynomial with rational coefficients as a [`ParamPoly`].
 pub fn param(p: &UPoly<Q>) -> ParamPoly {
     p.map(|c| MPoly::constant(c.clone()))
+}
+
+/// A float as a JSON number (`null` when not finite).
+pub fn json_float(x: f64) -> Value {
+    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
+}
+
+/// Every real root in the JSON report has this shape: `value` (rounded from
+/// the bracket), `bracket` `[lo, hi]` (exact rationals, lo = hi when exact),
+/// `exact` (the rational root or null) and `multiplicity`.
+pub fn root_json(r: &CertifiedRoot) -> Value {
+    json!({
+        "value": json_float(r.value),
+        "bracket": [format_rational(&r.lo), format_rational(&r.hi)],
+        "exact": r.exact.as_ref().map(format_rational),
+        "multiplicity": r.multiplicity,
+    })
+}
+
+/// A list of roots in the JSON shape of [`root_json`].
+pub fn roots_json(rs: &[CertifiedRoot]) -> Value {
+    Value::Array(rs.iter().map(root_json).collect())
 }

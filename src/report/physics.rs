@@ -7,13 +7,13 @@ use std::fmt::Write;
 
 use serde_json::{Value, json};
 
-use crate::analysis::Analysis;
-use crate::domain::int;
+use crate::analysis::{Analysis, CertifiedRoot};
+use crate::domain::{Q, int};
 use crate::model::Model;
-use crate::numeric::q_to_f64;
 use crate::physics::continuous::analytic_qbar;
 use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition};
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
+use crate::poly::UPoly;
 
 /// The divergence and reversal roots: (what, q̄).
 fn critical(a: &Analysis) -> Vec<(String, f64)> {
@@ -32,7 +32,8 @@ struct Physical {
     dimensional: Vec<(String, DimensionalRoot)>,
     condition_error: Option<String>,
     continuous: Option<(usize, f64, f64)>,
-    omega2_at_zero: Option<Vec<f64>>,
+    /// det(K(0) − ω²M) in ω² and its certified roots.
+    omega2_at_zero: Option<(UPoly<Q>, Vec<CertifiedRoot>)>,
 }
 
 fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
@@ -65,9 +66,11 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
         && model.free_symbols().is_empty()
     {
         let w = model.symbols.names().len();
-        p.omega2_at_zero = frequency_polynomial(&model.stiffness, m, w)
-            .and_then(|f| squared_frequencies(&f, w, &int(0)))
-            .map(|roots| roots.iter().map(|r| q_to_f64(&r.midpoint())).collect());
+        p.omega2_at_zero = frequency_polynomial(&model.stiffness, m, w).and_then(|f| {
+            let at_zero = f.substitute(0, &int(0)).to_rational_upoly(w)?;
+            let roots = squared_frequencies(&f, w, &int(0))?;
+            Some((at_zero, roots.iter().map(CertifiedRoot::from_real).collect()))
+        });
     }
     Some(p)
 }
@@ -114,8 +117,8 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             100.0 * (chain - exact) / exact
         );
     }
-    if let Some(w2) = &p.omega2_at_zero {
-        let list: Vec<String> = w2.iter().map(|x| format!("{x:.6}")).collect();
+    if let Some((_, w2)) = &p.omega2_at_zero {
+        let list: Vec<String> = w2.iter().map(super::text::root_text).collect();
         let _ = writeln!(
             s,
             "  squared natural frequencies at q̄ = 0: {} (ω(q̄): `aeropoly frequencies`)",
@@ -141,6 +144,7 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
         "continuous": p.continuous.map(|(n, chain, exact)| json!({
             "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact)
         })),
-        "omega2_at_zero": p.omega2_at_zero.map(|v| v.into_iter().map(f).collect::<Vec<_>>()),
+        "omega2_at_zero": p.omega2_at_zero.as_ref().map(|(_, rs)| super::roots_json(rs)),
+        "omega2_polynomial": p.omega2_at_zero.as_ref().map(|(f, _)| super::coefficient_strings(&super::param(f), &Default::default())),
     }))
 }

@@ -5,15 +5,33 @@ use std::fmt::Write;
 
 use serde_json::{Map, Value, json};
 
-use super::coefficient_strings;
-use super::text::fmt_f;
-use crate::analysis::{Analysis, ClosedForm, to_param};
-use crate::domain::format_rational;
+use super::text::{fmt_f, root_text};
+use super::{coefficient_strings, json_float as float, param, root_json};
+use crate::analysis::{Analysis, CertifiedRoot, ClosedForm, Merged, to_param};
 use crate::model::Model;
 use crate::poly::Symbols;
 
-fn float(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
+/// The merged roots at a critical value as a phrase: ", merged root q̄ = …".
+fn merged_text(merged: &Merged, var: &str) -> String {
+    match merged {
+        Merged::Roots(rs) if rs.is_empty() => ", the merged roots are not real".to_string(),
+        Merged::Roots(rs) => {
+            let list: Vec<String> = rs
+                .iter()
+                .map(|m| {
+                    let mut c = CertifiedRoot::from_real(&m.root);
+                    c.multiplicity = m.multiplicity;
+                    root_text(&c)
+                })
+                .collect();
+            format!(
+                ", merged root{} {var} = {}",
+                if rs.len() > 1 { "s" } else { "" },
+                list.join(", ")
+            )
+        }
+        Merged::Uncertified(why) => format!(", merged root not certified ({why})"),
+    }
 }
 
 fn closed_form_lines(o: &mut String, label: &str, cf: &ClosedForm, var: &str, syms: &Symbols) {
@@ -67,23 +85,12 @@ pub fn text(model: &Model, a: &Analysis) -> String {
                 let _ = writeln!(o, "    no real {p}");
             }
             for v in &c.values {
-                let exact = v
-                    .root
-                    .exact
-                    .as_ref()
-                    .filter(|x| !x.is_integer())
-                    .map(|x| format!(" (= {})", format_rational(x)))
-                    .unwrap_or_default();
                 let angle = v
                     .angle_deg
                     .map(|d| format!(", angle atan({p}) = {}°", fmt_f(d)))
                     .unwrap_or_default();
-                let q = match (c.kind, v.qbar) {
-                    (crate::analysis::CriticalKind::Merge, Some(q)) => format!(", merged root {var} = {}", fmt_f(q)),
-                    (crate::analysis::CriticalKind::Merge, None) => ", merged root not real".to_string(),
-                    _ => String::new(),
-                };
-                let _ = writeln!(o, "    {p} = {}{exact}{angle}{q}", fmt_f(v.root.value));
+                let q = v.merged.as_ref().map(|m| merged_text(m, var)).unwrap_or_default();
+                let _ = writeln!(o, "    {p} = {}{angle}{q}", root_text(&v.root));
             }
             if let Some(cf) = &c.closed_form
                 && c.polynomial.degree() == Some(2)
@@ -145,33 +152,39 @@ pub fn json(model: &Model, a: &Analysis) -> (Value, Value) {
                     .map_or(Value::Null, |cf| json!(cf.factorization.to_text(&c.parameter, &psyms))),
             );
             m.insert(
-                "values".into(),
-                Value::Array(c.values.iter().map(|v| float(v.root.value)).collect()),
-            );
-            m.insert(
-                "brackets".into(),
+                "roots".into(),
                 Value::Array(
                     c.values
                         .iter()
-                        .map(|v| json!([format_rational(&v.root.lo), format_rational(&v.root.hi)]))
+                        .map(|v| {
+                            let mut r = root_json(&v.root);
+                            let (merged, note) = match &v.merged {
+                                None => (Value::Null, Value::Null),
+                                Some(Merged::Roots(rs)) => (
+                                    Value::Array(
+                                        rs.iter()
+                                            .map(|m| {
+                                                let mut c = CertifiedRoot::from_real(&m.root);
+                                                c.multiplicity = m.multiplicity;
+                                                let mut j = root_json(&c);
+                                                j["polynomial"] =
+                                                    json!(coefficient_strings(&param(&m.polynomial), &psyms));
+                                                j
+                                            })
+                                            .collect(),
+                                    ),
+                                    Value::Null,
+                                ),
+                                Some(Merged::Uncertified(why)) => (Value::Null, json!(why)),
+                            };
+                            r["merged"] = merged;
+                            r["merged_note"] = note;
+                            r["angle_deg"] = v.angle_deg.map_or(Value::Null, float);
+                            r
+                        })
                         .collect(),
                 ),
             );
-            m.insert(
-                "qbar".into(),
-                Value::Array(c.values.iter().map(|v| v.qbar.map_or(Value::Null, float)).collect()),
-            );
-            if c.values.iter().any(|v| v.angle_deg.is_some()) {
-                m.insert(
-                    "angle_deg".into(),
-                    Value::Array(
-                        c.values
-                            .iter()
-                            .map(|v| v.angle_deg.map_or(Value::Null, float))
-                            .collect(),
-                    ),
-                );
-            }
             Value::Object(m)
         })
         .collect();

@@ -73,11 +73,37 @@ pub fn fmt_f(x: f64) -> String {
     }
 }
 
+/// A root as the text report lists it: the value, its exact form when
+/// rational (else the width of its certified rational bracket), and its
+/// multiplicity when above one — `0.1562903753 (±1.4e-18)`, `7/8 (double)`.
+pub fn root_text(r: &CertifiedRoot) -> String {
+    let mut notes = Vec::new();
+    match &r.exact {
+        Some(x) if !x.is_integer() => notes.push(format!("= {}", format_rational(x))),
+        Some(_) => {}
+        None => notes.push(format!(
+            "bracket width {:.1e}",
+            crate::numeric::q_to_f64(&(&r.hi - &r.lo))
+        )),
+    }
+    match r.multiplicity {
+        1 => {}
+        2 => notes.push("double".into()),
+        3 => notes.push("triple".into()),
+        m => notes.push(format!("multiplicity {m}")),
+    }
+    if notes.is_empty() {
+        fmt_f(r.value)
+    } else {
+        format!("{} ({})", fmt_f(r.value), notes.join(", "))
+    }
+}
+
 fn roots_list(rs: &[CertifiedRoot]) -> String {
     if rs.is_empty() {
         "none".into()
     } else {
-        rs.iter().map(value).collect::<Vec<_>>().join(", ")
+        rs.iter().map(root_text).collect::<Vec<_>>().join(", ")
     }
 }
 
@@ -276,7 +302,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
             let _ = writeln!(o, "  real roots of N: {}", roots_list(rs));
             match &out.reversal {
                 Some(r) => {
-                    let _ = writeln!(o, "  reversal: {var}_R = {}", value(r));
+                    let _ = writeln!(o, "  reversal: {var}_R = {}", root_text(r));
                 }
                 None => {
                     let _ = writeln!(o, "  reversal: none (N has no positive root)");
