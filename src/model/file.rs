@@ -981,6 +981,21 @@ impl Loader<'_> {
         })
     }
 
+    /// A printed number given as any TOML item: a table or array is a located error.
+    fn printed_item(&self, item: &Item, entry: &str) -> Result<PrintedNumber, ModelError> {
+        match item {
+            Item::Value(v) => self.printed(v, entry),
+            other => Err(self.err(
+                ModelErrorKind::WrongType {
+                    expected: "a number",
+                    found: type_name(other),
+                },
+                entry,
+                other.span(),
+            )),
+        }
+    }
+
     fn printed(&self, v: &Value, entry: &str) -> Result<PrintedNumber, ModelError> {
         let text = match v {
             Value::Integer(_) | Value::Float(_) => v.span().map(|s| self.src[s].trim().to_string()).unwrap_or_default(),
@@ -997,8 +1012,10 @@ impl Loader<'_> {
             }
         };
         let value = parse_rational(&text).map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))?;
-        let mantissa = text.split(['e', 'E']).next().unwrap_or("");
-        let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len() as u32);
+        let (mantissa, exponent) = text.split_once(['e', 'E']).unwrap_or((&text, "0"));
+        let fraction = mantissa.split_once('.').map_or(0, |(_, f)| f.len() as i64);
+        let exponent: i64 = exponent.trim_start_matches('+').parse().unwrap_or(0);
+        let decimals = (fraction - exponent).clamp(-10_000, 10_000) as i32;
         Ok(PrintedNumber { text, value, decimals })
     }
 
@@ -1034,8 +1051,8 @@ impl Loader<'_> {
                     .collect::<Result<_, _>>()?,
             );
         }
-        if let Some(Item::Value(v)) = table.get("divergence") {
-            e.divergence = Some(self.printed(v, "expected.divergence")?);
+        if let Some(v) = table.get("divergence") {
+            e.divergence = Some(self.printed_item(v, "expected.divergence")?);
         }
         if let Some(o) = table.get("outputs") {
             let t = self.table(o, "expected.outputs")?;
@@ -1058,10 +1075,10 @@ impl Loader<'_> {
                     .get("numerator")
                     .map(|x| self.printed_poly(x, &format!("{entry}.numerator"), scope))
                     .transpose()?;
-                let reversal = match st.get("reversal") {
-                    Some(Item::Value(v)) => Some(self.printed(v, &format!("{entry}.reversal"))?),
-                    _ => None,
-                };
+                let reversal = st
+                    .get("reversal")
+                    .map(|v| self.printed_item(v, &format!("{entry}.reversal")))
+                    .transpose()?;
                 e.outputs.push(ExpectedOutput {
                     name: name.to_string(),
                     numerator,

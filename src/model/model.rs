@@ -47,8 +47,9 @@ pub struct PrintedNumber {
     pub text: String,
     /// Its exact value.
     pub value: Q,
-    /// Decimal places printed (0 for an integer).
-    pub decimals: u32,
+    /// Decimal places printed (0 for an integer; `1.5e-3` has 4, `2e3` has −3):
+    /// the tolerance is 10^(−decimals).
+    pub decimals: i32,
 }
 
 /// Printed reference results the analysis is checked against (`[expected]`);
