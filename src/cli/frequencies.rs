@@ -26,10 +26,21 @@ pub struct FrequenciesArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = PhysFormat::Text)]
     format: PhysFormat,
+    /// Stop with an error (exit 2) if the work takes longer than this many seconds.
+    #[arg(long, value_name = "SECONDS", value_parser = super::guard::parse_seconds)]
+    timeout: Option<f64>,
 }
 
 /// Runs `frequencies`.
 pub fn run(args: FrequenciesArgs) -> Result<String, InputError> {
+    let limits = super::guard::Limits {
+        timeout: args.timeout,
+        max_dofs: None,
+    };
+    limits.run(move || frequencies(args))
+}
+
+fn frequencies(args: FrequenciesArgs) -> Result<String, InputError> {
     let model = args.model.load()?;
     let Some(mass) = model.mass.clone() else {
         return Err(InputError("the model has no mass matrix (`mass = [[...]]`)".into()));

@@ -24,7 +24,8 @@ pub struct Limits {
     pub max_dofs: Option<u64>,
 }
 
-fn parse_seconds(s: &str) -> Result<f64, String> {
+/// Parses `--timeout SECONDS` (a positive finite number).
+pub fn parse_seconds(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
         Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
         _ => Err(format!("`{s}` is not a positive number of seconds")),

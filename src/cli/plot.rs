@@ -10,8 +10,8 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use super::{InputError, describe, parse_binding, read_source};
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::Q;
-use aeropoly::model::{LoadOptions, parse_model};
-use aeropoly::plot::{PlotError, determinant_chart, effectiveness_chart, locus_chart};
+use aeropoly::model::parse_model;
+use aeropoly::plot::{PlotError, default_range, determinant_chart, effectiveness_chart, locus_chart, relevant_roots};
 
 /// Arguments of `plot`.
 #[derive(clap::Args)]
@@ -25,18 +25,20 @@ pub struct PlotArgs {
     /// What to draw.
     #[arg(long, value_enum, default_value_t = What::Det)]
     pub what: What,
-    /// The range of the model variable (q̄), LO..HI.
-    #[arg(long, value_name = "LO..HI", default_value = "0..8", value_parser = parse_range, allow_hyphen_values = true)]
-    pub range: (f64, f64),
+    /// The range of the model variable (q̄), LO..HI (default: from the roots that
+    /// matter for the plot — all real roots of Δ, or the divergence and reversals
+    /// for effectiveness — or 0..8 for the locus).
+    #[arg(long, value_name = "LO..HI", value_parser = parse_range, allow_hyphen_values = true)]
+    pub range: Option<(f64, f64)>,
     /// For the locus: the free symbol or parameter to sweep (default: the only free symbol).
     #[arg(long, value_name = "NAME")]
     pub param: Option<String>,
     /// For the locus: the parameter's range, LO..HI.
     #[arg(long, value_name = "LO..HI", default_value = "-5..5", value_parser = parse_range, allow_hyphen_values = true)]
     pub param_range: (f64, f64),
-    /// For the locus: number of steps across the parameter range.
-    #[arg(long, default_value_t = 200)]
-    pub steps: usize,
+    /// For the locus: number of steps across the parameter range (1 to 10000).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u64).range(1..=aeropoly::plot::MAX_LOCUS_STEPS as u64))]
+    pub steps: u64,
     /// Bind a parameter or free symbol to an exact value (decimal or fraction).
     #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_binding)]
     pub set: Vec<(String, Q)>,
@@ -46,6 +48,9 @@ pub struct PlotArgs {
     /// No progress bar.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Time and size limits.
+    #[command(flatten)]
+    pub limits: super::guard::Limits,
 }
 
 /// The kinds of plot.
@@ -73,6 +78,7 @@ pub fn parse_range(s: &str) -> Result<(f64, f64), String> {
     if lo >= hi {
         return Err(format!("the range {s} is empty: LO must be below HI"));
     }
+    aeropoly::plot::check_range((lo, hi)).map_err(|e| e.to_string())?;
     Ok((lo, hi))
 }
 
@@ -111,21 +117,24 @@ fn plot_error(e: PlotError) -> InputError {
 
 /// Runs `plot`, returning the SVG (or an empty string once written to `--output`).
 pub fn run(args: PlotArgs) -> Result<String, InputError> {
+    let limits = args.limits.clone();
+    limits.run(move || draw(args))
+}
+
+fn draw(args: PlotArgs) -> Result<String, InputError> {
     let (origin, source) = read_source(args.file.as_deref(), args.example.as_deref())?;
-    let options = LoadOptions {
-        overrides: args.set.clone(),
-        ..Default::default()
-    };
+    let options = args.limits.load_options(args.set.clone());
+    let steps = usize::try_from(args.steps).unwrap_or(usize::MAX);
     let chart = match args.what {
         What::Locus => {
-            let bar = progress_bar(args.steps as u64 + 1, args.quiet, "root locus");
+            let bar = progress_bar(args.steps + 1, args.quiet, "root locus");
             let chart = locus_chart(
                 &source,
                 &options,
                 args.param.as_deref(),
                 args.param_range,
-                args.range,
-                args.steps,
+                args.range.unwrap_or((0.0, 8.0)),
+                steps,
                 &mut |done, _| bar.set_position(done as u64),
             );
             bar.finish_and_clear();
@@ -139,9 +148,14 @@ pub fn run(args: PlotArgs) -> Result<String, InputError> {
         what => {
             let model = parse_model(&source, &options).map_err(|e| InputError(describe(&origin, &e)))?;
             let a = analyze(&model, &AnalysisOptions::default());
-            match what {
-                What::Det => determinant_chart(&model, &a, args.range),
-                _ => effectiveness_chart(&model, &a, args.range),
+            let determinant = matches!(what, What::Det);
+            let range = args
+                .range
+                .unwrap_or_else(|| default_range(&relevant_roots(&a, determinant)));
+            if determinant {
+                determinant_chart(&model, &a, range)
+            } else {
+                effectiveness_chart(&model, &a, range)
             }
             .map_err(plot_error)?
         }

@@ -12,7 +12,7 @@ use serde_json::{Value, json};
 use super::{InputError, load_source, parse_binding};
 use aeropoly::analysis::sweep::{SweepPoint, Sweeper, linspace};
 use aeropoly::domain::{Q, parse_rational};
-use aeropoly::model::{LoadOptions, Model};
+use aeropoly::model::Model;
 
 /// Parses `NAME=FROM..TO` with exact decimal or fraction ends.
 pub fn parse_range(s: &str) -> Result<(String, Q, Q), String> {
@@ -70,6 +70,9 @@ pub struct SweepArgs {
     /// The parameter is the tangent of an angle: also print atan in degrees.
     #[arg(long, value_name = "NAME")]
     pub angle_of: Option<String>,
+    /// Time and size limits.
+    #[command(flatten)]
+    pub limits: super::guard::Limits,
 }
 
 /// Arguments of `map`.
@@ -99,6 +102,9 @@ pub struct MapArgs {
     /// Use the exact (certified) path at every point.
     #[arg(long)]
     pub exact: bool,
+    /// Time and size limits.
+    #[command(flatten)]
+    pub limits: super::guard::Limits,
 }
 
 /// Loads the model and checks that exactly `names` are left free; returns
@@ -108,11 +114,9 @@ fn load(
     example: Option<&str>,
     set: &[(String, Q)],
     names: &[&str],
+    limits: &super::guard::Limits,
 ) -> Result<(Model, Vec<usize>), InputError> {
-    let options = LoadOptions {
-        overrides: set.to_vec(),
-        ..Default::default()
-    };
+    let options = limits.load_options(set.to_vec());
     let model = load_source(file, example, &options)?;
     let free = model.free_symbols();
     let mut pos = Vec::new();
@@ -168,10 +172,21 @@ fn join_roots(p: &SweepPoint) -> (String, String) {
 
 /// Runs `sweep`, returning the table.
 pub fn run(args: SweepArgs) -> Result<String, InputError> {
+    let limits = args.limits.clone();
+    limits.run(move || sweep(args))
+}
+
+fn sweep(args: SweepArgs) -> Result<String, InputError> {
     let started = Instant::now();
     let (name, from, to) = &args.param;
     check_count(args.steps)?;
-    let (model, _) = load(args.file.as_deref(), args.example.as_deref(), &args.set, &[name])?;
+    let (model, _) = load(
+        args.file.as_deref(),
+        args.example.as_deref(),
+        &args.set,
+        &[name],
+        &args.limits,
+    )?;
     let sweeper = Sweeper::new(&model, args.exact);
     let points: Vec<Vec<Q>> = linspace(from, to, args.steps).into_iter().map(|v| vec![v]).collect();
     let results = sweeper.run(&points);
@@ -299,6 +314,11 @@ pub fn run(args: SweepArgs) -> Result<String, InputError> {
 
 /// Runs `map`, returning CSV `x,y,divergence,path`.
 pub fn run_map(args: MapArgs) -> Result<String, InputError> {
+    let limits = args.limits.clone();
+    limits.run(move || map(args))
+}
+
+fn map(args: MapArgs) -> Result<String, InputError> {
     let (xn, x0, x1) = &args.x;
     let (yn, y0, y1) = &args.y;
     if xn == yn {
@@ -306,7 +326,13 @@ pub fn run_map(args: MapArgs) -> Result<String, InputError> {
     }
     let ny = args.steps_y.unwrap_or(args.steps);
     check_count(args.steps.saturating_mul(ny))?;
-    let (model, pos) = load(args.file.as_deref(), args.example.as_deref(), &args.set, &[xn, yn])?;
+    let (model, pos) = load(
+        args.file.as_deref(),
+        args.example.as_deref(),
+        &args.set,
+        &[xn, yn],
+        &args.limits,
+    )?;
     let sweeper = Sweeper::new(&model, args.exact);
     let (xs, ys) = (linspace(x0, x1, args.steps), linspace(y0, y1, ny));
     let mut points = Vec::with_capacity(xs.len() * ys.len());

@@ -33,8 +33,13 @@ pub enum PlotError {
     #[error("{0}")]
     Parameter(String),
     /// A bad range.
-    #[error("the range {0}..{1} is empty: give LO..HI with LO < HI")]
+    #[error(
+        "the range {0:?}..{1:?} cannot be drawn: give LO..HI with LO < HI, |LO|, |HI| ≤ 1e15 and HI − LO ≥ 1e-12·max(|LO|, |HI|, 1e-88)"
+    )]
     Range(f64, f64),
+    /// Too many or too few locus steps.
+    #[error("--steps {0} is out of range: give 1 to {MAX_LOCUS_STEPS}")]
+    Steps(usize),
     /// The model text itself does not load.
     #[error("{0}")]
     Model(Box<ModelError>),
@@ -52,6 +57,12 @@ pub enum PlotError {
 
 /// Number of sample points along q̄ for the curves.
 const SAMPLES: usize = 800;
+
+/// The most parameter values a locus may sample (each is a full analysis).
+pub const MAX_LOCUS_STEPS: usize = 10_000;
+
+/// The largest |end| of a plot range.
+const MAX_RANGE_END: f64 = 1e15;
 
 const ENTRY: &str = "#d62728";
 const EXIT: &str = "#2ca02c";
@@ -76,12 +87,45 @@ fn eval(p: &ParamPoly, x: f64) -> f64 {
     })
 }
 
-fn check_range(r: (f64, f64)) -> Result<(), PlotError> {
-    if r.0 < r.1 && r.0.is_finite() && r.1.is_finite() {
+/// A range a chart can be drawn over: finite, ordered, ends at most 1e15 in
+/// size and a span that `f64` ticks and samples can resolve (so 0..5e-324,
+/// whose tick step underflows, is refused).
+pub fn check_range(r: (f64, f64)) -> Result<(), PlotError> {
+    let scale = r.0.abs().max(r.1.abs()).max(1e-88);
+    let drawable =
+        r.0.is_finite() && r.1.is_finite() && r.0 < r.1 && scale <= MAX_RANGE_END && r.1 - r.0 >= 1e-12 * scale;
+    if drawable {
         Ok(())
     } else {
         Err(PlotError::Range(r.0, r.1))
     }
+}
+
+/// The q̄ range a chart is drawn over when none is given: from 0 (or a little
+/// below the lowest point that matters, when it is negative) to a quarter past
+/// the highest. `points` are the roots that matter for the chart: every real
+/// root of Δ for the determinant, the divergence and the reversals for
+/// effectiveness. With none, 0..8.
+pub fn default_range(points: &[f64]) -> (f64, f64) {
+    let finite: Vec<f64> = points.iter().copied().filter(|x| x.is_finite()).collect();
+    if finite.is_empty() {
+        return (0.0, 8.0);
+    }
+    let lo = finite.iter().copied().fold(0.0_f64, f64::min);
+    let hi = finite.iter().copied().fold(0.0_f64, f64::max);
+    let span = if hi - lo > 0.0 { hi - lo } else { lo.abs().max(1.0) };
+    let range = (if lo < 0.0 { lo - 0.25 * span } else { 0.0 }, hi + 0.25 * span);
+    if check_range(range).is_ok() { range } else { (0.0, 8.0) }
+}
+
+/// The roots that matter for a chart of `what`: every real root of Δ
+/// (`determinant`), or the divergence and the positive output reversals.
+pub fn relevant_roots(a: &Analysis, determinant: bool) -> Vec<f64> {
+    let Some(r) = &a.roots else { return Vec::new() };
+    if determinant {
+        return r.real.iter().map(|c| c.root.value).collect();
+    }
+    a.critical_pressures().into_iter().map(|(_, q)| q).collect()
 }
 
 fn numeric_roots<'a>(model: &Model, a: &'a Analysis) -> Result<&'a crate::analysis::RootAnalysis, PlotError> {
@@ -331,6 +375,9 @@ pub fn locus_chart(
 ) -> Result<Chart, PlotError> {
     check_range(p_range)?;
     check_range(q_range)?;
+    if steps == 0 || steps > MAX_LOCUS_STEPS {
+        return Err(PlotError::Steps(steps));
+    }
     let base = parse_model(source, options).map_err(|e| PlotError::Model(Box::new(e)))?;
     let name = match name {
         Some(n) => n.to_string(),

@@ -158,9 +158,13 @@ pub fn ticks(lo: f64, hi: f64, target: usize) -> Vec<f64> {
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    (first..=last).map(|i| i as f64 * step).collect()
+    // A step that underflows or a span of more ticks than can be drawn
+    // (ranges are checked before drawing; this keeps the function total).
+    let (first, last) = ((lo / step).ceil(), (hi / step).floor());
+    if !(step > 0.0 && step.is_finite() && first.is_finite() && last.is_finite()) || last - first > 1000.0 {
+        return vec![lo, hi];
+    }
+    (first as i64..=last as i64).map(|i| i as f64 * step).collect()
 }
 
 /// A tick label: no trailing zeros, no `-0`.
@@ -503,6 +507,8 @@ mod tests {
         assert_eq!(labels, vec!["-0.2", "0", "0.2", "0.4", "0.6", "0.8", "1"]);
         assert_eq!(tick_label(0.6000000000000001), "0.6");
         assert_eq!(tick_label(-0.0), "0");
+        // A span whose step underflows gives the ends, not an allocation failure.
+        assert_eq!(ticks(0.0, 5e-324, 8), vec![0.0, 5e-324]);
     }
 
     #[test]

@@ -1,0 +1,183 @@
+//! No input reaches a panic: ranges, steps and sizes are checked on every
+//! subcommand (exit 2 with a message naming the flag), long-running
+//! subcommands take `--timeout`, and plot ranges default to the roots that
+//! matter.
+
+mod common;
+
+use aeropoly::analysis::{AnalysisOptions, analyze};
+use aeropoly::plot::{check_range, default_range, relevant_roots};
+use common::{aeropoly, load_example, stderr};
+
+fn refused(args: &[&str], mentions: &str) {
+    let o = aeropoly(args);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains(mentions), "{args:?}: {e}");
+    assert!(!e.contains("internal error"), "{args:?}: {e}");
+}
+
+#[test]
+fn hostile_plot_ranges_and_steps_exit_2() {
+    refused(&["plot", "--example", "two_segment", "--range", "0..5e-324"], "--range");
+    refused(&["plot", "--example", "two_segment", "--range", "0..1e300"], "--range");
+    refused(
+        &["plot", "--example", "two_segment", "--range", "-1e-300..1e-300"],
+        "--range",
+    );
+    refused(
+        &[
+            "plot",
+            "--example",
+            "twist_feedback",
+            "--what",
+            "locus",
+            "--param-range",
+            "0..5e-324",
+        ],
+        "--param-range",
+    );
+    refused(
+        &["plot", "--example", "twist_feedback", "--what", "locus", "--steps", "0"],
+        "--steps",
+    );
+    refused(
+        &[
+            "plot",
+            "--example",
+            "twist_feedback",
+            "--what",
+            "locus",
+            "--steps",
+            "100000000",
+        ],
+        "--steps",
+    );
+    refused(
+        &[
+            "sweep",
+            "--example",
+            "twist_feedback",
+            "--param",
+            "k=0..1",
+            "--steps",
+            "0",
+        ],
+        "number of points",
+    );
+    refused(
+        &[
+            "map",
+            "--example",
+            "bar_three_springs",
+            "--x",
+            "a=0..1",
+            "--y",
+            "b=0..1",
+            "--steps",
+            "100000",
+        ],
+        "number of points",
+    );
+    refused(
+        &["frequencies", "--example", "typical_section_dynamics", "--steps", "0"],
+        "--steps",
+    );
+    for sub in [
+        &["sweep", "--example", "twist_feedback", "--param", "k=0..1"][..],
+        &["plot", "--example", "two_segment"],
+        &["frequencies", "--example", "typical_section_dynamics"],
+    ] {
+        let mut args = sub.to_vec();
+        args.extend(["--timeout", "0"]);
+        refused(&args, "--timeout");
+    }
+}
+
+#[test]
+fn long_running_subcommands_take_a_timeout() {
+    for args in [
+        &[
+            "sweep",
+            "--example",
+            "twist_feedback",
+            "--param",
+            "k=-2..1",
+            "--steps",
+            "3",
+            "--timeout",
+            "60",
+        ][..],
+        &[
+            "map",
+            "--example",
+            "bar_three_springs",
+            "--x",
+            "a=0..1",
+            "--y",
+            "b=0..1",
+            "--steps",
+            "2",
+            "--set",
+            "K=1",
+            "--set",
+            "d=1/4",
+            "--set",
+            "S=1",
+            "--set",
+            "C=1",
+            "--timeout",
+            "60",
+        ],
+        &["plot", "--example", "two_segment", "--timeout", "60"],
+        &[
+            "plot",
+            "--example",
+            "twist_feedback",
+            "--what",
+            "locus",
+            "--steps",
+            "4",
+            "--timeout",
+            "60",
+        ],
+        &[
+            "frequencies",
+            "--example",
+            "typical_section_dynamics",
+            "--timeout",
+            "60",
+        ],
+        &["analyze", "--example", "two_segment", "--timeout", "60"],
+    ] {
+        let o = aeropoly(args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn ranges_are_checked_in_the_library_too() {
+    assert!(check_range((0.0, 5e-324)).is_err());
+    assert!(check_range((0.0, f64::INFINITY)).is_err());
+    assert!(check_range((1.0, 1.0)).is_err());
+    assert!(check_range((0.0, 1e-6)).is_ok());
+    assert!(check_range((-3.0, 8.0)).is_ok());
+}
+
+#[test]
+fn plot_ranges_come_from_the_roots_that_matter() {
+    // Default model: reversals 0.156…, divergence 0.382; the effectiveness
+    // plot no longer runs to 8.
+    let m = load_example("two_segment_aileron", &[]);
+    let a = analyze(&m, &AnalysisOptions::default());
+    let (lo, hi) = default_range(&relevant_roots(&a, false));
+    assert_eq!(lo, 0.0);
+    assert!((0.38..0.6).contains(&hi), "{hi}");
+    // The determinant plot covers every root of Δ = q̄² − 3q̄ + 1 (2.618).
+    let (_, hi) = default_range(&relevant_roots(&a, true));
+    assert!((2.618..3.5).contains(&hi), "{hi}");
+    // Negative roots are shown with room below them.
+    let (lo, hi) = default_range(&[-2.0, 1.0]);
+    assert!(lo < -2.0 && hi > 1.0);
+    assert_eq!(default_range(&[]), (0.0, 8.0));
+}
