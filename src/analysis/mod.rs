@@ -345,6 +345,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     let start = Instant::now();
     let n = model.size();
     let mut warnings = Vec::new();
+    warnings.extend(model.notes.iter().cloned());
     let free = !model.free_symbols().is_empty();
     let k_numeric: Option<Matrix<UPoly<Q>>> = if free {
         None

@@ -23,6 +23,32 @@ use thiserror::Error;
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::poly::MPoly;
 
+/// Names people write for the model variable; used in a model that calls
+/// it something else, the error names the model's variable.
+const VARIABLE_SPELLINGS: &[&str] = &["qbar", "q_bar", "qb", "q", "Q", "lambda", "λ", "x"];
+
+/// The digits of π used for the constant `pi` (error below 10⁻²⁰).
+pub const PI_DIGITS: &str = "3.14159265358979323846";
+
+/// Whether `name` is the constant π (`pi` or `π`) when no model name shadows it.
+pub fn is_pi(name: &str) -> bool {
+    name == "pi" || name == "π"
+}
+
+/// π as the exact rational 314159265358979323846/10²⁰, within 10⁻²⁰ of π.
+pub fn pi() -> Q {
+    parse_rational(PI_DIGITS).expect("a decimal")
+}
+
+/// Whether the expression uses the constant π (an identifier `pi` or `π` that
+/// `scope` does not bind), so that the report can state its rational value.
+pub fn uses_pi(src: &str, scope: &dyn Scope) -> bool {
+    tokenize(src).is_ok_and(|toks| {
+        toks.iter()
+            .any(|(t, _)| matches!(t, Tok::Ident(n) if is_pi(n) && scope.resolve(n).is_none()))
+    })
+}
+
 /// Largest exponent accepted after `^`.
 pub const MAX_EXPONENT: u32 = 1000;
 /// Longest expression accepted, in bytes.
@@ -96,6 +122,17 @@ pub enum ExprErrorKind {
         name: String,
         /// The closest known name, if any is close.
         suggestion: Option<String>,
+    },
+    /// A usual name of the dynamic-pressure variable, in a model whose
+    /// variable is named otherwise (`variable = "q"`, entry `1 - qbar`).
+    #[error(
+        "unknown symbol `{name}`: this model's variable is named `{variable}` (set by `variable = ...`); write `{variable}`"
+    )]
+    NotTheVariable {
+        /// The name as written.
+        name: String,
+        /// The model's variable.
+        variable: String,
     },
     /// `NaN`, `inf`, `infinity` written as a word: not a number the model can hold.
     #[error("`{0}` is not a finite number (model entries are exact rationals)")]
@@ -229,10 +266,13 @@ fn tokenize(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
             out.push((Tok::Num(src[start..i].to_string()), start..i));
             continue;
         }
-        if c.is_ascii_alphabetic() || c == b'_' {
-            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
-                i += 1;
-            }
+        let first = src[start..].chars().next().unwrap_or('?');
+        if first.is_alphabetic() || first == '_' {
+            // Identifiers are Unicode letters, digits and `_` (θ1, α_0, π).
+            i = src[start..]
+                .char_indices()
+                .find(|&(_, ch)| !(ch.is_alphanumeric() || ch == '_'))
+                .map_or(src.len(), |(off, _)| start + off);
             out.push((Tok::Ident(src[start..i].to_string()), start..i));
             continue;
         }
@@ -430,8 +470,18 @@ impl Parser<'_> {
                     None if ["nan", "inf", "infinity"].contains(&name.to_ascii_lowercase().as_str()) => {
                         return self.err(ExprErrorKind::NotFinite(name), span);
                     }
+                    None if is_pi(&name) => MPoly::constant(pi()),
                     None => {
-                        let suggestion = closest(&name, &self.scope.known_names());
+                        let known = self.scope.known_names();
+                        let variable = known
+                            .iter()
+                            .find(|k| self.scope.resolve(k) == Some(Binding::Var(0)))
+                            .filter(|v| **v != name && VARIABLE_SPELLINGS.contains(&name.as_str()));
+                        if let Some(variable) = variable {
+                            let variable = variable.clone();
+                            return self.err(ExprErrorKind::NotTheVariable { name, variable }, span);
+                        }
+                        let suggestion = closest(&name, &known);
                         return self.err(ExprErrorKind::UnknownSymbol { name, suggestion }, span);
                     }
                 }
@@ -584,6 +634,47 @@ mod tests {
 
     fn kind(s: &str) -> ExprErrorKind {
         parse(s).unwrap_err().kind
+    }
+
+    #[test]
+    fn pi_is_an_exact_rational_constant() {
+        assert_eq!(parse("pi").unwrap(), MPoly::constant(pi()));
+        assert_eq!(parse("-0.18*π").unwrap(), MPoly::constant(pi() * rat(-18, 100)));
+        let err = pi() - rat(314_159_265_358_979, 100_000_000_000_000);
+        assert!(
+            err > Q::zero() && err < rat(1, 1_000_000_000_000_00),
+            "π − 3.14159265358979 = {err}"
+        );
+        assert!(uses_pi("1 - 0.18*pi*qbar", &S));
+        assert!(!uses_pi("1 - qbar", &S));
+    }
+
+    #[test]
+    fn unicode_letters_make_identifiers() {
+        struct Greek;
+        impl Scope for Greek {
+            fn resolve(&self, n: &str) -> Option<Binding> {
+                match n {
+                    "q" => Some(Binding::Var(0)),
+                    "θ1" => Some(Binding::Var(1)),
+                    _ => None,
+                }
+            }
+            fn known_names(&self) -> Vec<String> {
+                vec!["q".into(), "θ1".into()]
+            }
+        }
+        assert_eq!(parse_expression("2*θ1", &Greek).unwrap(), MPoly::var(1).scale(&int(2)));
+        // The model's variable is `q`: `qbar` gets a hint naming it.
+        let e = parse_expression("1 - qbar", &Greek).unwrap_err();
+        assert_eq!(
+            e.kind,
+            ExprErrorKind::NotTheVariable {
+                name: "qbar".into(),
+                variable: "q".into()
+            }
+        );
+        assert_eq!(e.span, 4..8);
     }
 
     #[test]

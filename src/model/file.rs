@@ -12,7 +12,7 @@ use std::ops::Range;
 use thiserror::Error;
 use toml_edit::{Item, TableLike, Value};
 
-use super::expr::{Binding, ExprError, ExprErrorKind, Scope, closest, parse_expression};
+use super::expr::{Binding, ExprError, ExprErrorKind, PI_DIGITS, Scope, closest, parse_expression, uses_pi};
 use super::model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::matrix::Matrix;
@@ -107,6 +107,11 @@ pub enum ModelErrorKind {
     /// A name that is not an identifier.
     #[error("`{0}` is not a valid name (letters, digits and `_`, starting with a letter or `_`)")]
     InvalidName(String),
+    /// `stiffness` and `structural`/`aerodynamic` in one table.
+    #[error(
+        "`stiffness` and `{0}` describe the same matrix: give K either as `stiffness` or as `structural`/`aerodynamic` (K = K_S − q̄·K_A), not both in one table"
+    )]
+    BothForms(&'static str),
     /// A name used twice.
     #[error("the name `{name}` is already used as {previous}")]
     DuplicateName {
@@ -259,6 +264,7 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         } else {
             options.max_dofs
         },
+        uses_pi: std::cell::Cell::new(false),
     }
     .load(top, &options.overrides)?;
     model.reference = super::reference::parse_reference(top, src)?;
@@ -287,6 +293,8 @@ type NamedSpan = (String, Option<Range<usize>>);
 struct Loader<'s> {
     src: &'s str,
     max_dofs: usize,
+    /// Set when an expression used the constant π.
+    uses_pi: std::cell::Cell<bool>,
 }
 
 /// Where names resolve while reading one kind of expression.
@@ -312,10 +320,10 @@ fn type_name(item: &Item) -> String {
     }
 }
 
+/// Unicode letters, digits and `_`, starting with a letter or `_` (`θ1`).
 fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_') && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 impl Loader<'_> {
@@ -325,6 +333,42 @@ impl Loader<'_> {
             entry: entry.into(),
             location: span.map(|s| Location::of_offset(self.src, s.start)),
         }
+    }
+
+    /// One table gives K in one form: `stiffness` beside `structural` or
+    /// `aerodynamic` is refused (a user who wrote both would get K added twice).
+    fn one_form(&self, table: &dyn TableLike) -> Result<(), ModelError> {
+        if table.get("stiffness").is_none() {
+            return Ok(());
+        }
+        match ["structural", "aerodynamic"]
+            .into_iter()
+            .find(|k| table.get(k).is_some())
+        {
+            Some(part) => Err(self.err(
+                ModelErrorKind::BothForms(part),
+                part,
+                table.key(part).and_then(|k| k.span()),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// The statements the report makes about how the model was read.
+    fn notes(&self, given: &[bool; 3]) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.uses_pi.get() {
+            notes.push(format!(
+                "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every polynomial and root of this model"
+            ));
+        }
+        if given[0] && (given[1] || given[2]) {
+            notes.push(
+                "K = stiffness + structural − q̄·aerodynamic: the elements give K in both forms and they are added"
+                    .to_string(),
+            );
+        }
+        notes
     }
 
     fn check_keys(&self, table: &dyn TableLike, allowed: &[&str], prefix: &str) -> Result<(), ModelError> {
@@ -401,19 +445,24 @@ impl Loader<'_> {
                     .map(MPoly::constant)
                     .map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))
             }
-            Value::String(s) => parse_expression(s.value(), scope).map_err(|e| {
-                // Point inside the string when its text is the expression verbatim.
-                let span = v.span().map(|sp| {
-                    let raw = &self.src[sp.clone()];
-                    let verbatim = !raw.contains('\\') && !raw.starts_with("\"\"\"") && !raw.starts_with("'''");
-                    if verbatim {
-                        sp.start + 1 + e.span.start..sp.end
-                    } else {
-                        sp
-                    }
-                });
-                self.err(ModelErrorKind::Expression(e), entry, span)
-            }),
+            Value::String(s) => {
+                if uses_pi(s.value(), scope) {
+                    self.uses_pi.set(true);
+                }
+                parse_expression(s.value(), scope).map_err(|e| {
+                    // Point inside the string when its text is the expression verbatim.
+                    let span = v.span().map(|sp| {
+                        let raw = &self.src[sp.clone()];
+                        let verbatim = !raw.contains('\\') && !raw.starts_with("\"\"\"") && !raw.starts_with("'''");
+                        if verbatim {
+                            sp.start + 1 + e.span.start..sp.end
+                        } else {
+                            sp
+                        }
+                    });
+                    self.err(ModelErrorKind::Expression(e), entry, span)
+                })
+            }
             other => Err(self.err(
                 ModelErrorKind::WrongType {
                     expected: "a number or an expression string",
@@ -731,6 +780,7 @@ impl Loader<'_> {
         // Indexed like MATRIX_KEYS: explicit K, K_S, K_A.
         let mut sums = [zero.clone(), zero.clone(), zero];
         let mut given = [false; 3];
+        self.one_form(top)?;
         for (k, key) in MATRIX_KEYS.iter().enumerate() {
             if let Some(item) = top.get(key) {
                 sums[k] = sums[k].add(&self.matrix(item, key, n, &entry_scope)?);
@@ -779,6 +829,7 @@ impl Loader<'_> {
                     return Err(self.err(ModelErrorKind::NoDofs, format!("{label} dofs"), dofs_item.span()));
                 }
                 let mut any = false;
+                self.one_form(table)?;
                 for (k, key) in MATRIX_KEYS.iter().enumerate() {
                     if let Some(item) = table.get(key) {
                         let target = &mut sums[k];
@@ -978,6 +1029,7 @@ impl Loader<'_> {
             mass,
             reference: None,
             continuous: None,
+            notes: self.notes(&given),
         })
     }
 

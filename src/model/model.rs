@@ -115,6 +115,9 @@ pub struct Model {
     pub reference: Option<Reference>,
     /// The continuous wing this chain model was built from (`[continuous]`).
     pub continuous: Option<ContinuousSpec>,
+    /// What the loader did that the report must state (π replaced by a
+    /// rational; matrices of several forms added together).
+    pub notes: Vec<String>,
 }
 
 impl Model {
@@ -147,6 +150,7 @@ impl Model {
             mass: None,
             reference: None,
             continuous: None,
+            notes: Vec::new(),
         }
     }
 
