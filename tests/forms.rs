@@ -28,10 +28,13 @@ aerodynamic = [[1]]
 dofs = ["theta2"]
 aerodynamic = [[1]]
 "#;
+// Forms mix across tables (the report states the sum); one table gives one form.
 const MIXED: &str = r#"
 dofs = ["theta1", "theta2"]
 stiffness = [["-qbar", 0], [0, 0]]
-structural = [[3, 0], [0, 0]]
+[[element]]
+dofs = ["theta1"]
+structural = [[3]]
 [[element]]
 dofs = ["theta1", "theta2"]
 structural = [[2, -2], [-2, 2]]
@@ -63,7 +66,14 @@ fn parts_are_known_only_without_an_explicit_matrix() {
     assert!(parse_model(PARTS, &Default::default()).unwrap().parts.is_some());
     assert!(parse_model(ELEMENTS, &Default::default()).unwrap().parts.is_some());
     assert!(parse_model(EXPLICIT, &Default::default()).unwrap().parts.is_none());
-    assert!(parse_model(MIXED, &Default::default()).unwrap().parts.is_none());
+    let mixed = parse_model(MIXED, &Default::default()).unwrap();
+    assert!(mixed.parts.is_none());
+    assert!(
+        mixed.notes.iter().any(|n| n.starts_with("K = stiffness + structural")),
+        "{:?}",
+        mixed.notes
+    );
+    assert!(parse_model(PARTS, &Default::default()).unwrap().notes.is_empty());
 }
 
 #[test]

@@ -213,7 +213,7 @@ fn cli_reports_critical_values_in_json_and_sweeps_and_maps() {
     );
     let text = stdout(&aeropoly(&["analyze", "--example", "twist_feedback"]));
     assert!(
-        text.contains("k = -1.050510257, merged root qbar = 2.449489743"),
+        text.contains("k = -1.050510257 (±") && text.contains("merged root qbar = 2.449489743 (±"),
         "{text}"
     );
 

@@ -3,6 +3,7 @@
 
 pub mod bounds;
 pub mod descartes;
+pub mod factor;
 mod fixed_eval;
 pub mod rational_roots;
 pub mod real_roots;
@@ -13,6 +14,7 @@ pub mod sturm;
 
 pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
 pub use descartes::{Isolated, isolate_real_roots};
+pub use factor::{Factored, factor_over_q, square_free_mpoly};
 pub use rational_roots::simplest_rational_between;
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
 pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};

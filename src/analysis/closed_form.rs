@@ -19,8 +19,8 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use super::{ParamPoly, to_rational};
-use crate::algo::real_roots;
+use super::{ParamPoly, to_param, to_rational};
+use crate::algo::{factor_over_q, real_roots, square_free_mpoly};
 use crate::domain::{Q, format_rational};
 use crate::poly::{
     MPoly, Monomial, Symbols, UPoly, content_and_primitive, latex_symbol, normalize, reduce_fraction, sqrt,
@@ -171,10 +171,32 @@ pub fn factor(p: &ParamPoly) -> Option<Factorization> {
     if p.is_zero() {
         return None;
     }
+    if let Some(rq) = to_rational(p) {
+        // One factorisation over ℚ for every report: linear factors and Yun.
+        return Some(match factor_over_q(&rq) {
+            Some(f) => Factorization {
+                unit: f.content,
+                content: one(),
+                factors: f
+                    .factors
+                    .iter()
+                    .map(|(g, m)| Factor {
+                        poly: to_param(g),
+                        multiplicity: *m,
+                    })
+                    .collect(),
+            },
+            None => Factorization {
+                unit: rq.coeff(0),
+                content: one(),
+                factors: Vec::new(),
+            },
+        });
+    }
     let (content, prim) = content_and_primitive(p);
     let (mut unit, prim) = unit_and_primitive(&prim);
     let low = prim.coeffs().iter().position(|c| !c.is_zero()).unwrap_or(0);
-    let mut rest = UPoly::new(prim.coeffs()[low..].to_vec());
+    let rest = UPoly::new(prim.coeffs()[low..].to_vec());
     let mut factors = Vec::new();
     if low > 0 {
         factors.push(Factor {
@@ -182,10 +204,27 @@ pub fn factor(p: &ParamPoly) -> Option<Factorization> {
             multiplicity: low,
         });
     }
-    if rest.degree() >= Some(1) {
-        for (f, m) in linear_factors(&rest) {
+    let mut content = content;
+    // Square-free parts of the rest over ℚ[symbols], then linear factors of each.
+    let (c, parts) = if rest.degree() >= Some(1) {
+        square_free_mpoly(&MPoly::from_upoly_in(&rest, 0))
+    } else {
+        (Q::one(), vec![(MPoly::from_upoly_in(&rest, 0), 1)])
+    };
+    unit *= c;
+    for (part, m) in parts {
+        let mut rest = part.to_upoly_in(0);
+        if rest.degree() == Some(0) {
+            let c = rest.coeff(0);
+            match c.as_constant() {
+                Some(q) => unit *= q,
+                None => content = content.mul(&c.pow(m as u32)),
+            }
+            continue;
+        }
+        for (f, k) in linear_factors(&rest) {
             let mut divided = 0;
-            while divided < m
+            while divided < k
                 && let Some(q) = rest.exact_div(&f)
             {
                 rest = q;
@@ -194,27 +233,56 @@ pub fn factor(p: &ParamPoly) -> Option<Factorization> {
             if divided > 0 {
                 factors.push(Factor {
                     poly: f,
-                    multiplicity: divided,
+                    multiplicity: divided * m,
                 });
             }
         }
-    }
-    let mut content = content;
-    if rest.degree() == Some(0) {
-        let c = rest.coeff(0);
-        match c.as_constant() {
-            Some(q) => unit *= q,
-            None => content = content.mul(&c),
+        if rest.degree() == Some(0) {
+            let c = rest.coeff(0);
+            match c.as_constant() {
+                Some(q) => unit *= q.pow(m as i32),
+                None => content = content.mul(&c.pow(m as u32)),
+            }
+        } else {
+            let (u, r) = unit_and_primitive(&rest);
+            unit *= u.pow(m as i32);
+            factors.push(Factor {
+                poly: r,
+                multiplicity: m,
+            });
         }
-    } else {
-        let (u, r) = unit_and_primitive(&rest);
-        unit *= u;
-        factors.push(Factor {
-            poly: r,
-            multiplicity: 1,
-        });
     }
     Some(Factorization { unit, content, factors })
+}
+
+/// The content as a product of its square-free factors, `K*(a + b)^2`.
+fn content_text(content: &MPoly, syms: &Symbols, style: Style) -> String {
+    let (c, parts) = square_free_mpoly(content);
+    let mut pieces = Vec::new();
+    if !c.abs().is_one() {
+        pieces.push(rational(&c.abs(), style));
+    }
+    let single = parts.len() == 1 && parts[0].1 == 1 && c.abs().is_one();
+    for (f, m) in &parts {
+        let s = mpoly(f, syms, style);
+        let base = if f.len() > 1 && (!single || *m > 1) {
+            paren(&s, style)
+        } else {
+            s
+        };
+        pieces.push(match (m, style) {
+            (1, _) => base,
+            (m, Style::Text) => format!("{base}^{m}"),
+            (m, Style::Latex) => format!("{base}^{{{m}}}"),
+        });
+    }
+    let body = pieces.join(times(style));
+    let body = if single && content.len() > 1 {
+        paren(&body, style)
+    } else {
+        body
+    };
+    if c.is_negative() { format!("-{body}") } else { body }
 }
 
 /// The largest `s` with `s² | n` (trial division by primes up to 10⁴, enough
@@ -536,8 +604,7 @@ impl Factorization {
     fn render(&self, var: &str, syms: &Symbols, style: Style) -> String {
         let mut parts = Vec::new();
         if self.content != one() {
-            let s = mpoly(&self.content, syms, style);
-            parts.push(if self.content.len() > 1 { paren(&s, style) } else { s });
+            parts.push(content_text(&self.content, syms, style));
         }
         let v = match style {
             Style::Text => var.to_string(),

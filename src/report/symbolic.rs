@@ -71,17 +71,28 @@ pub fn text(model: &Model, a: &Analysis) -> String {
         let psyms = Symbols::default();
         for c in &s.critical {
             let pp = to_param(&c.polynomial);
+            let plain = pp.to_text(p, &psyms);
             let factored = c
                 .closed_form
                 .as_ref()
-                .filter(|cf| {
-                    let unit = cf.factorization.unit.clone();
-                    cf.factorization.is_informative() || (unit.clone() * unit) != num_traits::One::one()
-                })
-                .map(|cf| format!(" = {}", cf.factorization.to_text(p, &psyms)))
+                .filter(|_| c.polynomial.degree() >= Some(1))
+                .map(|cf| cf.factorization.to_text(p, &psyms))
+                .filter(|f| *f != plain && *f != format!("({plain})"))
+                .map(|f| format!(" = {f}"))
                 .unwrap_or_default();
-            let _ = writeln!(o, "  {} — {}{factored}", c.kind.describe(), pp.to_text(p, &psyms));
-            if c.values.is_empty() {
+            if c.polynomial.is_zero() {
+                let always = match c.kind {
+                    crate::analysis::CriticalKind::Merge => "Δ has a multiple root for every",
+                    crate::analysis::CriticalKind::Leading => "the degree drops for every",
+                    crate::analysis::CriticalKind::Constant => "a root sits at the origin for every",
+                };
+                let _ = writeln!(o, "  {} — identically zero: {always} {p}", c.kind.describe());
+                continue;
+            }
+            let _ = writeln!(o, "  {} — {plain}{factored}", c.kind.describe());
+            if c.polynomial.degree() == Some(0) {
+                let _ = writeln!(o, "    never zero");
+            } else if c.values.is_empty() {
                 let _ = writeln!(o, "    no real {p}");
             }
             for v in &c.values {

@@ -75,16 +75,14 @@ pub fn fmt_f(x: f64) -> String {
 
 /// A root as the text report lists it: the value, its exact form when
 /// rational (else the width of its certified rational bracket), and its
-/// multiplicity when above one — `0.1562903753 (±1.4e-18)`, `7/8 (double)`.
+/// multiplicity when above one — `0.1562903753 (±7e-19)` (half the width of
+/// the certified bracket), `0.875 (= 7/8, double)`.
 pub fn root_text(r: &CertifiedRoot) -> String {
     let mut notes = Vec::new();
     match &r.exact {
         Some(x) if !x.is_integer() => notes.push(format!("= {}", format_rational(x))),
         Some(_) => {}
-        None => notes.push(format!(
-            "bracket width {:.1e}",
-            crate::numeric::q_to_f64(&(&r.hi - &r.lo))
-        )),
+        None => notes.push(format!("±{:.0e}", crate::numeric::q_to_f64(&(&r.hi - &r.lo)) / 2.0)),
     }
     match r.multiplicity {
         1 => {}
