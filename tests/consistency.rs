@@ -61,3 +61,42 @@ fn critical_value_texts_read_as_a_textbook() {
     );
     assert!(!text.contains("6 = 6"), "{text}");
 }
+
+fn run_json(args: &[&str]) -> serde_json::Value {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
+        .args(args)
+        .output()
+        .expect("runs");
+    assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("JSON")
+}
+
+#[test]
+fn a_double_frequency_counts_two_modes() {
+    // At q̄ = 7/8 both squared frequencies of the section are 1/2.
+    let v = run_json(&[
+        "frequencies",
+        "--example",
+        "typical_section_dynamics",
+        "--qbar-max",
+        "7/4",
+        "--steps",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let row = &v["sweep"][1];
+    assert_eq!(row["qbar"], "7/8");
+    assert_eq!(row["omega2"], serde_json::json!([0.5, 0.5]));
+}
+
+#[test]
+fn one_name_for_one_quantity_across_subcommands() {
+    let a = run_json(&["analyze", "--example", "three_segment_35000ft", "--format", "json"]);
+    let m = run_json(&["matchpoint", "--example", "three_segment_35000ft", "--format", "json"]);
+    let (ra, rm) = (&a["physics"]["roots"][0], &m["roots"][0]);
+    let keys = |v: &serde_json::Value| v.as_object().unwrap().keys().cloned().collect::<Vec<_>>();
+    assert_eq!(keys(ra), keys(rm));
+    assert_eq!(ra, rm);
+    assert!(ra["speed_incompressible"].is_number());
+}

@@ -26,28 +26,13 @@ pub struct MatchpointArgs {
     format: PhysFormat,
 }
 
-/// The critical roots of a model: (what, q̄).
+/// The critical roots of a model: (what, q̄), named as in `analyze`.
 fn critical_roots(model: &aeropoly::model::Model) -> Vec<(String, f64)> {
-    analyze(model, &AnalysisOptions::default())
-        .critical_pressures()
-        .into_iter()
-        .map(|(name, q)| (name.map_or("divergence".to_string(), |n| format!("reversal of {n}")), q))
-        .collect()
+    aeropoly::report::physics::critical(&analyze(model, &AnalysisOptions::default()))
 }
 
 fn root_json(what: &str, d: &DimensionalRoot) -> Value {
-    json!({
-        "what": what,
-        "qbar": num(d.qbar),
-        "q": num(d.q),
-        "eas": num(d.eas),
-        "speed_incompressible": d.at_altitude.map(|(v, _)| num(v)),
-        "mach_incompressible": d.at_altitude.map(|(_, m)| num(m)),
-        "match_point": d.match_point.map(|m| json!({
-            "mach": num(m.mach), "speed": num(m.speed), "q": num(m.pressure),
-            "beyond_prandtl_glauert": m.beyond_prandtl_glauert,
-        })),
-    })
+    aeropoly::report::physics::dimensional_json(what, d)
 }
 
 /// Runs `matchpoint`.

@@ -62,7 +62,8 @@ pub fn squared_frequencies(f: &MPoly, omega2_var: usize, qbar: &Q) -> Option<Vec
 pub struct FrequencyRow {
     /// q̄.
     pub qbar: Q,
-    /// The squared frequencies ω², ascending (negative: unstable motion).
+    /// The squared frequencies ω², ascending (negative: unstable motion), each
+    /// repeated by its multiplicity (one entry per mode).
     pub omega2: Vec<f64>,
     /// ω/ω_ref for each, with ω = √ω² (NaN where ω² < 0).
     pub ratio: Vec<f64>,
@@ -85,7 +86,11 @@ pub fn sweep(f: &MPoly, omega2_var: usize, grid: &[Q]) -> Option<(f64, Vec<Frequ
         let roots = squared_frequencies(f, omega2_var, q)?;
         let degree = f.substitute(0, q).degree_in(omega2_var) as usize;
         let real: usize = roots.iter().map(|r| r.multiplicity).sum();
-        let omega2: Vec<f64> = roots.iter().map(|r| q_to_f64(&r.midpoint())).collect();
+        // A double ω² is two modes: each root is listed as often as it counts.
+        let omega2: Vec<f64> = roots
+            .iter()
+            .flat_map(|r| std::iter::repeat_n(q_to_f64(&r.midpoint()), r.multiplicity))
+            .collect();
         let ratio = omega2
             .iter()
             .map(|&w2| if w2 >= 0.0 { w2.sqrt() / omega_ref } else { f64::NAN })

@@ -15,8 +15,9 @@ use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
 use crate::poly::UPoly;
 
-/// The divergence and reversal roots: (what, q̄).
-fn critical(a: &Analysis) -> Vec<(String, f64)> {
+/// The divergence and reversal roots: (what, q̄), named as every
+/// subcommand names them (`divergence`, ``reversal of `lift` ``).
+pub fn critical(a: &Analysis) -> Vec<(String, f64)> {
     a.critical_pressures()
         .into_iter()
         .map(|(name, q)| {
@@ -26,6 +27,26 @@ fn critical(a: &Analysis) -> Vec<(String, f64)> {
             )
         })
         .collect()
+}
+
+/// One root in physical units, in the JSON shape shared by `analyze` and
+/// `matchpoint`: `what`, `qbar`, `q`, `eas`, `speed_incompressible`,
+/// `mach_incompressible` (null without an altitude) and `match_point`
+/// (`mach`, `speed`, `q`, `beyond_prandtl_glauert`).
+pub fn dimensional_json(what: &str, d: &DimensionalRoot) -> Value {
+    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    json!({
+        "what": what,
+        "qbar": f(d.qbar),
+        "q": f(d.q),
+        "eas": f(d.eas),
+        "speed_incompressible": d.at_altitude.map(|(v, _)| f(v)),
+        "mach_incompressible": d.at_altitude.map(|(_, m)| f(m)),
+        "match_point": d.match_point.map(|m| json!({
+            "mach": f(m.mach), "speed": f(m.speed), "q": f(m.pressure),
+            "beyond_prandtl_glauert": m.beyond_prandtl_glauert,
+        })),
+    })
 }
 
 struct Physical {
@@ -133,13 +154,7 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
     let p = compute(model, a)?;
     let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
     Some(json!({
-        "roots": p.dimensional.iter().map(|(w, d)| json!({
-            "what": w, "qbar": f(d.qbar), "q": f(d.q), "eas": f(d.eas),
-            "speed": d.at_altitude.map(|(v, _)| f(v)), "mach": d.at_altitude.map(|(_, m)| f(m)),
-            "match_point": d.match_point.map(|m| json!({
-                "mach": f(m.mach), "speed": f(m.speed), "beyond_prandtl_glauert": m.beyond_prandtl_glauert
-            })),
-        })).collect::<Vec<_>>(),
+        "roots": p.dimensional.iter().map(|(w, d)| dimensional_json(w, d)).collect::<Vec<_>>(),
         "units": model.reference.as_ref().map(|r| r.units.pressure()),
         "continuous": p.continuous.map(|(n, chain, exact)| json!({
             "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact)
