@@ -25,6 +25,7 @@ fn fuzz_findings_stay_fixed() {
     let mut files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
     files.sort();
     assert!(!files.is_empty());
+    let (mut expressions, mut models) = (0, 0);
     for f in files {
         let bytes = std::fs::read(&f).unwrap();
         let Ok(text) = std::str::from_utf8(&bytes) else {
@@ -32,19 +33,34 @@ fn fuzz_findings_stay_fixed() {
         };
         let name = f.file_name().unwrap().to_string_lossy().into_owned();
         if name.starts_with("expression-") {
+            expressions += 1;
             if let Err(e) = parse_expression(text, &Names) {
                 assert!(e.span.end <= text.len(), "{name}: {e:?}");
             }
         } else if name.starts_with("model-") {
+            models += 1;
             let options = LoadOptions {
                 max_dofs: 6,
                 ..Default::default()
             };
-            if let Ok(m) = parse_model(text, &options) {
-                analyze(&m, &AnalysisOptions::default());
+            match parse_model(text, &options) {
+                Ok(m) => {
+                    analyze(&m, &AnalysisOptions::default());
+                }
+                Err(e) => {
+                    let l = e
+                        .location
+                        .unwrap_or_else(|| panic!("{name}: an error without a location: {e}"));
+                    assert!(l.line <= text.lines().count() + 1, "{name}: {e}");
+                }
             }
         }
     }
+    // Both branches run on at least one file.
+    assert!(
+        expressions >= 1 && models >= 2,
+        "{expressions} expression and {models} model files"
+    );
 }
 
 #[test]

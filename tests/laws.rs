@@ -244,7 +244,15 @@ proptest! {
     #[test]
     fn random_text_never_panics_the_loader(s in "[a-z0-9\\[\\]\"=,. ^*/()+\\-\n#]{0,200}") {
         if let Err(e) = parse_model(&s, &Default::default()) {
-            prop_assert!(e.location.is_none_or(|l| l.line >= 1 && l.column >= 1));
+            // The location points into the text: an existing line, at most one
+            // column past its end, and the message says something.
+            if let Some(l) = e.location {
+                let lines: Vec<&str> = s.split('\n').collect();
+                prop_assert!(l.line >= 1 && l.line <= lines.len(), "line {} of {}", l.line, lines.len());
+                let width = lines[l.line - 1].chars().count();
+                prop_assert!(l.column >= 1 && l.column <= width + 1, "column {} of {}", l.column, width);
+            }
+            prop_assert!(!e.to_string().trim().is_empty());
         }
     }
 }

@@ -3,6 +3,8 @@
 //! they are too close to call), and the definite-pencil shortcut against the
 //! exact sample-point count.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use aeropoly::analysis::{AnalysisOptions, analyze, stability_indices};
 use aeropoly::domain::{Q, int};
 use aeropoly::matrix::Matrix;
@@ -71,8 +73,14 @@ fn dims() -> impl Strategy<Value = (usize, Vec<i64>, Vec<i64>)> {
     })
 }
 
+/// Cases of the float comparison, and its decided / skipped sample counts.
+const CASES: usize = 48;
+static CASES_RUN: AtomicUsize = AtomicUsize::new(0);
+static DECIDED: AtomicUsize = AtomicUsize::new(0);
+static SKIPPED: AtomicUsize = AtomicUsize::new(0);
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: CASES as u32, ..ProptestConfig::default() })]
 
     #[test]
     fn index_matches_floating_eigenvalues((n, b, a) in dims()) {
@@ -84,25 +92,46 @@ proptest! {
         let k = k_of(&ks, &ka);
         // K_S is positive definite: stable at q̄ = 0.
         prop_assert_eq!(aeropoly::analysis::negative_eigenvalues(&ks), 0);
-        for iv in &roots.intervals {
-            if let Some(f) = float_index(&k, &iv.sample) {
-                prop_assert_eq!(iv.index, f, "sample {}", iv.sample);
+        let floats: Vec<Option<usize>> = roots.intervals.iter().map(|iv| float_index(&k, &iv.sample)).collect();
+        for (iv, f) in roots.intervals.iter().zip(&floats) {
+            match f {
+                Some(f) => {
+                    DECIDED.fetch_add(1, Ordering::Relaxed);
+                    prop_assert_eq!(iv.index, *f, "sample {}", iv.sample);
+                }
+                None => {
+                    SKIPPED.fetch_add(1, Ordering::Relaxed);
+                }
             }
+        }
+        // Undecided float samples are counted: most samples must be decided,
+        // or the comparison above proves little.
+        if CASES_RUN.fetch_add(1, Ordering::Relaxed) + 1 == CASES {
+            let (d, s) = (DECIDED.load(Ordering::Relaxed), SKIPPED.load(Ordering::Relaxed));
+            prop_assert!(d >= 3 * s && d >= 40, "{d} samples decided by floats, {s} skipped");
         }
         // Next to each simple root exactly one real eigenvalue crosses zero.
         for r in roots.real.iter().filter(|r| r.root.multiplicity == 1) {
             prop_assert_eq!(r.index_below.abs_diff(r.index_above), 1);
         }
-        // Classes follow from the indices.
-        for r in &roots.real {
-            let class = r.class.name();
-            let expect = match (r.index_below, r.index_above) {
-                (x, y) if x == y => "touch",
-                (0, _) => "entry",
-                (_, 0) => "exit",
-                _ => "transition",
-            };
-            prop_assert_eq!(class, expect);
+        // Each class agrees with the floating-point indices on either side
+        // (computed independently of the exact classification), where the
+        // index is constant between the root and its neighbouring samples
+        // (a complex pair may form inside an interval without Δ vanishing).
+        for (i, r) in roots.real.iter().enumerate() {
+            let steady = roots.intervals[i].index == r.index_below && roots.intervals[i + 1].index == r.index_above;
+            if let (true, Some(below), Some(above)) = (steady, floats[i], floats[i + 1]) {
+                let expect = if below == above {
+                    "touch"
+                } else if below == 0 {
+                    "entry"
+                } else if above == 0 {
+                    "exit"
+                } else {
+                    "transition"
+                };
+                prop_assert_eq!(r.class.name(), expect, "root {}", r.root.value);
+            }
         }
     }
 

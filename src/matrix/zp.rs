@@ -192,4 +192,52 @@ mod tests {
         assert_eq!(f.add(a, f.neg(a)), 0);
         assert!(is_prime(1_000_000_007) && !is_prime(1_000_000_007 * 3));
     }
+
+    /// A small deterministic generator (xorshift64*) for the reference test.
+    fn next(state: &mut u64) -> u64 {
+        *state ^= *state >> 12;
+        *state ^= *state << 25;
+        *state ^= *state >> 27;
+        state.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+
+    #[test]
+    fn arithmetic_matches_u128_at_random_primes() {
+        let mut state = 0x9E37_79B9_7F4A_7C15;
+        let mut primes_tested = 0;
+        while primes_tested < 40 {
+            // Random odd candidates of every size from 3 bits to 62 bits.
+            let bits = 3 + next(&mut state) % 60;
+            let p = (next(&mut state) >> (64 - bits)) | 1 | (1 << (bits - 1));
+            if p >= 1 << 62 || !is_prime(p) {
+                continue;
+            }
+            primes_tested += 1;
+            let f = Zp::new(p);
+            let big = u128::from(p);
+            for _ in 0..200 {
+                let (x, y) = (next(&mut state) % p, next(&mut state) % p);
+                let (a, b) = (f.enter(x), f.enter(y));
+                assert_eq!(f.leave(a), x, "p = {p}");
+                assert_eq!(
+                    u128::from(f.leave(f.mul(a, b))),
+                    u128::from(x) * u128::from(y) % big,
+                    "p = {p}"
+                );
+                assert_eq!(u128::from(f.leave(f.add(a, b))), (u128::from(x) + u128::from(y)) % big);
+                assert_eq!(
+                    u128::from(f.leave(f.sub(a, b))),
+                    (u128::from(x) + big - u128::from(y)) % big
+                );
+                assert_eq!(f.leave(f.neg(a)), (p - x) % p);
+                if x != 0 {
+                    assert_eq!(f.leave(f.mul(a, f.inv(a))), 1, "p = {p}, x = {x}");
+                }
+                let k = (next(&mut state) as i64) >> 2;
+                let expect = (i128::from(k) % i128::from(p) + i128::from(p)) % i128::from(p);
+                assert_eq!(i128::from(f.leave(f.small(k))), expect, "p = {p}, k = {k}");
+                assert_eq!(i128::from(f.leave(f.reduce(&BigInt::from(k)))), expect);
+            }
+        }
+    }
 }
