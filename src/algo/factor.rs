@@ -132,7 +132,7 @@ fn split(p: &MPoly, out: &mut Vec<(MPoly, usize)>) {
         let db = derivative_in(&b, v);
         let dd = c.sub(&db);
         if dd.is_zero() {
-            if !b.as_constant().is_some() {
+            if b.as_constant().is_none() {
                 out.push((normalize(&b).1, i));
             }
             break;

@@ -99,8 +99,8 @@ fn first_subresultant(f: &[UPoly<Q>], g: &[UPoly<Q>]) -> (UPoly<Q>, UPoly<Q>) {
     let minor = |last: usize| {
         let mut mat = Matrix::zeros(rows, rows);
         for (i, row) in s.iter().enumerate() {
-            for j in 0..rows - 1 {
-                mat.set(i, j, row[j].clone());
+            for (j, entry) in row.iter().take(rows - 1).enumerate() {
+                mat.set(i, j, entry.clone());
             }
             mat.set(i, rows - 1, row[last].clone());
         }

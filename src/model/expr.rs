@@ -642,7 +642,7 @@ mod tests {
         assert_eq!(parse("-0.18*π").unwrap(), MPoly::constant(pi() * rat(-18, 100)));
         let err = pi() - rat(314_159_265_358_979, 100_000_000_000_000);
         assert!(
-            err > Q::zero() && err < rat(1, 1_000_000_000_000_00),
+            err > Q::zero() && err < rat(1, 100_000_000_000_000),
             "π − 3.14159265358979 = {err}"
         );
         assert!(uses_pi("1 - 0.18*pi*qbar", &S));
