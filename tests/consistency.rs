@@ -100,3 +100,17 @@ fn one_name_for_one_quantity_across_subcommands() {
     assert_eq!(ra, rm);
     assert!(ra["speed_incompressible"].is_number());
 }
+
+#[test]
+fn a_constant_determinant_has_its_closed_form_heading() {
+    let (text, _, _) = reports("variable = \"x\"\ndofs = [\"a\"]\nstiffness = [[6]]\n");
+    assert!(
+        text.contains("Closed form:\n  Δ = 6 does not depend on x: no root"),
+        "{text}"
+    );
+    let (text, _, _) = reports("dofs = [\"a\"]\nfree = [\"K\"]\nstiffness = [[\"K^2 + 2*K + 1\"]]\n");
+    assert!(
+        text.contains("Closed form:\n  Δ = (K + 1)^2 does not depend on qbar: no root"),
+        "{text}"
+    );
+}

@@ -49,7 +49,19 @@ pub fn text(model: &Model, a: &Analysis) -> String {
     let var = model.variable.as_str();
     let s = &a.symbolic;
     let mut o = String::new();
-    if let Some(cf) = &s.characteristic
+    if a.characteristic.degree() == Some(0) && !a.characteristic.is_zero() {
+        let _ = writeln!(
+            o,
+            "Closed form:\n  Δ = {} does not depend on {var}: no root",
+            s.characteristic
+                .as_ref()
+                .filter(|cf| cf.factorization.is_informative())
+                .map_or_else(
+                    || a.characteristic.to_text(var, syms),
+                    |cf| cf.factorization.to_text(var, syms)
+                )
+        );
+    } else if let Some(cf) = &s.characteristic
         && (cf.factorization.is_informative() || !cf.roots.is_empty())
     {
         let _ = writeln!(
