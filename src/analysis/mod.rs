@@ -13,6 +13,7 @@ mod constraints;
 pub mod diagnostics;
 mod equivalence;
 mod fast;
+mod merged;
 mod modes;
 mod params;
 mod stability;
@@ -28,6 +29,7 @@ pub use closed_form::{
 };
 pub use constraints::{ConstraintError, Reduced, eliminate_constraints};
 pub use equivalence::{Difference, equivalence};
+pub use merged::{Merged, MergedRoot, merged_roots};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
 pub use stability::{
@@ -98,7 +100,9 @@ pub struct CertifiedRoot {
 }
 
 impl CertifiedRoot {
-    fn from_real(r: &RealRoot) -> Self {
+    /// The certified root of an isolated [`RealRoot`], its value rounded
+    /// from the bracket's midpoint.
+    pub fn from_real(r: &RealRoot) -> Self {
         let value = match &r.exact {
             Some(x) => q_to_f64(x),
             None => q_to_f64(&((&r.lo + &r.hi) / Q::from_integer(2.into()))),
@@ -350,6 +354,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     let start = Instant::now();
     let n = model.size();
     let mut warnings = Vec::new();
+    warnings.extend(model.notes.iter().cloned());
     let free = !model.free_symbols().is_empty();
     let k_numeric: Option<Matrix<UPoly<Q>>> = if free {
         None

@@ -12,7 +12,7 @@ use std::ops::Range;
 use thiserror::Error;
 use toml_edit::{Item, TableLike, Value};
 
-use super::expr::{Binding, ExprError, ExprErrorKind, Scope, closest, parse_expression};
+use super::expr::{Binding, ExprError, ExprErrorKind, PI_DIGITS, Scope, closest, parse_expression, uses_pi};
 use super::model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::matrix::Matrix;
@@ -107,6 +107,11 @@ pub enum ModelErrorKind {
     /// A name that is not an identifier.
     #[error("`{0}` is not a valid name (letters, digits and `_`, starting with a letter or `_`)")]
     InvalidName(String),
+    /// `stiffness` and `structural`/`aerodynamic` in one table.
+    #[error(
+        "`stiffness` and `{0}` describe the same matrix: give K either as `stiffness` or as `structural`/`aerodynamic` (K = K_S − q̄·K_A), not both in one table"
+    )]
+    BothForms(&'static str),
     /// A name used twice.
     #[error("the name `{name}` is already used as {previous}")]
     DuplicateName {
@@ -268,6 +273,7 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         } else {
             options.max_dofs
         },
+        uses_pi: std::cell::Cell::new(false),
     }
     .load(top, &options.overrides)?;
     model.reference = super::reference::parse_reference(top, src)?;
@@ -297,6 +303,8 @@ type NamedSpan = (String, Option<Range<usize>>);
 struct Loader<'s> {
     src: &'s str,
     max_dofs: usize,
+    /// Set when an expression used the constant π.
+    uses_pi: std::cell::Cell<bool>,
 }
 
 /// Where names resolve while reading one kind of expression.
@@ -322,10 +330,10 @@ fn type_name(item: &Item) -> String {
     }
 }
 
+/// Unicode letters, digits and `_`, starting with a letter or `_` (`θ1`).
 fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_') && chars.all(|c| c.is_alphanumeric() || c == '_')
 }
 
 impl Loader<'_> {
@@ -335,6 +343,42 @@ impl Loader<'_> {
             entry: entry.into(),
             location: span.map(|s| Location::of_offset(self.src, s.start)),
         }
+    }
+
+    /// One table gives K in one form: `stiffness` beside `structural` or
+    /// `aerodynamic` is refused (a user who wrote both would get K added twice).
+    fn one_form(&self, table: &dyn TableLike) -> Result<(), ModelError> {
+        if table.get("stiffness").is_none() {
+            return Ok(());
+        }
+        match ["structural", "aerodynamic"]
+            .into_iter()
+            .find(|k| table.get(k).is_some())
+        {
+            Some(part) => Err(self.err(
+                ModelErrorKind::BothForms(part),
+                part,
+                table.key(part).and_then(|k| k.span()),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// The statements the report makes about how the model was read.
+    fn notes(&self, given: &[bool; 3]) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.uses_pi.get() {
+            notes.push(format!(
+                "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every polynomial and root of this model"
+            ));
+        }
+        if given[0] && (given[1] || given[2]) {
+            notes.push(
+                "K = stiffness + structural − q̄·aerodynamic: the elements give K in both forms and they are added"
+                    .to_string(),
+            );
+        }
+        notes
     }
 
     fn check_keys(&self, table: &dyn TableLike, allowed: &[&str], prefix: &str) -> Result<(), ModelError> {
@@ -411,19 +455,24 @@ impl Loader<'_> {
                     .map(MPoly::constant)
                     .map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))
             }
-            Value::String(s) => parse_expression(s.value(), scope).map_err(|e| {
-                // Point inside the string when its text is the expression verbatim.
-                let span = v.span().map(|sp| {
-                    let raw = &self.src[sp.clone()];
-                    let verbatim = !raw.contains('\\') && !raw.starts_with("\"\"\"") && !raw.starts_with("'''");
-                    if verbatim {
-                        sp.start + 1 + e.span.start..sp.end
-                    } else {
-                        sp
-                    }
-                });
-                self.err(ModelErrorKind::Expression(e), entry, span)
-            }),
+            Value::String(s) => {
+                if uses_pi(s.value(), scope) {
+                    self.uses_pi.set(true);
+                }
+                parse_expression(s.value(), scope).map_err(|e| {
+                    // Point inside the string when its text is the expression verbatim.
+                    let span = v.span().map(|sp| {
+                        let raw = &self.src[sp.clone()];
+                        let verbatim = !raw.contains('\\') && !raw.starts_with("\"\"\"") && !raw.starts_with("'''");
+                        if verbatim {
+                            sp.start + 1 + e.span.start..sp.end
+                        } else {
+                            sp
+                        }
+                    });
+                    self.err(ModelErrorKind::Expression(e), entry, span)
+                })
+            }
             other => Err(self.err(
                 ModelErrorKind::WrongType {
                     expected: "a number or an expression string",
@@ -741,6 +790,7 @@ impl Loader<'_> {
         // Indexed like MATRIX_KEYS: explicit K, K_S, K_A.
         let mut sums = [zero.clone(), zero.clone(), zero];
         let mut given = [false; 3];
+        self.one_form(top)?;
         for (k, key) in MATRIX_KEYS.iter().enumerate() {
             if let Some(item) = top.get(key) {
                 sums[k] = sums[k].add(&self.matrix(item, key, n, &entry_scope)?);
@@ -789,6 +839,7 @@ impl Loader<'_> {
                     return Err(self.err(ModelErrorKind::NoDofs, format!("{label} dofs"), dofs_item.span()));
                 }
                 let mut any = false;
+                self.one_form(table)?;
                 for (k, key) in MATRIX_KEYS.iter().enumerate() {
                     if let Some(item) = table.get(key) {
                         let target = &mut sums[k];
@@ -995,6 +1046,7 @@ impl Loader<'_> {
             continuous: None,
             assumed_modes: None,
             constraints,
+            notes: self.notes(&given),
         })
     }
 
@@ -1027,6 +1079,21 @@ impl Loader<'_> {
         Ok(out)
     }
 
+    /// A printed number given as any TOML item: a table or array is a located error.
+    fn printed_item(&self, item: &Item, entry: &str) -> Result<PrintedNumber, ModelError> {
+        match item {
+            Item::Value(v) => self.printed(v, entry),
+            other => Err(self.err(
+                ModelErrorKind::WrongType {
+                    expected: "a number",
+                    found: type_name(other),
+                },
+                entry,
+                other.span(),
+            )),
+        }
+    }
+
     fn printed(&self, v: &Value, entry: &str) -> Result<PrintedNumber, ModelError> {
         let text = match v {
             Value::Integer(_) | Value::Float(_) => v.span().map(|s| self.src[s].trim().to_string()).unwrap_or_default(),
@@ -1043,8 +1110,10 @@ impl Loader<'_> {
             }
         };
         let value = parse_rational(&text).map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))?;
-        let mantissa = text.split(['e', 'E']).next().unwrap_or("");
-        let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len() as u32);
+        let (mantissa, exponent) = text.split_once(['e', 'E']).unwrap_or((&text, "0"));
+        let fraction = mantissa.split_once('.').map_or(0, |(_, f)| f.len() as i64);
+        let exponent: i64 = exponent.trim_start_matches('+').parse().unwrap_or(0);
+        let decimals = (fraction - exponent).clamp(-10_000, 10_000) as i32;
         Ok(PrintedNumber { text, value, decimals })
     }
 
@@ -1080,8 +1149,8 @@ impl Loader<'_> {
                     .collect::<Result<_, _>>()?,
             );
         }
-        if let Some(Item::Value(v)) = table.get("divergence") {
-            e.divergence = Some(self.printed(v, "expected.divergence")?);
+        if let Some(v) = table.get("divergence") {
+            e.divergence = Some(self.printed_item(v, "expected.divergence")?);
         }
         if let Some(o) = table.get("outputs") {
             let t = self.table(o, "expected.outputs")?;
@@ -1104,10 +1173,10 @@ impl Loader<'_> {
                     .get("numerator")
                     .map(|x| self.printed_poly(x, &format!("{entry}.numerator"), scope))
                     .transpose()?;
-                let reversal = match st.get("reversal") {
-                    Some(Item::Value(v)) => Some(self.printed(v, &format!("{entry}.reversal"))?),
-                    _ => None,
-                };
+                let reversal = st
+                    .get("reversal")
+                    .map(|v| self.printed_item(v, &format!("{entry}.reversal")))
+                    .transpose()?;
                 e.outputs.push(ExpectedOutput {
                     name: name.to_string(),
                     numerator,

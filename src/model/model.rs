@@ -48,8 +48,9 @@ pub struct PrintedNumber {
     pub text: String,
     /// Its exact value.
     pub value: Q,
-    /// Decimal places printed (0 for an integer).
-    pub decimals: u32,
+    /// Decimal places printed (0 for an integer; `1.5e-3` has 4, `2e3` has −3):
+    /// the tolerance is 10^(−decimals).
+    pub decimals: i32,
 }
 
 /// Printed reference results the analysis is checked against (`[expected]`);
@@ -121,6 +122,9 @@ pub struct Model {
     /// dof and eliminated before stability is judged (`constraints = [...]`),
     /// ascending.
     pub constraints: Vec<usize>,
+    /// What the loader did that the report must state (π replaced by a
+    /// rational; matrices of several forms added together).
+    pub notes: Vec<String>,
 }
 
 impl Model {
@@ -155,6 +159,7 @@ impl Model {
             continuous: None,
             assumed_modes: None,
             constraints: Vec::new(),
+            notes: Vec::new(),
         }
     }
 

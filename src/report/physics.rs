@@ -7,17 +7,19 @@ use std::fmt::Write;
 
 use serde_json::{Value, json};
 
-use crate::analysis::Analysis;
-use crate::domain::int;
+use crate::analysis::{Analysis, CertifiedRoot};
+use crate::domain::{Q, int};
 use crate::model::Model;
 use crate::numeric::q_to_f64;
 use crate::physics::continuous::analytic_qbar;
 use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition};
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
 use crate::physics::rayleigh_ritz::exact_qbar;
+use crate::poly::UPoly;
 
-/// The divergence and reversal roots: (what, q̄).
-fn critical(a: &Analysis) -> Vec<(String, f64)> {
+/// The divergence and reversal roots: (what, q̄), named as every
+/// subcommand names them (`divergence`, ``reversal of `lift` ``).
+pub fn critical(a: &Analysis) -> Vec<(String, f64)> {
     a.critical_pressures()
         .into_iter()
         .map(|(name, q)| {
@@ -29,11 +31,32 @@ fn critical(a: &Analysis) -> Vec<(String, f64)> {
         .collect()
 }
 
+/// One root in physical units, in the JSON shape shared by `analyze` and
+/// `matchpoint`: `what`, `qbar`, `q`, `eas`, `speed_incompressible`,
+/// `mach_incompressible` (null without an altitude) and `match_point`
+/// (`mach`, `speed`, `q`, `beyond_prandtl_glauert`).
+pub fn dimensional_json(what: &str, d: &DimensionalRoot) -> Value {
+    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    json!({
+        "what": what,
+        "qbar": f(d.qbar),
+        "q": f(d.q),
+        "eas": f(d.eas),
+        "speed_incompressible": d.at_altitude.map(|(v, _)| f(v)),
+        "mach_incompressible": d.at_altitude.map(|(_, m)| f(m)),
+        "match_point": d.match_point.map(|m| json!({
+            "mach": f(m.mach), "speed": f(m.speed), "q": f(m.pressure),
+            "beyond_prandtl_glauert": m.beyond_prandtl_glauert,
+        })),
+    })
+}
+
 struct Physical {
     dimensional: Vec<(String, DimensionalRoot)>,
     condition_error: Option<String>,
     continuous: Option<(usize, f64, f64, Option<f64>)>,
-    omega2_at_zero: Option<Vec<f64>>,
+    /// det(K(0) − ω²M) in ω² and its certified roots.
+    omega2_at_zero: Option<(UPoly<Q>, Vec<CertifiedRoot>)>,
     /// (shapes, Rayleigh–Ritz q̄_D, exact continuous q̄_D if uniform).
     assumed_modes: Option<(usize, f64, Option<f64>)>,
 }
@@ -82,9 +105,11 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
         && model.free_symbols().is_empty()
     {
         let w = model.symbols.names().len();
-        p.omega2_at_zero = frequency_polynomial(&model.stiffness, m, w)
-            .and_then(|f| squared_frequencies(&f, w, &int(0)))
-            .map(|roots| roots.iter().map(|r| q_to_f64(&r.midpoint())).collect());
+        p.omega2_at_zero = frequency_polynomial(&model.stiffness, m, w).and_then(|f| {
+            let at_zero = f.substitute(0, &int(0)).to_rational_upoly(w)?;
+            let roots = squared_frequencies(&f, w, &int(0))?;
+            Some((at_zero, roots.iter().map(CertifiedRoot::from_real).collect()))
+        });
     }
     Some(p)
 }
@@ -154,8 +179,8 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             ),
         };
     }
-    if let Some(w2) = &p.omega2_at_zero {
-        let list: Vec<String> = w2.iter().map(|x| format!("{x:.6}")).collect();
+    if let Some((_, w2)) = &p.omega2_at_zero {
+        let list: Vec<String> = w2.iter().map(super::text::root_text).collect();
         let _ = writeln!(
             s,
             "  squared natural frequencies at q̄ = 0: {} (ω(q̄): `aeropoly frequencies`)",
@@ -170,13 +195,7 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
     let p = compute(model, a)?;
     let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
     Some(json!({
-        "roots": p.dimensional.iter().map(|(w, d)| json!({
-            "what": w, "qbar": f(d.qbar), "q": f(d.q), "eas": f(d.eas),
-            "speed": d.at_altitude.map(|(v, _)| f(v)), "mach": d.at_altitude.map(|(_, m)| f(m)),
-            "match_point": d.match_point.map(|m| json!({
-                "mach": f(m.mach), "speed": f(m.speed), "beyond_prandtl_glauert": m.beyond_prandtl_glauert
-            })),
-        })).collect::<Vec<_>>(),
+        "roots": p.dimensional.iter().map(|(w, d)| dimensional_json(w, d)).collect::<Vec<_>>(),
         "units": model.reference.as_ref().map(|r| r.units.pressure()),
         "continuous": p.continuous.map(|(n, chain, exact, to_q)| json!({
             "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact),
@@ -185,6 +204,7 @@ pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
         "assumed_modes": p.assumed_modes.map(|(n, estimate, exact)| json!({
             "shapes": n, "estimate_qbar": f(estimate), "continuous_qbar": exact.map(f),
         })),
-        "omega2_at_zero": p.omega2_at_zero.map(|v| v.into_iter().map(f).collect::<Vec<_>>()),
+        "omega2_at_zero": p.omega2_at_zero.as_ref().map(|(_, rs)| super::roots_json(rs)),
+        "omega2_polynomial": p.omega2_at_zero.as_ref().map(|(f, _)| super::coefficient_strings(&super::param(f), &Default::default())),
     }))
 }
