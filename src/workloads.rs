@@ -6,10 +6,19 @@
 //!   `4 sin²((2k − 1)π/(4N + 2))`, k = 1..N; the lowest is the divergence.
 //! * **Dense**: K_S = BᵀB + nI with B, and K_A, random integers in [−9, 9]
 //!   from a seeded SplitMix64 generator (Steele, Lea & Flood, OOPSLA 2014).
+//!   Three kinds of K_A ([`DenseKind`]): non-symmetric, symmetric indefinite,
+//!   and non-symmetric with every third column zero (K_A singular).
+//! * **Quadratic in q̄**: K = K_S − q̄ K_A + q̄² K_F (feedback terms), dense.
+//! * **Single polynomials** as 1-dof models `stiffness = [[p(qbar)]]`: the
+//!   classic families (Chebyshev T, Legendre P, Laguerre L, Wilkinson W),
+//!   random integer coefficients, and the close-cluster family
+//!   `qbar^n − 2(100 qbar − 1)²` (two real roots about 2·100^−(n/2+1) apart).
 
 use crate::domain::{Q, int};
 use crate::matrix::Matrix;
 use crate::model::Model;
+use crate::poly::{MPoly, Symbols, UPoly};
+use num_bigint::BigInt;
 
 /// `(K_S, K_A)` of the N-segment chain.
 ///
@@ -96,4 +105,187 @@ pub fn pencil(parts: &(Matrix<Q>, Matrix<Q>)) -> Matrix<crate::poly::UPoly<Q>> {
         }
     }
     k
+}
+
+/// The three kinds of dense K_A.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DenseKind {
+    /// Entries in [−9, 9], no structure.
+    NonSymmetric,
+    /// Symmetric, entries in [−9, 9]: indefinite in general.
+    SymmetricIndefinite,
+    /// Non-symmetric with every third column (0, 3, 6, …) zero: K_A singular.
+    SingularColumns,
+}
+
+impl DenseKind {
+    /// All kinds, in table order.
+    pub const ALL: [DenseKind; 3] = [
+        DenseKind::NonSymmetric,
+        DenseKind::SymmetricIndefinite,
+        DenseKind::SingularColumns,
+    ];
+
+    /// A short name for tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            DenseKind::NonSymmetric => "K_A non-symmetric",
+            DenseKind::SymmetricIndefinite => "K_A sym. indefinite",
+            DenseKind::SingularColumns => "K_A 3rd cols zero",
+        }
+    }
+}
+
+/// `(K_S, K_A)` of the dense workload of this kind (K_S as in [`dense`]).
+///
+/// ```
+/// use aeropoly::workloads::{DenseKind, dense_kind};
+/// let (_, ka) = dense_kind(6, DenseKind::SingularColumns, 1);
+/// assert!((0..6).all(|i| ka.get(i, 3).numer() == &0.into()));
+/// let (_, ka) = dense_kind(6, DenseKind::SymmetricIndefinite, 1);
+/// assert_eq!(ka.first_asymmetry(), None);
+/// ```
+pub fn dense_kind(n: usize, kind: DenseKind, seed: u64) -> (Matrix<Q>, Matrix<Q>) {
+    let (ks, mut ka) = dense(n, seed);
+    match kind {
+        DenseKind::NonSymmetric => {}
+        DenseKind::SymmetricIndefinite => {
+            for i in 0..n {
+                for j in 0..i {
+                    let v = ka.get(i, j).clone();
+                    ka.set(j, i, v);
+                }
+            }
+        }
+        DenseKind::SingularColumns => {
+            for j in (0..n).step_by(3) {
+                for i in 0..n {
+                    ka.set(i, j, int(0));
+                }
+            }
+        }
+    }
+    (ks, ka)
+}
+
+/// K(q̄) = K_S − q̄ K_A + q̄² K_F over ℚ\[q̄\]: the dense workload with a random
+/// feedback matrix K_F (entries in [−3, 3]); Δ has degree 2n in general.
+pub fn quadratic(n: usize, seed: u64) -> Matrix<UPoly<Q>> {
+    let (ks, ka) = dense(n, seed);
+    let mut rng = SplitMix64(seed ^ 0x5151_5151);
+    let mut k = Matrix::zeros(n, n);
+    for i in 0..n {
+        for j in 0..n {
+            let f = int(rng.small(3));
+            k.set(i, j, UPoly::new(vec![ks.get(i, j).clone(), -ka.get(i, j).clone(), f]));
+        }
+    }
+    k
+}
+
+/// A model `K(q̄)` with dofs `t1..tn` and no `(K_S, K_A)` parts.
+pub fn model_of(title: &str, k: &Matrix<UPoly<Q>>) -> Model {
+    let mut m = model(title, &(Matrix::identity(k.rows()), Matrix::identity(k.rows())));
+    m.stiffness = k.map(|p| MPoly::from_rational_upoly(p, 0));
+    m.parts = None;
+    m.symbols = Symbols::new(vec!["qbar".into()]);
+    m
+}
+
+/// The 1-dof model `stiffness = [[p(qbar)]]`.
+pub fn polynomial_model(title: &str, p: &UPoly<Q>) -> Model {
+    let mut k = Matrix::zeros(1, 1);
+    k.set(0, 0, p.clone());
+    model_of(title, &k)
+}
+
+/// Chebyshev T_n: T₀ = 1, T₁ = x, T_{k+1} = 2x T_k − T_{k−1}.
+///
+/// ```
+/// use aeropoly::{poly::UPoly, workloads::chebyshev_t};
+/// assert_eq!(chebyshev_t(3), UPoly::from_ints(&[0, -3, 0, 4]));
+/// ```
+pub fn chebyshev_t(n: usize) -> UPoly<Q> {
+    three_term(n, UPoly::x(), |k, a, b| {
+        let _ = k;
+        UPoly::from_ints(&[0, 2]).mul(a).sub(b)
+    })
+}
+
+/// Legendre P_n: (k + 1) P_{k+1} = (2k + 1) x P_k − k P_{k−1}.
+pub fn legendre_p(n: usize) -> UPoly<Q> {
+    three_term(n, UPoly::x(), |k, a, b| {
+        let k = k as i64;
+        UPoly::from_ints(&[0, 2 * k + 1])
+            .mul(a)
+            .sub(&b.scale(&int(k)))
+            .scale(&Q::new(1.into(), (k + 1).into()))
+    })
+}
+
+/// Laguerre L_n: (k + 1) L_{k+1} = (2k + 1 − x) L_k − k L_{k−1}.
+pub fn laguerre_l(n: usize) -> UPoly<Q> {
+    three_term(n, UPoly::from_ints(&[1, -1]), |k, a, b| {
+        let k = k as i64;
+        UPoly::from_ints(&[2 * k + 1, -1])
+            .mul(a)
+            .sub(&b.scale(&int(k)))
+            .scale(&Q::new(1.into(), (k + 1).into()))
+    })
+}
+
+fn three_term(n: usize, p1: UPoly<Q>, next: impl Fn(usize, &UPoly<Q>, &UPoly<Q>) -> UPoly<Q>) -> UPoly<Q> {
+    let (mut prev, mut cur) = (UPoly::constant(int(1)), p1);
+    if n == 0 {
+        return prev;
+    }
+    for k in 1..n {
+        let new = next(k, &cur, &prev);
+        prev = std::mem::replace(&mut cur, new);
+    }
+    cur
+}
+
+/// Wilkinson's W_n = (x − 1)(x − 2)…(x − n).
+///
+/// ```
+/// use aeropoly::{poly::UPoly, workloads::wilkinson};
+/// assert_eq!(wilkinson(2), UPoly::from_ints(&[2, -3, 1]));
+/// ```
+pub fn wilkinson(n: usize) -> UPoly<Q> {
+    (1..=n as i64).fold(UPoly::constant(int(1)), |acc, i| acc.mul(&UPoly::from_ints(&[-i, 1])))
+}
+
+/// A polynomial of this degree with uniform random integer coefficients of
+/// at most `bits` bits (either sign; leading coefficient non-zero).
+pub fn random_polynomial(degree: usize, bits: u32, seed: u64) -> UPoly<Q> {
+    let mut rng = SplitMix64(seed);
+    let mask = (1u64 << bits) - 1;
+    let coeffs: Vec<Q> = (0..=degree)
+        .map(|i| {
+            let mut v = (rng.next_u64() & mask) as i64;
+            if i == degree && v == 0 {
+                v = 1;
+            }
+            if rng.next_u64() & 1 == 1 {
+                v = -v;
+            }
+            Q::from_integer(BigInt::from(v))
+        })
+        .collect();
+    UPoly::new(coeffs)
+}
+
+/// The close-cluster polynomial x^n − 2(100x − 1)²: two real roots near 1/100
+/// about 2·100^−(n/2+1) apart.
+///
+/// ```
+/// use aeropoly::{algo::real_roots, workloads::cluster};
+/// let r = real_roots(&cluster(8));
+/// assert!(r.iter().filter(|x| x.lo > aeropoly::domain::Q::new(9.into(), 1000.into())
+///     && x.hi < aeropoly::domain::Q::new(11.into(), 1000.into())).count() == 2);
+/// ```
+pub fn cluster(n: usize) -> UPoly<Q> {
+    let sq = UPoly::from_ints(&[-1, 100]).pow(2).scale(&int(2));
+    UPoly::monomial(int(1), n).sub(&sq)
 }

@@ -30,7 +30,7 @@ pub use modes::{Mode, Normalization, strain_energy};
 pub use params::{Critical, CriticalKind, CriticalValue, SymbolicAnalysis, critical_values, symbolic_analysis};
 pub use stability::{IndexMethod, StabilityIndices, negative_eigenvalues, sample_points, stability_indices};
 
-use crate::algo::{Isolated, RealRoot, real_roots, real_roots_with_precision, refine_root};
+use crate::algo::{RealRoot, real_roots};
 use crate::domain::Q;
 use crate::matrix::{Matrix, determinant, determinant_auto, solve};
 use crate::model::Model;
@@ -254,8 +254,15 @@ pub struct Timings {
     pub parse: f64,
     /// Determinant and responses.
     pub determinant: f64,
-    /// Root isolation, classification and modes.
+    /// Root isolation, classification and modes (the three stages below, plus
+    /// the outputs' and crossovers' roots).
     pub roots: f64,
+    /// Certified isolation of the real roots of Δ (and its complex roots).
+    pub isolation: f64,
+    /// The stability index of every interval and the class of every root.
+    pub classification: f64,
+    /// Mode shapes.
+    pub modes: f64,
     /// Everything.
     pub total: f64,
 }
@@ -464,6 +471,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
 
     // Certified roots: only when every coefficient is a number.
     let roots_start = Instant::now();
+    let mut stages = Timings::default();
     let numeric = if free { None } else { to_rational(&characteristic) };
     let mut roots = None;
     if free {
@@ -484,7 +492,14 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             c.real_roots = to_rational(&c.poly).map(|p| certified(&p));
         }
         if !singular {
-            roots = Some(characteristic_roots(model, k, delta, options, &mut warnings));
+            roots = Some(characteristic_roots(
+                model,
+                k,
+                delta,
+                options,
+                &mut warnings,
+                &mut stages,
+            ));
         }
     }
     let roots_ms = roots_start.elapsed().as_secs_f64() * 1e3;
@@ -503,6 +518,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             determinant: determinant_ms,
             roots: roots_ms,
             total: start.elapsed().as_secs_f64() * 1e3,
+            ..stages
         },
         symbolic: SymbolicAnalysis::default(),
     };
@@ -525,12 +541,17 @@ fn characteristic_roots(
     delta: &UPoly<Q>,
     options: &AnalysisOptions,
     warnings: &mut Vec<String>,
+    stages: &mut Timings,
 ) -> RootAnalysis {
+    let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
+    let clock = Instant::now();
     let parts: Option<(Matrix<Q>, Matrix<Q>)> = model
         .parts
         .as_ref()
         .and_then(|(ks, ka)| Some((constant_matrix(ks)?, constant_matrix(ka)?)));
     let raw = fast::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta));
+    stages.isolation = ms(clock);
+    let clock = Instant::now();
     let ix = stability_indices(k, parts.as_ref().map(|(a, b)| (a, b)), delta, &raw);
     if !stability::check_signs(delta, &ix.samples, &ix.intervals) {
         warnings.push("internal check failed: sign Δ ≠ (−1)^index on some interval; please report this model".into());
@@ -576,35 +597,18 @@ fn characteristic_roots(
             .ok_or(NoDivergence::NoEntry)
     };
 
+    stages.classification = ms(clock);
+    let clock = Instant::now();
     let n = model.size();
     let wanted: Vec<usize> = (0..real.len())
         .filter(|&i| n <= options.all_modes_up_to || divergence == Ok(i))
         .collect();
-    if !wanted.is_empty() {
-        // A second, much tighter refinement for the modes of irrational roots.
-        // Large models refine only the wanted (simple) roots' brackets.
-        let tight = if raw.iter().all(|r| r.exact.is_some()) {
-            raw.clone()
-        } else if n > options.all_modes_up_to && wanted.iter().all(|&i| raw[i].multiplicity == 1) {
-            let mut t = raw.clone();
-            for &i in &wanted {
-                match refine_root(delta, &raw[i].lo, &raw[i].hi, 200) {
-                    Some(Isolated::Open(lo, hi)) => (t[i].lo, t[i].hi) = (lo, hi),
-                    Some(Isolated::Exact(x)) => (t[i].lo, t[i].hi) = (x.clone(), x),
-                    None => {}
-                }
-            }
-            t
-        } else {
-            real_roots_with_precision(delta, 200)
-        };
+    {
         for i in wanted {
             let mode = match &raw[i].exact {
                 Some(x) => modes::exact_mode(k, x, options.normalization),
-                None => {
-                    let t = &tight[i];
-                    modes::approximate_mode(k, &((&t.lo + &t.hi) / Q::from_integer(2.into())), options.normalization)
-                }
+                // The bracket (60 bits or more) is all the floating mode needs.
+                None => modes::approximate_mode(k, &raw[i].lo, &raw[i].hi, options.normalization),
             };
             if let Some(m) = &mode {
                 if m.nullity > 1 {
@@ -626,6 +630,8 @@ fn characteristic_roots(
             real[i].mode = mode;
         }
     }
+    stages.modes = ms(clock);
+    let clock = Instant::now();
     let intervals = (0..idx.len())
         .map(|i| Interval {
             from: i.checked_sub(1).map(|j| real[j].root.value),
@@ -634,14 +640,16 @@ fn characteristic_roots(
             index: idx[i],
         })
         .collect();
+    // The exact count says when every root is real: no float search then.
+    let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
+        Vec::new()
+    } else {
+        complex_roots(delta)
+    };
+    stages.isolation += ms(clock);
     RootAnalysis {
         real,
-        // The exact count says when every root is real: no float search then.
-        complex: if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
-            Vec::new()
-        } else {
-            complex_roots(delta)
-        },
+        complex,
         intervals,
         index_method,
         divergence,

@@ -1,19 +1,35 @@
 //! Mode shapes: the null vector of K(q̄) at a real root of Δ.
 //!
 //! At a rational root the null space of the rational matrix K(r) is computed
-//! exactly. At an irrational root the bracket is refined to high precision
-//! and the adjugate of K(r̃) is formed exactly (fraction-free solve with the
-//! identity as right-hand side): at a simple root adj K(r) = c·v·wᵀ has rank
-//! one, so its largest column is the mode to the precision of r̃. Large
-//! models use one step of floating-point inverse iteration instead.
+//! exactly. At an irrational root r (known by a bracket of 60 bits or more)
+//! the mode comes from floating-point linear algebra on K(r̃), where r̃ is the
+//! double nearest the bracket's midpoint and K(r̃) is evaluated *exactly* and
+//! cleared of denominators to an integer matrix A:
+//!
+//! 1. inverse iteration (LU with partial pivoting, Wilkinson 1965, §9.51) on
+//!    A and Aᵀ gives the right and left null directions v, u;
+//! 2. the bordered system B v = e_i (A with its most dependent row i, the
+//!    largest component of u, replaced by e_pᵀ, p the largest component of v)
+//!    fixes v_p = 1 and is well conditioned when the root is simple;
+//! 3. mixed-precision iterative refinement (Wilkinson 1963; Higham, *Accuracy
+//!    and Stability of Numerical Algorithms*, ch. 12) with residuals computed
+//!    exactly in integers brings each component to double precision.
+//!
+//! The result carries an exact residual bound: with V the printed shape,
+//! ‖A V‖∞ ≤ ρ ‖A‖∞ ‖V‖∞ (ρ rounded up), i.e. the relative backward error of V
+//! as a null vector of K(r̃). No multi-precision linear solve is needed at any
+//! size; the cost is three O(n³) floating factorisations and O(n²) exact
+//! integer products. A 1-dof model's mode is exactly (1).
 
 use nalgebra::{DMatrix, DVector};
-use num_traits::{Signed, Zero};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::stability::eval_matrix;
 use crate::domain::Q;
-use crate::matrix::{Matrix, null_space, solve};
-use crate::numeric::q_to_f64;
+use crate::matrix::{Matrix, null_space};
+use crate::numeric::{f64_to_q, q_to_f64};
 use crate::poly::UPoly;
 
 /// How a mode shape is scaled.
@@ -35,11 +51,11 @@ pub struct Mode {
     pub exact: Option<Vec<Q>>,
     /// Dimension of the null space (1 for a simple root; more is reported).
     pub nullity: usize,
+    /// For a floating shape v at an irrational root: an upper bound on
+    /// ‖K(r̃) v‖∞ / (‖K(r̃)‖∞ ‖v‖∞), computed exactly, where r̃ is the double
+    /// nearest the root (within its bracket). `None` when the shape is exact.
+    pub residual: Option<f64>,
 }
-
-/// Above this size the adjugate is too costly (a 30 × 30 fraction-free solve with
-/// 200-bit entries takes seconds) and f64 inverse iteration is used.
-const EXACT_MODE_LIMIT: usize = 12;
 
 fn normalise_exact(v: &[Q], how: Normalization) -> Option<Vec<Q>> {
     let pivot = match how {
@@ -78,47 +94,170 @@ pub fn exact_mode(k: &Matrix<UPoly<Q>>, r: &Q, how: Normalization) -> Option<Mod
         shape: v.iter().map(q_to_f64).collect(),
         exact: Some(v),
         nullity: basis.len(),
+        residual: None,
     })
 }
 
-/// The mode at an irrational root approximated by `r` (a point of a tight bracket).
-pub fn approximate_mode(k: &Matrix<UPoly<Q>>, r: &Q, how: Normalization) -> Option<Mode> {
-    let n = k.rows();
-    let a = eval_matrix(k, r);
-    let raw: Vec<f64> = if n <= EXACT_MODE_LIMIT {
-        let identity: Vec<Vec<Q>> = (0..n)
-            .map(|j| {
-                (0..n)
-                    .map(|i| if i == j { Q::from_integer(1.into()) } else { Q::zero() })
-                    .collect()
-            })
-            .collect();
-        let (_, cols) = solve(&a, &identity)?;
-        let norm = |c: &Vec<Q>| c.iter().map(|x| x.abs()).max().unwrap_or_else(Q::zero);
-        let best = cols.iter().max_by(|x, y| norm(x).cmp(&norm(y)))?;
-        if norm(best).is_zero() {
+/// An integer matrix with the same null vectors as the rational one (all
+/// entries times the common denominator).
+fn clear_denominators(a: &Matrix<Q>) -> Vec<Vec<BigInt>> {
+    let mut den = BigInt::one();
+    for i in 0..a.rows() {
+        for x in a.row(i) {
+            den = den.lcm(x.denom());
+        }
+    }
+    (0..a.rows())
+        .map(|i| a.row(i).iter().map(|x| x.numer() * (&den / x.denom())).collect())
+        .collect()
+}
+
+/// `x · 2^e` as a double (correctly rounded apart from the shift's floor).
+fn scaled_f64(x: &BigInt, e: i64) -> f64 {
+    let bits = x.bits() as i64;
+    let drop = (bits - 900).max(0);
+    let top = (x >> drop as usize).to_f64().unwrap_or(0.0);
+    top * 2f64.powi((e + drop).clamp(-1074, 1023) as i32)
+}
+
+/// The double `x` as `m · 2^e` with integer `m`.
+fn dyadic(x: f64) -> (BigInt, i64) {
+    let q = f64_to_q(x).unwrap_or_else(Q::zero);
+    let e = -(q.denom().bits() as i64 - 1);
+    (q.numer().clone(), e)
+}
+
+/// The vector of doubles as integers `V` and an exponent `E` with `v = V·2^E`.
+fn to_integers(v: &[f64]) -> (Vec<BigInt>, i64) {
+    let parts: Vec<(BigInt, i64)> = v.iter().map(|&x| dyadic(x)).collect();
+    let e = parts
+        .iter()
+        .filter(|(m, _)| !m.is_zero())
+        .map(|(_, e)| *e)
+        .min()
+        .unwrap_or(0);
+    (parts.into_iter().map(|(m, ei)| m << (ei - e) as usize).collect(), e)
+}
+
+fn dot(row: &[BigInt], v: &[BigInt]) -> BigInt {
+    row.iter().zip(v).map(|(a, b)| a * b).sum()
+}
+
+/// Inverse iteration from a fixed start; `None` if the iterate degenerates.
+fn inverse_iteration(m: &DMatrix<f64>, steps: usize) -> Option<DVector<f64>> {
+    let n = m.nrows();
+    let scale = m.amax().max(f64::MIN_POSITIVE);
+    let mut lu = m.clone().lu();
+    if !lu.is_invertible() {
+        // An exactly singular double matrix: nudge the diagonal by a few ulps.
+        let mut p = m.clone();
+        for i in 0..n {
+            p[(i, i)] += scale * 1e-15;
+        }
+        lu = p.lu();
+    }
+    let mut x = DVector::from_fn(n, |i, _| 1.0 + (i as f64 + 1.0) / (n as f64 + 1.0));
+    for _ in 0..steps {
+        x = lu.solve(&x)?;
+        let s = x.amax();
+        if !s.is_finite() || s == 0.0 {
             return None;
         }
-        let scale = norm(best);
-        best.iter().map(|x| q_to_f64(&(x / &scale))).collect()
+        x /= s;
+    }
+    Some(x)
+}
+
+fn argmax_abs(v: &DVector<f64>) -> usize {
+    v.iter()
+        .enumerate()
+        .fold(
+            (0, -1.0),
+            |(bi, bx), (i, x)| if x.abs() > bx { (i, x.abs()) } else { (bi, bx) },
+        )
+        .0
+}
+
+/// ρ = ‖A V‖∞ / (‖A‖∞ ‖V‖∞), computed exactly and rounded up.
+fn residual_bound(a: &[Vec<BigInt>], v: &[f64]) -> Option<f64> {
+    let (vi, _) = to_integers(v);
+    let av = a.iter().map(|row| dot(row, &vi).abs()).max()?;
+    let norm_a = a.iter().map(|row| row.iter().map(|x| x.abs()).sum::<BigInt>()).max()?;
+    let norm_v = vi.iter().map(|x| x.abs()).max()?;
+    let den = norm_a * norm_v;
+    if den.is_zero() {
+        return None;
+    }
+    let rho = q_to_f64(&Q::new(av, den));
+    Some(if rho == 0.0 {
+        0.0
     } else {
-        let m = DMatrix::from_fn(n, n, |i, j| q_to_f64(a.get(i, j)));
-        let lu = m.lu();
-        let mut x = DVector::from_fn(n, |i, _| 1.0 + (i as f64) / (n as f64));
-        for _ in 0..3 {
-            x = lu.solve(&x)?;
-            let s = x.amax();
-            if !s.is_finite() || s == 0.0 {
-                return None;
+        rho * (1.0 + 1e-15) + f64::MIN_POSITIVE
+    })
+}
+
+/// The mode at an irrational root bracketed by `lo < root < hi` (a simple
+/// root, bracket of at least double precision): see the module doc.
+pub fn approximate_mode(k: &Matrix<UPoly<Q>>, lo: &Q, hi: &Q, how: Normalization) -> Option<Mode> {
+    let n = k.rows();
+    if n == 1 {
+        // K(r) = (0): every vector is a null vector.
+        return Some(Mode {
+            shape: vec![1.0],
+            exact: Some(vec![Q::one()]),
+            nullity: 1,
+            residual: None,
+        });
+    }
+    let mid = (lo + hi) / Q::from_integer(2.into());
+    let r = f64_to_q(q_to_f64(&mid)).unwrap_or(mid);
+    let a = clear_denominators(&eval_matrix(k, &r));
+    let top = a.iter().flatten().map(|x| x.bits()).max().unwrap_or(0) as i64;
+    let af = DMatrix::from_fn(n, n, |i, j| scaled_f64(&a[i][j], -top));
+    let v0 = inverse_iteration(&af, 3)?;
+    let u0 = inverse_iteration(&af.transpose(), 3)?;
+    let (p, dependent) = (argmax_abs(&v0), argmax_abs(&u0));
+
+    // B v = e_dependent: A with its dependent row replaced by e_pᵀ.
+    let mut bf = af.clone();
+    for j in 0..n {
+        bf[(dependent, j)] = if j == p { 1.0 } else { 0.0 };
+    }
+    let lu = bf.lu();
+    let mut v: Vec<f64> = v0.iter().map(|x| x / v0[p]).collect();
+    if lu.is_invertible() {
+        for _ in 0..4 {
+            // r = e_dependent − B v, exactly, in the scale of `bf`.
+            let (vi, e) = to_integers(&v);
+            let res = DVector::from_fn(n, |i, _| {
+                if i == dependent {
+                    1.0 - v[p]
+                } else {
+                    -scaled_f64(&dot(&a[i], &vi), e - top)
+                }
+            });
+            let Some(delta) = lu.solve(&res) else { break };
+            let mut changed = false;
+            for (x, d) in v.iter_mut().zip(delta.iter()) {
+                let y = *x + d;
+                changed |= y != *x;
+                *x = y;
             }
-            x /= s;
+            if !changed || v.iter().any(|x| !x.is_finite()) {
+                break;
+            }
         }
-        x.iter().copied().collect()
-    };
+    }
+    if v.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let shape = normalise_f64(&v, how);
+    let residual = residual_bound(&a, &shape);
     Some(Mode {
-        shape: normalise_f64(&raw, how),
+        shape,
         exact: None,
         nullity: 1,
+        residual,
     })
 }
 

@@ -1,18 +1,24 @@
-//! `aeropoly bench`: the issue's workloads (chain, dense, textbook suite)
-//! timed in one run next to the reference figures, and next to FLINT
-//! (python-flint) and SymPy measured in the same run when they are installed.
+//! `aeropoly bench`: the workloads (chain, dense determinant, general dense
+//! models of three kinds, quadratic-in-q̄ models, single polynomials of the
+//! classic families, the close-cluster family, textbook suite) timed in one
+//! run next to the reference figures, and next to FLINT (python-flint) and
+//! SymPy measured in the same run when they are installed.
+//!
+//! General models are timed end to end (`analyze`), with the stage times
+//! (determinant, root isolation, classification, modes) in the note column.
 
 use std::io::Write;
 use std::process::{Command, Stdio};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::builtin::EXAMPLES;
 use aeropoly::domain::{Q, int};
 use aeropoly::matrix::{DetMethod, Matrix, determinant_auto};
 use aeropoly::model::parse_model;
+use aeropoly::poly::UPoly;
 use aeropoly::report;
-use aeropoly::workloads;
+use aeropoly::workloads::{self, DenseKind};
 
 use super::InputError;
 
@@ -20,14 +26,32 @@ use super::InputError;
 #[derive(clap::Args)]
 pub struct BenchArgs {
     /// Chain sizes to run (of 50, 100, 200, 400, 1000).
-    #[arg(long, value_delimiter = ',', default_values_t = vec![50, 100, 200, 400, 1000])]
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![50, 100, 200, 400, 1000])]
     pub chain: Vec<usize>,
     /// Dense sizes to run (of 10, 20, 40, 80).
-    #[arg(long, value_delimiter = ',', default_values_t = vec![10, 20, 40, 80])]
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![10, 20, 40, 80])]
     pub dense: Vec<usize>,
+    /// Sizes of the general dense models, each of three kinds of K_A, timed end to end.
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![12, 40, 80, 200])]
+    pub general: Vec<usize>,
+    /// Sizes of the dense models quadratic in q̄ (K_S − q̄ K_A + q̄² K_F).
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![40])]
+    pub quadratic: Vec<usize>,
+    /// Exponents n of the cluster model qbar^n − 2(100 qbar − 1)².
+    #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![64, 128, 256])]
+    pub cluster: Vec<usize>,
+    /// Skip the single-polynomial families (Chebyshev, Legendre, Laguerre, Wilkinson, random).
+    #[arg(long)]
+    pub no_families: bool,
     /// Do not run python-flint / SymPy even if installed.
     #[arg(long)]
     pub no_peers: bool,
+    /// The Python interpreter for the peers (default: $AEROPOLY_PYTHON, else python3).
+    #[arg(long)]
+    pub python: Option<String>,
+    /// Give up on a peer after this many seconds (its column then shows —).
+    #[arg(long, default_value_t = 300)]
+    pub peer_timeout: u64,
 }
 
 /// The reference figures quoted in the issue (seconds, same 2-core machine class).
@@ -76,47 +100,103 @@ if job["kind"] == "chain":
         x = sympy.Symbol("x")
         p = sympy.Poly(sympy.Matrix(ks).charpoly(x).as_expr(), x)
         out["sympy real_roots"] = best(lambda: p.real_roots(), 1)
-else:
+elif job["kind"] == "dense":
     if flint:
         a, s = flint.fmpq_mat(ka), flint.fmpq_mat(ks)
         out["flint inv*charpoly"] = best(lambda: (a.inv() * s).charpoly(), reps)
+elif job["kind"] == "pencil":
+    # det(K_S - q K_A) = det K_S * reverse(charpoly(K_S^-1 K_A)): K_S is definite,
+    # so this works for a singular K_A too.
+    if flint:
+        a, s = flint.fmpq_mat(ka), flint.fmpq_mat(ks)
+        out["flint det"] = best(lambda: (s.det(), (s.inv() * a).charpoly()), 1)
+        p = flint.fmpz_poly(job["delta"])
+        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
+elif job["kind"] == "quadratic":
+    # No polynomial matrices in python-flint: det at 2n + 1 integer points
+    # (interpolation not counted).
+    if flint:
+        k0, k1, k2 = job["k0"], job["k1"], job["k2"]
+        def dets():
+            for x in range(2 * n + 1):
+                flint.fmpz_mat([[k0[i][j] + x * k1[i][j] + x * x * k2[i][j] for j in range(n)] for i in range(n)]).det()
+        out["flint det"] = best(dets, 1)
+        p = flint.fmpz_poly(job["delta"])
+        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
+elif job["kind"] == "poly":
+    c = job["delta"]
+    if flint:
+        p = flint.fmpz_poly(c)
+        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
+    if sympy:
+        x = sympy.Symbol("x")
+        q = sympy.Poly(list(reversed(c)), x)
+        out["sympy intervals"] = best(lambda: q.intervals(), 1)
 out["missing"] = [name for name, mod in (("python-flint", flint), ("sympy", sympy)) if mod is None]
 print(json.dumps(out))
 "#;
 
-/// Runs the peers on one workload; `Err` says why not.
-fn peers(kind: &str, parts: &Parts) -> Result<serde_json::Value, String> {
-    let ints = |m: &Matrix<Q>| -> Vec<Vec<String>> {
-        (0..m.rows())
-            .map(|i| m.row(i).iter().map(|q| q.to_string()).collect())
-            .collect()
-    };
-    // Numbers as JSON integers (they are integers in both workloads).
-    let job = format!(
-        "{{\"kind\": \"{kind}\", \"n\": {}, \"ks\": {}, \"ka\": {}}}",
-        parts.0.rows(),
-        serde_json::to_string(&ints(&parts.0))
-            .unwrap_or_default()
-            .replace('"', ""),
-        serde_json::to_string(&ints(&parts.1))
-            .unwrap_or_default()
-            .replace('"', "")
-    );
-    let mut child = Command::new("python3")
+fn int_rows(m: &Matrix<Q>) -> Vec<Vec<String>> {
+    (0..m.rows())
+        .map(|i| m.row(i).iter().map(|q| q.to_string()).collect())
+        .collect()
+}
+
+/// A JSON array of integers (written without quotes: Python reads big integers).
+fn json_ints<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_string(v).unwrap_or_default().replace('"', "")
+}
+
+/// Where to find the peers and how long to wait for them.
+struct PeerConfig {
+    python: Option<String>,
+    timeout: Duration,
+}
+
+/// Runs the peers on one job (a JSON object); `Err` says why not.
+fn peers(cfg: &PeerConfig, job: &str) -> Result<serde_json::Value, String> {
+    let python = cfg.python.as_deref().ok_or("peers not run (--no-peers)")?;
+    let mut child = Command::new(python)
         .args(["-c", PEER_SCRIPT])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
-        .map_err(|_| "python3 not found".to_string())?;
+        .map_err(|_| format!("{python} not found"))?;
     child
         .stdin
         .take()
         .ok_or("no stdin")?
         .write_all(job.as_bytes())
         .map_err(|e| e.to_string())?;
+    let started = Instant::now();
+    loop {
+        match child.try_wait().map_err(|e| e.to_string())? {
+            Some(_) => break,
+            None if started.elapsed() > cfg.timeout => {
+                let _ = child.kill();
+                let _ = child.wait();
+                return Err(format!("a peer took over {} s (stopped)", cfg.timeout.as_secs()));
+            }
+            None => std::thread::sleep(Duration::from_millis(20)),
+        }
+    }
     let out = child.wait_with_output().map_err(|e| e.to_string())?;
     serde_json::from_slice(&out.stdout).map_err(|_| "the peer script failed".to_string())
+}
+
+fn matrix_job(kind: &str, parts: &Parts, delta: Option<&UPoly<Q>>) -> String {
+    let delta = delta.map_or("[]".to_string(), |d| json_ints(&ints_of(d)));
+    format!(
+        "{{\"kind\": \"{kind}\", \"n\": {}, \"ks\": {}, \"ka\": {}, \"delta\": {delta}}}",
+        parts.0.rows(),
+        json_ints(&int_rows(&parts.0)),
+        json_ints(&int_rows(&parts.1)),
+    )
+}
+
+fn ints_of(p: &UPoly<Q>) -> Vec<String> {
+    p.primitive_ints().iter().map(|c| c.to_string()).collect()
 }
 
 struct Row {
@@ -142,12 +222,12 @@ fn best_of<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
 
 type Parts = (Matrix<Q>, Matrix<Q>);
 
-/// The peers' timings for one workload (`Null` when not run), noting what is missing.
-fn peer_of(no_peers: bool, kind: &str, parts: &Parts, missing: &mut Vec<String>) -> serde_json::Value {
-    if no_peers {
+/// The peers' timings for one job (`Null` when not run), noting what is missing.
+fn peer_of(cfg: &PeerConfig, job: &str, missing: &mut Vec<String>) -> serde_json::Value {
+    if cfg.python.is_none() {
         return serde_json::Value::Null;
     }
-    match peers(kind, parts) {
+    match peers(cfg, job) {
         Ok(v) => {
             for m in v["missing"].as_array().into_iter().flatten().filter_map(|m| m.as_str()) {
                 if !missing.iter().any(|x| x == m) {
@@ -169,7 +249,12 @@ fn peer_of(no_peers: bool, kind: &str, parts: &Parts, missing: &mut Vec<String>)
 pub fn run(args: BenchArgs) -> Result<String, InputError> {
     let mut rows = Vec::new();
     let mut missing: Vec<String> = Vec::new();
-    let get = |v: &serde_json::Value, k: &str| v.get(k).and_then(|x| x.as_f64()).map(|t| (k.to_string(), t));
+    let cfg = PeerConfig {
+        python: (!args.no_peers)
+            .then(|| args.python.clone().or_else(|| std::env::var("AEROPOLY_PYTHON").ok()))
+            .map(|p| p.unwrap_or_else(|| "python3".into())),
+        timeout: Duration::from_secs(args.peer_timeout),
+    };
     for &n in &args.chain {
         let parts = workloads::chain(n);
         let k = workloads::pencil(&parts);
@@ -181,7 +266,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let count = roots.map_or(0, |r| r.real.len());
         let lowest = roots.and_then(|r| r.real.first()).map_or(f64::NAN, |r| r.root.value);
         let exact = workloads::chain_lowest_root(n);
-        let peer = peer_of(args.no_peers, "chain", &parts, &mut missing);
+        let peer = peer_of(&cfg, &matrix_job("chain", &parts, None), &mut missing);
         rows.push(Row {
             workload: format!("chain N={n}"),
             stage: "det".into(),
@@ -217,7 +302,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let parts = workloads::dense(n, 2024 + n as u64);
         let k = workloads::pencil(&parts);
         let (det_s, d) = best_of(3, || determinant_auto(&k));
-        let peer = peer_of(args.no_peers, "dense", &parts, &mut missing);
+        let peer = peer_of(&cfg, &matrix_job("dense", &parts, None), &mut missing);
         rows.push(Row {
             workload: format!("dense n={n}"),
             stage: "det".into(),
@@ -245,6 +330,61 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             ),
         });
     }
+    for &n in &args.general {
+        for kind in DenseKind::ALL {
+            let parts = workloads::dense_kind(n, kind, 2024 + n as u64);
+            let model = workloads::model("dense", &parts);
+            let label = format!("n={n}, {}", kind.name());
+            general_rows(&mut rows, &cfg, &mut missing, &label, &model, |delta| {
+                matrix_job("pencil", &parts, Some(delta))
+            });
+        }
+    }
+    for &n in &args.quadratic {
+        let k = workloads::quadratic(n, 4048 + n as u64);
+        let model = workloads::model_of("quadratic", &k);
+        let coeff = |c: usize| {
+            json_ints(
+                &(0..n)
+                    .map(|i| (0..n).map(|j| k.get(i, j).coeff(c).to_string()).collect::<Vec<_>>())
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let label = format!("n={n}, quadratic in q̄");
+        general_rows(&mut rows, &cfg, &mut missing, &label, &model, |delta| {
+            format!(
+                "{{\"kind\": \"quadratic\", \"n\": {n}, \"ks\": [], \"ka\": [], \"k0\": {}, \"k1\": {}, \"k2\": {}, \"delta\": {}}}",
+                coeff(0),
+                coeff(1),
+                coeff(2),
+                json_ints(&ints_of(delta))
+            )
+        });
+    }
+    let mut polys: Vec<(String, UPoly<Q>)> = Vec::new();
+    if !args.no_families {
+        polys.push(("Chebyshev T100".into(), workloads::chebyshev_t(100)));
+        polys.push(("Legendre P50".into(), workloads::legendre_p(50)));
+        polys.push(("Laguerre L50".into(), workloads::laguerre_l(50)));
+        polys.push(("Wilkinson W100".into(), workloads::wilkinson(100)));
+        polys.push(("Wilkinson W200".into(), workloads::wilkinson(200)));
+        polys.push((
+            "random deg 300, 30 bits".into(),
+            workloads::random_polynomial(300, 30, 300),
+        ));
+    }
+    for &n in &args.cluster {
+        polys.push((format!("cluster n={n}"), workloads::cluster(n)));
+    }
+    for (label, p) in &polys {
+        let model = workloads::polynomial_model(label, p);
+        general_rows(&mut rows, &cfg, &mut missing, label, &model, |delta| {
+            format!(
+                "{{\"kind\": \"poly\", \"n\": 1, \"ks\": [], \"ka\": [], \"delta\": {}}}",
+                json_ints(&ints_of(delta))
+            )
+        });
+    }
     let (t, _) = best_of(3, || {
         for e in EXAMPLES {
             if let Ok(m) = parse_model(e.source, &Default::default()) {
@@ -262,6 +402,71 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         note: "target: under 50 ms in total".into(),
     });
     Ok(table(&rows, &missing, args.no_peers))
+}
+
+fn get(v: &serde_json::Value, k: &str) -> Option<(String, f64)> {
+    v.get(k).and_then(|x| x.as_f64()).map(|t| (k.to_string(), t))
+}
+
+/// `analyze` end to end on one model, with its stage times, against FLINT's
+/// det + complex_roots of Δ and SymPy's `Poly.intervals()` when the job has them.
+fn general_rows(
+    rows: &mut Vec<Row>,
+    cfg: &PeerConfig,
+    missing: &mut Vec<String>,
+    label: &str,
+    model: &aeropoly::model::Model,
+    job: impl FnOnce(&UPoly<Q>) -> String,
+) {
+    let (total, a) = best_of(1, || analyze(model, &AnalysisOptions::default()));
+    let t = &a.timings;
+    let delta = a.numeric.clone().unwrap_or_else(UPoly::zero);
+    let peer = peer_of(cfg, &job(&delta), missing);
+    let flint = match (get(&peer, "flint det"), get(&peer, "flint complex_roots")) {
+        (Some((_, d)), Some((_, r))) => Some(("flint det+roots".to_string(), d + r)),
+        (None, Some((_, r))) => Some(("flint complex_roots".to_string(), r)),
+        _ => None,
+    };
+    let roots = a.roots.as_ref();
+    let count = roots.map_or(0, |r| r.real.len());
+    let closest = roots
+        .map(|r| {
+            r.real
+                .windows(2)
+                .map(|w| w[1].root.value - w[0].root.value)
+                .fold(f64::INFINITY, f64::min)
+        })
+        .unwrap_or(f64::INFINITY);
+    let gap = if closest.is_finite() {
+        format!(", closest pair {closest:.1e} apart")
+    } else {
+        String::new()
+    };
+    rows.push(Row {
+        workload: label.to_string(),
+        stage: "analyze".into(),
+        ours: total,
+        peer: flint,
+        reference: None,
+        note: format!(
+            "degree {}, {count} real roots{gap}; det {:.3} s, isolation {:.3} s, classification {:.3} s, modes {:.3} s",
+            delta.degree().unwrap_or(0),
+            t.determinant / 1e3,
+            t.isolation / 1e3,
+            t.classification / 1e3,
+            t.modes / 1e3
+        ),
+    });
+    if let Some(sp) = get(&peer, "sympy intervals") {
+        rows.push(Row {
+            workload: label.to_string(),
+            stage: "analyze".into(),
+            ours: total,
+            peer: Some(("sympy intervals".into(), sp.1)),
+            reference: None,
+            note: "against SymPy Poly.intervals()".into(),
+        });
+    }
 }
 
 fn table(rows: &[Row], missing: &[String], no_peers: bool) -> String {

@@ -120,6 +120,9 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                             "mode".into(),
                             Value::Array(mode.shape.iter().map(|&x| float(x)).collect()),
                         );
+                        if let Some(r) = mode.residual {
+                            m.insert("mode_residual".into(), float(r));
+                        }
                         if let Some(ex) = &mode.exact {
                             m.insert(
                                 "mode_exact".into(),
@@ -172,6 +175,9 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                             "mode".into(),
                             Value::Array(mode.shape.iter().map(|&x| float(x)).collect()),
                         );
+                        if let Some(r) = mode.residual {
+                            m.insert("mode_residual".into(), float(r));
+                        }
                     }
                     if let Some((e, _)) = &c.strain_energy {
                         m.insert("strain_energy".into(), float(*e));
@@ -221,6 +227,9 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
             "parse": a.timings.parse,
             "determinant": a.timings.determinant,
             "roots": a.timings.roots,
+            "isolation": a.timings.isolation,
+            "classification": a.timings.classification,
+            "modes": a.timings.modes,
             "total": a.timings.total,
         }),
     );

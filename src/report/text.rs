@@ -85,6 +85,11 @@ fn vector(v: &[f64]) -> String {
     format!("({})", v.iter().map(|x| fmt_f(*x)).collect::<Vec<_>>().join(", "))
 }
 
+/// The residual bound of a floating mode shape (nothing for an exact one).
+fn residual_note(m: &crate::analysis::Mode) -> String {
+    m.residual.map(|r| format!(" (residual ≤ {r:.1e})")).unwrap_or_default()
+}
+
 fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
     format!("({}) / Δ", p.to_text(var, syms))
 }
@@ -207,7 +212,13 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 let c = &r.real[i];
                 let _ = writeln!(o, "Divergence: {var}_D = {}", value(&c.root));
                 if let Some(m) = &c.mode {
-                    let _ = writeln!(o, "  mode ({}) = {}", model.dofs.join(", "), vector(&m.shape));
+                    let _ = writeln!(
+                        o,
+                        "  mode ({}) = {}{}",
+                        model.dofs.join(", "),
+                        vector(&m.shape),
+                        residual_note(m)
+                    );
                 }
                 if let Some((e, exact)) = &c.strain_energy {
                     let _ = writeln!(
@@ -241,7 +252,13 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                     .as_ref()
                     .map(|(e, _)| format!(", strain energy {}", fmt_f(*e)))
                     .unwrap_or_default();
-                let _ = writeln!(o, "  {var} = {}: {}{energy}", value(&c.root), vector(&m.shape));
+                let _ = writeln!(
+                    o,
+                    "  {var} = {}: {}{energy}{}",
+                    value(&c.root),
+                    vector(&m.shape),
+                    residual_note(m)
+                );
             }
         }
         let _ = writeln!(o);
