@@ -24,11 +24,25 @@
 //! after pass `i`). A root at a bisection midpoint shows up as a zero constant
 //! term of the right half; it is reported exactly and divided out of both
 //! halves.
+//!
+//! **Close pairs**: bisection needs about log₂(1/δ) levels to separate two
+//! roots δ apart. When a node's count is exactly `V = 2` (at most two roots
+//! there), Rolle's theorem puts a root ξ of f′ between the two roots, if they
+//! are real, and f(ξ) then has the sign opposite to f at both ends. So ξ is
+//! refined (quadratic interval refinement on f′) until a point `s` with that
+//! opposite sign turns up, which proves one root in each of `(lo, s)` and
+//! `(s, hi)`; QIR converges quadratically, so this costs O(log log(1/δ))
+//! evaluations instead of log(1/δ) Taylor shifts. If no such point turns up
+//! (a complex pair near the axis), bisection continues and the node's
+//! descendants retry only 32 levels deeper.
 
 use num_bigint::{BigInt, Sign};
 use num_traits::{One, Zero};
 
+use std::cmp::Ordering;
+
 use super::bounds::root_bound_log2_ints;
+use super::refine::{Stop, refine_ints, sign_at_ints};
 use super::squarefree::square_free_part;
 use crate::domain::Q;
 use crate::poly::UPoly;
@@ -108,6 +122,36 @@ struct Node {
     poly: Vec<BigInt>,
     c: BigInt,
     j: u64,
+    /// The depth from which a close-pair split may be tried.
+    retry: u64,
+}
+
+/// The levels between two close-pair attempts on one chain of nodes.
+const PAIR_RETRY_LEVELS: u64 = 32;
+
+/// A point `s` in `(lo, hi)` where `a` has the sign opposite to its (equal,
+/// non-zero) signs at `lo` and `hi`, found near a root of `a′` (see the
+/// module doc); `None` if none turns up by 4096 bits.
+fn split_close_pair(a: &[BigInt], da: &[BigInt], lo: &Q, hi: &Q) -> Option<Q> {
+    let s = sign_at_ints(a, lo);
+    if s == Ordering::Equal || sign_at_ints(a, hi) != s {
+        return None;
+    }
+    let opposite = |x: &Q| sign_at_ints(a, x) == s.reverse();
+    let (mut l, mut h) = (lo.clone(), hi.clone());
+    for bits in [64u32, 256, 1024, 4096] {
+        match refine_ints(da, &l, &h, Stop::Relative(bits))? {
+            Isolated::Exact(x) => return opposite(&x).then_some(x),
+            Isolated::Open(nl, nh) => {
+                let mid = (&nl + &nh) / Q::from_integer(BigInt::from(2));
+                if let Some(x) = [&mid, &nl, &nh].into_iter().find(|x| opposite(x)) {
+                    return Some(x.clone());
+                }
+                (l, h) = (nl, nh);
+            }
+        }
+    }
+    None
 }
 
 /// The roots in `(0, ∞)` of a square-free integer polynomial with `a₀ ≠ 0`.
@@ -133,14 +177,26 @@ fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
             Q::new(c.clone(), BigInt::one() << (j as usize + (-k) as usize))
         }
     };
+    let da: Vec<BigInt> = a.iter().enumerate().skip(1).map(|(i, c)| c * BigInt::from(i)).collect();
     let mut out = Vec::new();
     let mut stack = vec![Node {
         poly: remove_two_content(q),
         c: BigInt::zero(),
         j: 0,
+        retry: 0,
     }];
-    while let Some(Node { poly, c, j }) = stack.pop() {
-        match variations_in_unit_interval(&poly) {
+    while let Some(Node { poly, c, j, mut retry }) = stack.pop() {
+        let v = variations_in_unit_interval(&poly);
+        if v == 2 && j >= retry {
+            let (lo, hi) = (to_x(&c, j), to_x(&(&c + 1u32), j));
+            if let Some(s) = split_close_pair(a, &da, &lo, &hi) {
+                out.push(Isolated::Open(lo, s.clone()));
+                out.push(Isolated::Open(s, hi));
+                continue;
+            }
+            retry = j + PAIR_RETRY_LEVELS;
+        }
+        match v {
             0 => {}
             1 => out.push(Isolated::Open(to_x(&c, j), to_x(&(&c + 1u32), j))),
             _ => {
@@ -160,11 +216,13 @@ fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
                     poly: right,
                     c: &c2 + 1u32,
                     j: j + 1,
+                    retry,
                 });
                 stack.push(Node {
                     poly: left,
                     c: c2,
                     j: j + 1,
+                    retry,
                 });
             }
         }
@@ -172,7 +230,8 @@ fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
     out
 }
 
-/// The number of sign variations of `(1 + y)ⁿ q(1/(1 + y))`, capped at 2.
+/// The number of sign variations of `(1 + y)ⁿ q(1/(1 + y))`, capped at 3
+/// (so 2 means exactly two).
 fn variations_in_unit_interval(q: &[BigInt]) -> u32 {
     let Some(n) = q.len().checked_sub(1) else {
         return 0;
@@ -198,8 +257,8 @@ fn variations_in_unit_interval(q: &[BigInt]) -> u32 {
         }
         // Coefficient i of the shift is final now.
         see(r[i].sign(), &mut count);
-        if count >= 2 {
-            return 2;
+        if count >= 3 {
+            return 3;
         }
     }
     see(r[n].sign(), &mut count);

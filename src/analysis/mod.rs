@@ -34,7 +34,7 @@ use crate::algo::{RealRoot, real_roots};
 use crate::domain::Q;
 use crate::matrix::{Matrix, determinant, determinant_auto, solve};
 use crate::model::Model;
-use crate::numeric::{ComplexRoot, complex_roots, q_to_f64};
+use crate::numeric::{ComplexRoot, complex_roots_with_real, q_to_f64};
 use crate::poly::{MPoly, UPoly};
 
 /// A polynomial in the model variable whose coefficients may hold free symbols.
@@ -535,6 +535,23 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     analysis
 }
 
+/// The certified real roots of Δ as [`analyze`] finds them (pencil
+/// eigenvalues certified by signs for large `(K_S, K_A)` models, else
+/// Descartes), and the non-real roots when some are missing.
+pub fn certified_roots(
+    delta: &UPoly<Q>,
+    parts: Option<&(Matrix<Q>, Matrix<Q>)>,
+    n: usize,
+) -> (Vec<RealRoot>, Vec<ComplexRoot>) {
+    let raw = fast::pencil_roots(delta, parts, n).unwrap_or_else(|| real_roots(delta));
+    let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
+        Vec::new()
+    } else {
+        complex_roots_with_real(delta, &raw.iter().map(|r| r.multiplicity).collect::<Vec<_>>())
+    };
+    (raw, complex)
+}
+
 fn characteristic_roots(
     model: &Model,
     k: &Matrix<UPoly<Q>>,
@@ -644,7 +661,7 @@ fn characteristic_roots(
     let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
         Vec::new()
     } else {
-        complex_roots(delta)
+        complex_roots_with_real(delta, &raw.iter().map(|r| r.multiplicity).collect::<Vec<_>>())
     };
     stages.isolation += ms(clock);
     RootAnalysis {

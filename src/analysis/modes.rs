@@ -88,6 +88,15 @@ fn normalise_f64(v: &[f64], how: Normalization) -> Vec<f64> {
 
 /// The mode at an exactly rational root.
 pub fn exact_mode(k: &Matrix<UPoly<Q>>, r: &Q, how: Normalization) -> Option<Mode> {
+    if k.rows() == 1 {
+        // K(r) = (0) at a root: the mode is (1), no evaluation needed.
+        return Some(Mode {
+            shape: vec![1.0],
+            exact: Some(vec![Q::one()]),
+            nullity: 1,
+            residual: None,
+        });
+    }
     let basis = null_space(&eval_matrix(k, r));
     let v = normalise_exact(basis.first()?, how)?;
     Some(Mode {

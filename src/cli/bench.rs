@@ -11,7 +11,7 @@ use std::io::Write;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use aeropoly::analysis::{AnalysisOptions, analyze};
+use aeropoly::analysis::{AnalysisOptions, analyze, certified_roots};
 use aeropoly::builtin::EXAMPLES;
 use aeropoly::domain::{Q, int};
 use aeropoly::matrix::{DetMethod, Matrix, determinant_auto};
@@ -49,6 +49,10 @@ pub struct BenchArgs {
     /// The Python interpreter for the peers (default: $AEROPOLY_PYTHON, else python3).
     #[arg(long)]
     pub python: Option<String>,
+    /// Time `analyze` end to end only up to this many dofs (above, only the
+    /// determinant and the certified roots, the stages this benchmark owns).
+    #[arg(long, default_value_t = 200)]
+    pub analyze_up_to: usize,
     /// Give up on a peer after this many seconds (its column then shows —).
     #[arg(long, default_value_t = 300)]
     pub peer_timeout: u64,
@@ -247,7 +251,7 @@ fn peer_of(cfg: &PeerConfig, job: &str, missing: &mut Vec<String>) -> serde_json
 
 /// Runs `bench`, returning the table.
 pub fn run(args: BenchArgs) -> Result<String, InputError> {
-    let mut rows = Vec::new();
+    let mut rows = Table::default();
     let mut missing: Vec<String> = Vec::new();
     let cfg = PeerConfig {
         python: (!args.no_peers)
@@ -267,7 +271,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let lowest = roots.and_then(|r| r.real.first()).map_or(f64::NAN, |r| r.root.value);
         let exact = workloads::chain_lowest_root(n);
         let peer = peer_of(&cfg, &matrix_job("chain", &parts, None), &mut missing);
-        rows.push(Row {
+        rows.add(Row {
             workload: format!("chain N={n}"),
             stage: "det".into(),
             ours: det_s,
@@ -275,7 +279,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             reference: reference("chain", "det", n),
             note: DetMethod::choose(&k).name().into(),
         });
-        rows.push(Row {
+        rows.add(Row {
             workload: format!("chain N={n}"),
             stage: "roots".into(),
             ours: a.timings.roots / 1e3,
@@ -288,7 +292,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             ),
         });
         if let Some(sp) = get(&peer, "sympy real_roots") {
-            rows.push(Row {
+            rows.add(Row {
                 workload: format!("chain N={n}"),
                 stage: "roots".into(),
                 ours: a.timings.roots / 1e3,
@@ -303,7 +307,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let k = workloads::pencil(&parts);
         let (det_s, d) = best_of(3, || determinant_auto(&k));
         let peer = peer_of(&cfg, &matrix_job("dense", &parts, None), &mut missing);
-        rows.push(Row {
+        rows.add(Row {
             workload: format!("dense n={n}"),
             stage: "det".into(),
             ours: det_s,
@@ -318,7 +322,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         }
         let ks = workloads::pencil(&sing);
         let (t, d) = best_of(3, || determinant_auto(&ks));
-        rows.push(Row {
+        rows.add(Row {
             workload: format!("dense n={n}, K_A singular"),
             stage: "det".into(),
             ours: t,
@@ -335,9 +339,19 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             let parts = workloads::dense_kind(n, kind, 2024 + n as u64);
             let model = workloads::model("dense", &parts);
             let label = format!("n={n}, {}", kind.name());
-            general_rows(&mut rows, &cfg, &mut missing, &label, &model, |delta| {
-                matrix_job("pencil", &parts, Some(delta))
-            });
+            let k = workloads::pencil(&parts);
+            let full = n <= args.analyze_up_to;
+            general_rows(
+                &mut rows,
+                &cfg,
+                &mut missing,
+                &label,
+                &model,
+                &k,
+                Some(&parts),
+                full,
+                |delta| matrix_job("pencil", &parts, Some(delta)),
+            );
         }
     }
     for &n in &args.quadratic {
@@ -351,7 +365,8 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             )
         };
         let label = format!("n={n}, quadratic in q̄");
-        general_rows(&mut rows, &cfg, &mut missing, &label, &model, |delta| {
+        let full = n <= args.analyze_up_to;
+        general_rows(&mut rows, &cfg, &mut missing, &label, &model, &k, None, full, |delta| {
             format!(
                 "{{\"kind\": \"quadratic\", \"n\": {n}, \"ks\": [], \"ka\": [], \"k0\": {}, \"k1\": {}, \"k2\": {}, \"delta\": {}}}",
                 coeff(0),
@@ -378,7 +393,9 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
     }
     for (label, p) in &polys {
         let model = workloads::polynomial_model(label, p);
-        general_rows(&mut rows, &cfg, &mut missing, label, &model, |delta| {
+        let mut k = Matrix::zeros(1, 1);
+        k.set(0, 0, p.clone());
+        general_rows(&mut rows, &cfg, &mut missing, label, &model, &k, None, true, |delta| {
             format!(
                 "{{\"kind\": \"poly\", \"n\": 1, \"ks\": [], \"ka\": [], \"delta\": {}}}",
                 json_ints(&ints_of(delta))
@@ -393,7 +410,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
             }
         }
     });
-    rows.push(Row {
+    rows.add(Row {
         workload: format!("textbook suite ({} models)", EXAMPLES.len()),
         stage: "parse→report".into(),
         ours: t,
@@ -401,39 +418,65 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         reference: Some(0.050),
         note: "target: under 50 ms in total".into(),
     });
-    Ok(table(&rows, &missing, args.no_peers))
+    Ok(table(&rows.0, &missing, args.no_peers))
 }
 
 fn get(v: &serde_json::Value, k: &str) -> Option<(String, f64)> {
     v.get(k).and_then(|x| x.as_f64()).map(|t| (k.to_string(), t))
 }
 
-/// `analyze` end to end on one model, with its stage times, against FLINT's
-/// det + complex_roots of Δ and SymPy's `Poly.intervals()` when the job has them.
+/// The determinant and certified roots of one model (and, if `full`,
+/// `analyze` end to end with its stage times) against FLINT's det +
+/// complex_roots of Δ and SymPy's `Poly.intervals()` when the job has them.
+#[allow(clippy::too_many_arguments)]
 fn general_rows(
-    rows: &mut Vec<Row>,
+    rows: &mut Table,
     cfg: &PeerConfig,
     missing: &mut Vec<String>,
     label: &str,
     model: &aeropoly::model::Model,
+    k: &Matrix<UPoly<Q>>,
+    parts: Option<&Parts>,
+    full: bool,
     job: impl FnOnce(&UPoly<Q>) -> String,
 ) {
-    let (total, a) = best_of(1, || analyze(model, &AnalysisOptions::default()));
-    let t = &a.timings;
-    let delta = a.numeric.clone().unwrap_or_else(UPoly::zero);
+    let (det_s, delta) = best_of(1, || determinant_auto(k));
+    let (roots_s, (real, complex)) = best_of(1, || certified_roots(&delta, parts, k.rows()));
     let peer = peer_of(cfg, &job(&delta), missing);
     let flint = match (get(&peer, "flint det"), get(&peer, "flint complex_roots")) {
         (Some((_, d)), Some((_, r))) => Some(("flint det+roots".to_string(), d + r)),
         (None, Some((_, r))) => Some(("flint complex_roots".to_string(), r)),
         _ => None,
     };
+    rows.add(Row {
+        workload: label.to_string(),
+        stage: "det+roots".into(),
+        ours: det_s + roots_s,
+        peer: flint.clone(),
+        reference: None,
+        note: format!(
+            "det {det_s:.3} s ({}), roots {roots_s:.3} s: degree {}, {} real (certified), {} complex pairs",
+            DetMethod::choose(k).name(),
+            delta.degree().unwrap_or(0),
+            real.len(),
+            complex.len()
+        ),
+    });
+    if !full {
+        return;
+    }
+    let (total, a) = best_of(1, || analyze(model, &AnalysisOptions::default()));
+    let t = &a.timings;
     let roots = a.roots.as_ref();
     let count = roots.map_or(0, |r| r.real.len());
     let closest = roots
         .map(|r| {
             r.real
                 .windows(2)
-                .map(|w| w[1].root.value - w[0].root.value)
+                .map(|w| {
+                    let mid = |r: &aeropoly::analysis::CertifiedRoot| (&r.lo + &r.hi) / Q::from_integer(2.into());
+                    aeropoly::numeric::q_to_f64(&(mid(&w[1].root) - mid(&w[0].root)))
+                })
                 .fold(f64::INFINITY, f64::min)
         })
         .unwrap_or(f64::INFINITY);
@@ -442,7 +485,7 @@ fn general_rows(
     } else {
         String::new()
     };
-    rows.push(Row {
+    rows.add(Row {
         workload: label.to_string(),
         stage: "analyze".into(),
         ours: total,
@@ -458,7 +501,7 @@ fn general_rows(
         ),
     });
     if let Some(sp) = get(&peer, "sympy intervals") {
-        rows.push(Row {
+        rows.add(Row {
             workload: label.to_string(),
             stage: "analyze".into(),
             ours: total,
@@ -469,6 +512,36 @@ fn general_rows(
     }
 }
 
+/// The rows so far; each is also written to stderr as it completes (a long
+/// run shows progress, and a stopped run keeps its rows).
+#[derive(Default)]
+struct Table(Vec<Row>);
+
+impl Table {
+    fn add(&mut self, r: Row) {
+        eprint!("{}", format_row(&r));
+        self.0.push(r);
+    }
+}
+
+fn format_row(r: &Row) -> String {
+    let (peer, pratio) = match &r.peer {
+        Some((name, t)) => (
+            format!("{t:.4} {}", name.split(' ').next().unwrap_or("")),
+            format!("{:.3}", r.ours / t),
+        ),
+        None => ("—".into(), "—".into()),
+    };
+    let (rf, rr) = match r.reference {
+        Some(t) => (format!("{t:.4}"), format!("{:.3}", r.ours / t)),
+        None => ("—".into(), "—".into()),
+    };
+    format!(
+        "{:<30} {:<13} {:>10.4} {:>22} {:>10} {:>10} {:>10}  {}\n",
+        r.workload, r.stage, r.ours, peer, pratio, rf, rr, r.note
+    )
+}
+
 fn table(rows: &[Row], missing: &[String], no_peers: bool) -> String {
     let mut s = String::new();
     s.push_str(&format!(
@@ -476,21 +549,7 @@ fn table(rows: &[Row], missing: &[String], no_peers: bool) -> String {
         "workload", "stage", "ours (s)", "peer measured (s)", "ratio", "issue ref", "ratio", "note"
     ));
     for r in rows {
-        let (peer, pratio) = match &r.peer {
-            Some((name, t)) => (
-                format!("{t:.4} {}", name.split(' ').next().unwrap_or("")),
-                format!("{:.3}", r.ours / t),
-            ),
-            None => ("—".into(), "—".into()),
-        };
-        let (rf, rr) = match r.reference {
-            Some(t) => (format!("{t:.4}"), format!("{:.3}", r.ours / t)),
-            None => ("—".into(), "—".into()),
-        };
-        s.push_str(&format!(
-            "{:<30} {:<13} {:>10.4} {:>22} {:>10} {:>10} {:>10}  {}\n",
-            r.workload, r.stage, r.ours, peer, pratio, rf, rr, r.note
-        ));
+        s.push_str(&format_row(r));
     }
     s.push_str("ratio = ours / peer (below 1: we are faster).\n");
     if no_peers {

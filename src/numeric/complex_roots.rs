@@ -59,11 +59,22 @@ pub struct ComplexRoot {
 /// assert!((r[0].re - 1.5).abs() < 1e-14 && (r[0].im - 15f64.sqrt() / 2.0).abs() < 1e-14);
 /// ```
 pub fn complex_roots(p: &UPoly<Q>) -> Vec<ComplexRoot> {
+    complex_roots_counted(p, |f, _| isolate_real_roots(&f.primitive_ints()).len())
+}
+
+/// [`complex_roots`] when the real roots are already isolated: `real_multiplicities`
+/// holds the multiplicity of each distinct real root of `p`, so the real count of
+/// each square-free factor is known without isolating again.
+pub fn complex_roots_with_real(p: &UPoly<Q>, real_multiplicities: &[usize]) -> Vec<ComplexRoot> {
+    complex_roots_counted(p, |_, m| real_multiplicities.iter().filter(|&&x| x == m).count())
+}
+
+fn complex_roots_counted(p: &UPoly<Q>, real_count: impl Fn(&UPoly<Q>, usize) -> usize) -> Vec<ComplexRoot> {
     let mut out = Vec::new();
     for sf in square_free_decomposition(p) {
         let f = &sf.factor;
         let Some(n) = f.degree() else { continue };
-        let n_real = isolate_real_roots(&f.primitive_ints()).len();
+        let n_real = real_count(f, sf.multiplicity);
         if n_real >= n {
             continue;
         }
