@@ -289,3 +289,31 @@ pub fn cluster(n: usize) -> UPoly<Q> {
     let sq = UPoly::from_ints(&[-1, 100]).pow(2).scale(&int(2));
     UPoly::monomial(int(1), n).sub(&sq)
 }
+
+/// The model file of the N-segment chain with the tip spring `k` left free
+/// (K_S\[N\]\[N\] = k): Δ has degree N in q̄, so N = 3, 4 exercise the sweep's
+/// cubic and quartic fast path.
+///
+/// ```
+/// let m = aeropoly::model::parse_model(&aeropoly::workloads::chain_free_tip_source(3), &Default::default()).unwrap();
+/// assert_eq!(m.free_symbols(), ["k"]);
+/// ```
+pub fn chain_free_tip_source(n: usize) -> String {
+    let row = |i: usize, diag: &dyn Fn(usize, usize) -> String| {
+        format!("[{}]", (0..n).map(|j| diag(i, j)).collect::<Vec<_>>().join(", "))
+    };
+    let ks = |i: usize, j: usize| match (i, j) {
+        _ if i == j && i + 1 == n => "\"k\"".to_string(),
+        _ if i == j => "2".to_string(),
+        _ if i.abs_diff(j) == 1 => "-1".to_string(),
+        _ => "0".to_string(),
+    };
+    let ka = |i: usize, j: usize| if i == j { "1" } else { "0" }.to_string();
+    let dofs: Vec<String> = (1..=n).map(|i| format!("\"t{i}\"")).collect();
+    format!(
+        "title = \"{n}-segment chain, tip spring k\"\ndofs = [{}]\nfree = [\"k\"]\nstructural = [{}]\naerodynamic = [{}]\n",
+        dofs.join(", "),
+        (0..n).map(|i| row(i, &ks)).collect::<Vec<_>>().join(", "),
+        (0..n).map(|i| row(i, &ka)).collect::<Vec<_>>().join(", ")
+    )
+}

@@ -88,17 +88,21 @@ pub struct Sweeper<'m> {
 
 const TINY: f64 = 1e-9;
 
-/// Real roots of `c₀ + c₁x + c₂x²` and the number of complex pairs, `None`
-/// when not clear-cut (degree > 2, near-zero leading coefficient or
-/// discriminant, a root near zero).
+/// Real roots of `c₀ + c₁x + … + c₄x⁴` and the number of complex pairs,
+/// `None` when not clear-cut (degree > 4, near-zero leading coefficient or
+/// discriminant, a root near zero, a cubic or quartic whose count is not
+/// confirmed: see the module doc).
 fn low_degree_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
     let scale = c.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if scale == 0.0 || !scale.is_finite() {
         return None;
     }
     let d = c.iter().rposition(|x| *x != 0.0)?;
-    if d > 2 || (d > 0 && c[d].abs() < TINY * scale) || (d > 0 && c[0].abs() < TINY * scale) {
+    if d > 4 || (d > 0 && c[d].abs() < TINY * scale) || (d > 0 && c[0].abs() < TINY * scale) {
         return None;
+    }
+    if d >= 3 {
+        return cubic_or_quartic_roots(&c[..=d]);
     }
     let roots = match d {
         0 => return Some((Vec::new(), 0)),
@@ -118,6 +122,75 @@ fn low_degree_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
         }
     };
     roots.iter().all(|r| r.is_finite()).then_some((roots, 0))
+}
+
+/// `p(x)` and the bound `Σ |cᵢ| |x|ⁱ` on its rounding error scale.
+fn eval_with_scale(c: &[f64], x: f64) -> (f64, f64) {
+    c.iter()
+        .rev()
+        .fold((0.0, 0.0), |(v, s), ci| (v * x + ci, s * x.abs() + ci.abs()))
+}
+
+/// The real roots of the polynomial `c` of degree 3 or 4 from the `roots`
+/// crate, polished and confirmed by the critical-point count (module doc).
+fn cubic_or_quartic_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
+    let d = c.len() - 1;
+    let solve = |c: &[f64]| -> Vec<f64> {
+        match c.len() - 1 {
+            4 => roots::find_roots_quartic(c[4], c[3], c[2], c[1], c[0])
+                .as_ref()
+                .to_vec(),
+            3 => roots::find_roots_cubic(c[3], c[2], c[1], c[0]).as_ref().to_vec(),
+            2 => roots::find_roots_quadratic(c[2], c[1], c[0]).as_ref().to_vec(),
+            _ => roots::find_roots_linear(c[1], c[0]).as_ref().to_vec(),
+        }
+    };
+    let dc: Vec<f64> = c.iter().enumerate().skip(1).map(|(i, x)| i as f64 * x).collect();
+    let newton = |mut r: f64| {
+        for _ in 0..3 {
+            let (v, _) = eval_with_scale(c, r);
+            let (dv, _) = eval_with_scale(&dc, r);
+            if dv == 0.0 || !dv.is_finite() {
+                break;
+            }
+            let next = r - v / dv;
+            if !next.is_finite() {
+                break;
+            }
+            r = next;
+        }
+        r
+    };
+    let mut roots: Vec<f64> = solve(c).into_iter().map(newton).collect();
+    roots.sort_by(f64::total_cmp);
+    // The sign of p at x when |p(x)| exceeds `margin` times its rounding-error scale.
+    let sign_beyond = |x: f64, margin: f64| {
+        let (v, s) = eval_with_scale(c, x);
+        (v.abs() > margin * s && v.is_finite()).then_some(v > 0.0)
+    };
+    let clear = |x: f64| sign_beyond(x, TINY);
+    // Each root: a sign change beyond rounding on a small bracket, brackets disjoint.
+    let mut last_hi = f64::NEG_INFINITY;
+    for &r in &roots {
+        let h = 1e-7 * r.abs().max(1.0);
+        let certain = |x: f64| sign_beyond(x, 1e3 * f64::EPSILON);
+        if !r.is_finite() || r - h <= last_hi || certain(r - h)? == certain(r + h)? {
+            return None;
+        }
+        last_hi = r + h;
+    }
+    // The independent count: sign changes of p across its critical points.
+    let mut crit: Vec<f64> = solve(&dc);
+    crit.sort_by(f64::total_cmp);
+    let lead_positive = c[d] > 0.0;
+    let minus_infinity = lead_positive == (d % 2 == 0);
+    let mut signs = vec![minus_infinity];
+    for &x in &crit {
+        signs.push(clear(x)?);
+    }
+    signs.push(lead_positive);
+    let count = signs.windows(2).filter(|w| w[0] != w[1]).count();
+    (count == roots.len() && (d - count) % 2 == 0).then_some((roots, (d - count) / 2))
 }
 
 /// The stability index just below and just above a simple root r of
@@ -142,7 +215,7 @@ fn near_root_indices(n: usize, a: &[f64], dprime: f64) -> Option<(usize, usize)>
         }
         _ => {
             let m = nalgebra::DMatrix::from_row_slice(n, n, a);
-            let mut z: Vec<_> = m.complex_eigenvalues().iter().copied().collect();
+            let mut z = crate::numeric::complex_eigenvalues_bounded(&m)?;
             z.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
             if z[0].norm() > 1e-6 * norm || z[1].norm() <= 1e-6 * norm {
                 return None;
@@ -200,7 +273,7 @@ fn negative_real_eigenvalues(n: usize, a: &[f64]) -> Option<usize> {
         _ => {
             let m = nalgebra::DMatrix::from_row_slice(n, n, a);
             let mut count = 0;
-            for z in m.complex_eigenvalues().iter() {
+            for z in crate::numeric::complex_eigenvalues_bounded(&m)?.iter() {
                 if z.norm() <= 1e-12 * norm || (z.im != 0.0 && z.im.abs() <= 1e-7 * norm) {
                     return None;
                 }
@@ -410,7 +483,37 @@ mod tests {
         assert_eq!(low_degree_roots(&[1.0, 0.0, 1.0]), Some((vec![], 1)));
         assert_eq!(low_degree_roots(&[1.0, -2.0, 1.0]), None); // double root
         assert_eq!(low_degree_roots(&[0.0, -2.0, 1.0]), None); // root at 0
-        assert_eq!(low_degree_roots(&[1.0, 1.0, 1.0, 1.0]), None); // cubic
+        assert_eq!(low_degree_roots(&[1.0, 1.0, 1.0, 1.0, 1.0, 1.0]), None); // quintic
+    }
+
+    #[test]
+    fn cubic_and_quartic_roots_are_clear_cut_or_refused() {
+        // (x − 1)(x − 2)(x − 3)
+        let (r, pairs) = low_degree_roots(&[-6.0, 11.0, -6.0, 1.0]).unwrap();
+        assert_eq!(pairs, 0);
+        assert!(r.iter().zip([1.0, 2.0, 3.0]).all(|(a, b)| (a - b).abs() < 1e-14));
+        // (x − 2)(x² + 1): one real root, one pair
+        let (r, pairs) = low_degree_roots(&[-2.0, 1.0, -2.0, 1.0]).unwrap();
+        assert_eq!((r.len(), pairs), (1, 1));
+        assert!((r[0] - 2.0).abs() < 1e-14);
+        // (x − 1)(x − 2)(x − 3)(x − 4) and (x² + 1)(x² + 4)
+        let (r, pairs) = low_degree_roots(&[24.0, -50.0, 35.0, -10.0, 1.0]).unwrap();
+        assert_eq!((r.len(), pairs), (4, 0));
+        assert!((r[3] - 4.0).abs() < 1e-13);
+        assert_eq!(low_degree_roots(&[4.0, 0.0, 5.0, 0.0, 1.0]), Some((vec![], 2)));
+        // A double root (x − 1)²(x − 3) and a near-double pair: refused.
+        assert_eq!(low_degree_roots(&[-3.0, 7.0, -5.0, 1.0]), None);
+        // (x − 1)(x − 1 − 10⁻¹⁰)(x + 2): two roots closer than the guards allow.
+        let mul = |p: &[f64], r: f64| {
+            let mut out = vec![0.0; p.len() + 1];
+            for (i, c) in p.iter().enumerate() {
+                out[i + 1] += c;
+                out[i] -= r * c;
+            }
+            out
+        };
+        let close = mul(&mul(&[-1.0, 1.0], 1.0 + 1e-10), -2.0);
+        assert_eq!(low_degree_roots(&close), None);
     }
 
     #[test]

@@ -8,4 +8,4 @@ pub mod pencil;
 
 pub use complex_roots::{ComplexRoot, complex_roots, complex_roots_with_real};
 pub use float::{f64_to_q, q_to_f64};
-pub use pencil::pencil_real_eigenvalues;
+pub use pencil::{complex_eigenvalues_bounded, pencil_real_eigenvalues};

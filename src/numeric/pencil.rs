@@ -55,7 +55,7 @@ pub fn pencil_real_eigenvalues(ks: &Matrix<Q>, ka: &Matrix<Q>, count: usize) -> 
             let c = (&c + c.transpose()) * 0.5;
             c.symmetric_eigenvalues().iter().copied().collect()
         } else {
-            let ev = c.complex_eigenvalues();
+            let ev = complex_eigenvalues_bounded(&c)?;
             let scale = ev.iter().map(|z| z.norm()).fold(0.0, f64::max);
             ev.iter().filter(|z| z.im.abs() <= 1e-9 * scale).map(|z| z.re).collect()
         };
@@ -71,4 +71,13 @@ pub fn pencil_real_eigenvalues(ks: &Matrix<Q>, ka: &Matrix<Q>, count: usize) -> 
     }
     q.sort_by(f64::total_cmp);
     Some(q)
+}
+
+/// The eigenvalues of a real square matrix by the Schur decomposition with
+/// a bounded number of QR iterations (`nalgebra`'s `complex_eigenvalues`
+/// can loop forever on some exactly structured matrices); `None` when it
+/// does not converge.
+pub fn complex_eigenvalues_bounded(m: &nalgebra::DMatrix<f64>) -> Option<Vec<num_complex::Complex64>> {
+    let schur = nalgebra::linalg::Schur::try_new(m.clone(), f64::EPSILON, 1000 * m.nrows().max(1))?;
+    Some(schur.complex_eigenvalues().iter().copied().collect())
 }
