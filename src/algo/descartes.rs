@@ -89,6 +89,16 @@ impl Isolated {
 /// assert_eq!(r[1], Isolated::Exact(int(0)));
 /// ```
 pub fn isolate_real_roots(coeffs: &[BigInt]) -> Vec<Isolated> {
+    isolate(coeffs, true)
+}
+
+/// [`isolate_real_roots`] by plain bisection, without the close-pair split:
+/// the reference the tests compare the fast path with.
+pub fn isolate_real_roots_by_bisection(coeffs: &[BigInt]) -> Vec<Isolated> {
+    isolate(coeffs, false)
+}
+
+fn isolate(coeffs: &[BigInt], split_pairs: bool) -> Vec<Isolated> {
     let f = square_free_part(&UPoly::from_bigints(coeffs));
     if f.is_constant() {
         return Vec::new();
@@ -106,11 +116,11 @@ pub fn isolate_real_roots(coeffs: &[BigInt]) -> Vec<Isolated> {
             .enumerate()
             .map(|(i, c)| if i % 2 == 1 { -c } else { c.clone() })
             .collect();
-        out.extend(positive_roots(&reflected).into_iter().map(|r| match r {
+        out.extend(positive_roots(&reflected, split_pairs).into_iter().map(|r| match r {
             Isolated::Exact(x) => Isolated::Exact(-x),
             Isolated::Open(l, h) => Isolated::Open(-h, -l),
         }));
-        out.extend(positive_roots(&a));
+        out.extend(positive_roots(&a, split_pairs));
     }
     // An exact midpoint root precedes the interval that starts at it.
     out.sort_by(|x, y| x.lo().cmp(y.lo()).then_with(|| x.hi().cmp(y.hi())));
@@ -155,7 +165,7 @@ fn split_close_pair(a: &[BigInt], da: &[BigInt], lo: &Q, hi: &Q) -> Option<Q> {
 }
 
 /// The roots in `(0, ∞)` of a square-free integer polynomial with `a₀ ≠ 0`.
-fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
+fn positive_roots(a: &[BigInt], split_pairs: bool) -> Vec<Isolated> {
     let n = a.len() - 1;
     let k = root_bound_log2_ints(a);
     // q(y) = f(2^k y), scaled to integers: every positive root has y ∈ (0, 1).
@@ -187,7 +197,7 @@ fn positive_roots(a: &[BigInt]) -> Vec<Isolated> {
     }];
     while let Some(Node { poly, c, j, mut retry }) = stack.pop() {
         let v = variations_in_unit_interval(&poly);
-        if v == 2 && j >= retry {
+        if split_pairs && v == 2 && j >= retry {
             let (lo, hi) = (to_x(&c, j), to_x(&(&c + 1u32), j));
             if let Some(s) = split_close_pair(a, &da, &lo, &hi) {
                 out.push(Isolated::Open(lo, s.clone()));

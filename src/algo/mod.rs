@@ -12,7 +12,7 @@ pub mod squarefree;
 pub mod sturm;
 
 pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
-pub use descartes::{Isolated, isolate_real_roots};
+pub use descartes::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection};
 pub use rational_roots::simplest_rational_between;
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
 pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};

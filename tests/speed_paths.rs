@@ -1,0 +1,146 @@
+//! The fast paths give the same answers as the exact paths they shortcut:
+//! close-pair splitting in Descartes isolation against plain bisection,
+//! floating modes against the exact adjugate, and the sweep's cubic/quartic
+//! fast path against the exact path.
+
+use aeropoly::algo::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection, sturm_count_all};
+use aeropoly::analysis::sweep::Sweeper;
+use aeropoly::analysis::{AnalysisOptions, analyze};
+use aeropoly::domain::{Q, int};
+use aeropoly::matrix::Matrix;
+use aeropoly::model::parse_model;
+use aeropoly::poly::UPoly;
+use aeropoly::workloads;
+use num_bigint::BigInt;
+use proptest::prelude::*;
+
+fn overlaps(a: &Isolated, b: &Isolated) -> bool {
+    match (a, b) {
+        (Isolated::Exact(x), Isolated::Exact(y)) => x == y,
+        (Isolated::Exact(x), Isolated::Open(l, h)) | (Isolated::Open(l, h), Isolated::Exact(x)) => l < x && x < h,
+        (Isolated::Open(l1, h1), Isolated::Open(l2, h2)) => l1 < h2 && l2 < h1,
+    }
+}
+
+/// Same roots: equal counts, equal exact roots, and the i-th brackets of the
+/// two lists overlap (each holds one root, so they hold the same one).
+fn assert_same_isolation(p: &UPoly<Q>) {
+    let a = p.primitive_ints();
+    let fast = isolate_real_roots(&a);
+    let slow = isolate_real_roots_by_bisection(&a);
+    assert_eq!(fast.len(), slow.len(), "root count for {p:?}");
+    assert_eq!(fast.len(), sturm_count_all(p), "Sturm count for {p:?}");
+    for (f, s) in fast.iter().zip(&slow) {
+        assert!(overlaps(f, s), "{f:?} vs {s:?}");
+    }
+}
+
+/// (x − a)(x − a − 2^−k) times a random cofactor: a close pair to split.
+fn with_close_pair(cofactor: &[i64], a: i64, k: usize) -> UPoly<Q> {
+    let eps = Q::new(BigInt::from(1), BigInt::from(1) << k);
+    let lin = |r: Q| UPoly::new(vec![-r, int(1)]);
+    UPoly::from_ints(cofactor).mul(&lin(int(a))).mul(&lin(int(a) + eps))
+}
+
+#[test]
+fn the_cluster_family_separates_both_close_roots() {
+    for n in [16, 32, 64] {
+        let p = workloads::cluster(n);
+        assert_same_isolation(&p);
+        // Refined, two disjoint brackets inside (0.009, 0.011).
+        let near = |x: &aeropoly::algo::RealRoot| x.lo > Q::new(9.into(), 1000.into()) && x.hi < Q::new(11.into(), 1000.into());
+        let roots = aeropoly::algo::real_roots(&p);
+        let close: Vec<_> = roots.iter().filter(|x| near(x)).collect();
+        assert_eq!(close.len(), 2, "n = {n}");
+        assert!(close[0].hi <= close[1].lo);
+    }
+    // Larger n: against the exact count only (bisection is the slow path).
+    let p = workloads::cluster(128);
+    assert_eq!(isolate_real_roots(&p.primitive_ints()).len(), sturm_count_all(&p));
+}
+
+#[test]
+fn the_classic_families_isolate_as_by_bisection() {
+    assert_same_isolation(&workloads::chebyshev_t(30));
+    assert_same_isolation(&workloads::legendre_p(20));
+    assert_same_isolation(&workloads::laguerre_l(20));
+    assert_same_isolation(&workloads::wilkinson(25));
+    assert_same_isolation(&workloads::random_polynomial(60, 30, 7));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    #[test]
+    fn close_pairs_isolate_as_by_bisection(
+        cofactor in prop::collection::vec(-20i64..=20, 1..8),
+        a in -5i64..=5,
+        k in 4usize..80,
+    ) {
+        prop_assume!(cofactor.iter().any(|c| *c != 0));
+        assert_same_isolation(&with_close_pair(&cofactor, a, k));
+    }
+
+    #[test]
+    fn random_polynomials_isolate_as_by_bisection(c in prop::collection::vec(-1000i64..=1000, 2..25)) {
+        prop_assume!(c.iter().skip(1).any(|x| *x != 0));
+        assert_same_isolation(&UPoly::from_ints(&c));
+    }
+
+    /// The floating mode is a null vector of K at the root to double
+    /// precision: K(r) v small against the exact adjugate's column scale,
+    /// and its stated residual bound holds.
+    #[test]
+    fn floating_modes_are_null_vectors(seed in 0u64..10_000, n in 2usize..7) {
+        let parts = workloads::dense(n, seed);
+        let model = workloads::model("dense", &parts);
+        let a = analyze(&model, &AnalysisOptions::default());
+        let r = a.roots.unwrap();
+        let k = workloads::pencil(&parts);
+        for c in r.real.iter().filter(|c| c.root.exact.is_none() && c.root.multiplicity == 1) {
+            let m = c.mode.as_ref().unwrap();
+            let rho = m.residual.unwrap();
+            prop_assert!(rho < 1e-12, "residual {rho}");
+            // Cross-check in exact arithmetic at a 200-bit approximation of the root.
+            let root = aeropoly::algo::refine_root(&a.numeric.clone().unwrap(), &c.root.lo, &c.root.hi, 200).unwrap();
+            let x = (root.lo() + root.hi()) / int(2);
+            let kx: Matrix<Q> = k.map(|p| p.eval(&x));
+            let v: Vec<Q> = m.shape.iter().map(|s| aeropoly::numeric::f64_to_q(*s).unwrap()).collect();
+            let kv = kx.mul_vec(&v);
+            let norm_k = (0..n).flat_map(|i| kx.row(i).iter().map(|q| aeropoly::numeric::q_to_f64(q).abs())).fold(0.0, f64::max);
+            for e in kv {
+                prop_assert!(aeropoly::numeric::q_to_f64(&e).abs() <= 1e-11 * norm_k * n as f64);
+            }
+        }
+    }
+
+    /// Cubic and quartic Δ: wherever the fast path answers, it agrees with
+    /// the exact path (same roots to 1e-9, same classes, same divergence).
+    #[test]
+    fn the_sweep_fast_path_agrees_with_exact(n in 3usize..=4, num in 1i64..400) {
+        let src = workloads::chain_free_tip_source(n);
+        let model = parse_model(&src, &Default::default()).unwrap();
+        let sweeper = Sweeper::new(&model, false);
+        let k = vec![Q::new(num.into(), 100.into())];
+        let fast = sweeper.point(&k);
+        let exact = sweeper.exact(&k);
+        prop_assert_eq!(fast.roots.len(), exact.roots.len());
+        prop_assert_eq!(fast.complex_pairs, exact.complex_pairs);
+        for ((rf, cf), (re, ce)) in fast.roots.iter().zip(&exact.roots) {
+            prop_assert!((rf - re).abs() <= 1e-9 * re.abs().max(1.0));
+            prop_assert_eq!(cf, ce);
+        }
+        prop_assert_eq!(fast.divergence.is_some(), exact.divergence.is_some());
+    }
+}
+
+#[test]
+fn the_sweep_takes_the_fast_path_for_cubics_and_quartics() {
+    for n in [3, 4] {
+        let model = parse_model(&workloads::chain_free_tip_source(n), &Default::default()).unwrap();
+        let sweeper = Sweeper::new(&model, false);
+        let points: Vec<Vec<Q>> = (1..=20).map(|i| vec![Q::new((i * 10).into(), 100.into())]).collect();
+        let fast = sweeper.run(&points).iter().filter(|p| !p.exact).count();
+        assert!(fast >= 18, "{fast} of 20 on the fast path for n = {n}");
+    }
+}
