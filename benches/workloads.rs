@@ -1,5 +1,8 @@
 //! Criterion benchmarks of the workloads: chain determinant and
-//! roots, dense determinant (K_A regular and singular), the textbook suite.
+//! roots, dense determinant (K_A regular and singular), general dense models
+//! of three kinds and quadratic-in-q̄ models end to end (`analyze`), the
+//! single-polynomial families and the close-cluster family, the textbook
+//! suite, and the sweep (quadratic, cubic and quartic fast paths).
 //! `cargo bench` only; `aeropoly bench` prints the same workloads next to the
 //! reference figures and python-flint / SymPy.
 
@@ -58,6 +61,57 @@ fn dense(c: &mut Criterion) {
     g.finish();
 }
 
+/// `analyze` end to end on the general dense models (sizes where the whole
+/// pipeline, classification included, runs in seconds) and the
+/// determinant + certified roots at every size.
+fn general(c: &mut Criterion) {
+    use aeropoly::analysis::certified_roots;
+    use aeropoly::workloads::DenseKind;
+    let mut g = c.benchmark_group("general");
+    g.sample_size(10);
+    for n in [12, 40, 80] {
+        for (i, kind) in DenseKind::ALL.into_iter().enumerate() {
+            let parts = workloads::dense_kind(n, kind, 2024 + n as u64);
+            let k = workloads::pencil(&parts);
+            g.bench_with_input(BenchmarkId::new(format!("det_roots_kind{i}"), n), &k, |b, k| {
+                b.iter(|| certified_roots(&determinant_auto(k), Some(&parts), n))
+            });
+            if n <= 12 {
+                let model = workloads::model("dense", &parts);
+                g.bench_with_input(BenchmarkId::new(format!("analyze_kind{i}"), n), &model, |b, m| {
+                    b.iter(|| analyze(m, &AnalysisOptions::default()))
+                });
+            }
+        }
+    }
+    let k = workloads::quadratic(40, 4088);
+    g.bench_function("det_roots_quadratic_40", |b| {
+        b.iter(|| certified_roots(&determinant_auto(&k), None, 40))
+    });
+    g.finish();
+}
+
+/// Certified real roots of the single-polynomial families and the clusters.
+fn polynomials(c: &mut Criterion) {
+    let mut g = c.benchmark_group("polynomials");
+    g.sample_size(10);
+    let polys = [
+        ("chebyshev_t100", workloads::chebyshev_t(100)),
+        ("legendre_p50", workloads::legendre_p(50)),
+        ("laguerre_l50", workloads::laguerre_l(50)),
+        ("wilkinson_w100", workloads::wilkinson(100)),
+        ("wilkinson_w200", workloads::wilkinson(200)),
+        ("random_300_30bit", workloads::random_polynomial(300, 30, 300)),
+        ("cluster_64", workloads::cluster(64)),
+        ("cluster_128", workloads::cluster(128)),
+        ("cluster_256", workloads::cluster(256)),
+    ];
+    for (name, p) in &polys {
+        g.bench_function(*name, |b| b.iter(|| aeropoly::analysis::certified_roots(p, None, 1)));
+    }
+    g.finish();
+}
+
 fn textbook(c: &mut Criterion) {
     c.bench_function("textbook_suite", |b| {
         b.iter(|| {
@@ -85,8 +139,19 @@ fn sweep(c: &mut Criterion) {
     g.bench_function("twist_feedback_100001", |b| {
         b.iter(|| Sweeper::new(&model, false).run(&values))
     });
+    // Cubic and quartic Δ: the chain with a free tip spring, 10 001 values.
+    let ks: Vec<Vec<_>> = linspace(&aeropoly::domain::rat(1, 2), &int(2), 10_001)
+        .into_iter()
+        .map(|k| vec![k])
+        .collect();
+    for n in [3, 4] {
+        let m = parse_model(&workloads::chain_free_tip_source(n), &Default::default()).expect("parses");
+        g.bench_function(format!("chain{n}_free_tip_10001"), |b| {
+            b.iter(|| Sweeper::new(&m, false).run(&ks))
+        });
+    }
     g.finish();
 }
 
-criterion_group!(benches, chain, dense, textbook, sweep);
+criterion_group!(benches, chain, dense, general, polynomials, textbook, sweep);
 criterion_main!(benches);

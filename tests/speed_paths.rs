@@ -48,7 +48,9 @@ fn the_cluster_family_separates_both_close_roots() {
         let p = workloads::cluster(n);
         assert_same_isolation(&p);
         // Refined, two disjoint brackets inside (0.009, 0.011).
-        let near = |x: &aeropoly::algo::RealRoot| x.lo > Q::new(9.into(), 1000.into()) && x.hi < Q::new(11.into(), 1000.into());
+        let near = |x: &aeropoly::algo::RealRoot| {
+            x.lo > Q::new(9.into(), 1000.into()) && x.hi < Q::new(11.into(), 1000.into())
+        };
         let roots = aeropoly::algo::real_roots(&p);
         let close: Vec<_> = roots.iter().filter(|x| near(x)).collect();
         assert_eq!(close.len(), 2, "n = {n}");

@@ -183,14 +183,14 @@ fn cubic_or_quartic_roots(c: &[f64]) -> Option<(Vec<f64>, usize)> {
     let mut crit: Vec<f64> = solve(&dc);
     crit.sort_by(f64::total_cmp);
     let lead_positive = c[d] > 0.0;
-    let minus_infinity = lead_positive == (d % 2 == 0);
+    let minus_infinity = lead_positive == d.is_multiple_of(2);
     let mut signs = vec![minus_infinity];
     for &x in &crit {
         signs.push(clear(x)?);
     }
     signs.push(lead_positive);
     let count = signs.windows(2).filter(|w| w[0] != w[1]).count();
-    (count == roots.len() && (d - count) % 2 == 0).then_some((roots, (d - count) / 2))
+    (count == roots.len() && (d - count).is_multiple_of(2)).then_some((roots, (d - count) / 2))
 }
 
 /// The stability index just below and just above a simple root r of
