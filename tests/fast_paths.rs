@@ -179,7 +179,21 @@ fn approximations_are_certified_or_refused() {
 #[test]
 fn bench_command_runs_small_sizes_without_peers() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args(["bench", "--chain", "20", "--dense", "10", "--no-peers"])
+        .args([
+            "bench",
+            "--chain",
+            "20",
+            "--dense",
+            "10",
+            "--general",
+            "5",
+            "--quadratic",
+            "4",
+            "--cluster",
+            "16",
+            "--no-families",
+            "--no-peers",
+        ])
         .output()
         .expect("runs");
     assert!(out.status.success());
@@ -189,5 +203,8 @@ fn bench_command_runs_small_sizes_without_peers() {
         "{text}"
     );
     assert!(text.contains("dense n=10") && text.contains("textbook suite"));
+    assert!(
+        text.contains("n=5, K_A sym. indefinite") && text.contains("cluster n=16") && text.contains("classification")
+    );
     assert!(text.contains("peers not run"));
 }
