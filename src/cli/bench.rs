@@ -556,7 +556,7 @@ fn table(rows: &[Row], missing: &[String], no_peers: bool) -> String {
         s.push_str("peers not run (--no-peers).\n");
     } else if !missing.is_empty() {
         s.push_str(&format!(
-            "peers not installed: {} (pip install python-flint sympy); their columns show —.\n",
+            "peers missing or stopped: {} (pip install python-flint sympy; --peer-timeout); their columns show —.\n",
             missing.join(", ")
         ));
     }
