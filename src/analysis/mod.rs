@@ -37,11 +37,11 @@ pub use stability::{
     stability_indices,
 };
 
-use crate::algo::{Isolated, RealRoot, real_roots, real_roots_with_precision, refine_root};
+use crate::algo::{RealRoot, real_roots};
 use crate::domain::Q;
 use crate::matrix::{Matrix, determinant, determinant_auto, solve};
 use crate::model::Model;
-use crate::numeric::{ComplexRoot, complex_roots, q_to_f64};
+use crate::numeric::{ComplexRoot, complex_roots_with_real, q_to_f64};
 use crate::poly::{MPoly, UPoly};
 
 /// A polynomial in the model variable whose coefficients may hold free symbols.
@@ -267,8 +267,15 @@ pub struct Timings {
     pub parse: f64,
     /// Determinant and responses.
     pub determinant: f64,
-    /// Root isolation, classification and modes.
+    /// Root isolation, classification and modes (the three stages below, plus
+    /// the outputs' and crossovers' roots).
     pub roots: f64,
+    /// Certified isolation of the real roots of Δ (and its complex roots).
+    pub isolation: f64,
+    /// The stability index of every interval and the class of every root.
+    pub classification: f64,
+    /// Mode shapes.
+    pub modes: f64,
     /// Everything.
     pub total: f64,
 }
@@ -481,6 +488,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
 
     // Certified roots: only when every coefficient is a number.
     let roots_start = Instant::now();
+    let mut stages = Timings::default();
     let numeric = if free { None } else { to_rational(&characteristic) };
     let mut roots = None;
     if free {
@@ -501,7 +509,14 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             c.real_roots = to_rational(&c.poly).map(|p| certified(&p));
         }
         if !singular {
-            roots = Some(characteristic_roots(model, k, delta, options, &mut warnings));
+            roots = Some(characteristic_roots(
+                model,
+                k,
+                delta,
+                options,
+                &mut warnings,
+                &mut stages,
+            ));
         }
     }
     let roots_ms = roots_start.elapsed().as_secs_f64() * 1e3;
@@ -520,6 +535,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             determinant: determinant_ms,
             roots: roots_ms,
             total: start.elapsed().as_secs_f64() * 1e3,
+            ..stages
         },
         symbolic: SymbolicAnalysis::default(),
     };
@@ -543,13 +559,33 @@ fn names(model: &Model, idx: &[usize]) -> String {
         .join(", ")
 }
 
+/// The certified real roots of Δ as [`analyze`] finds them (pencil
+/// eigenvalues certified by signs for large `(K_S, K_A)` models, else
+/// Descartes), and the non-real roots when some are missing.
+pub fn certified_roots(
+    delta: &UPoly<Q>,
+    parts: Option<&(Matrix<Q>, Matrix<Q>)>,
+    n: usize,
+) -> (Vec<RealRoot>, Vec<ComplexRoot>) {
+    let raw = fast::pencil_roots(delta, parts, n).unwrap_or_else(|| real_roots(delta));
+    let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
+        Vec::new()
+    } else {
+        complex_roots_with_real(delta, &raw.iter().map(|r| r.multiplicity).collect::<Vec<_>>())
+    };
+    (raw, complex)
+}
+
 fn characteristic_roots(
     model: &Model,
     k: &Matrix<UPoly<Q>>,
     delta: &UPoly<Q>,
     options: &AnalysisOptions,
     warnings: &mut Vec<String>,
+    stages: &mut Timings,
 ) -> RootAnalysis {
+    let ms = |t: Instant| t.elapsed().as_secs_f64() * 1e3;
+    let clock = Instant::now();
     let parts: Option<(Matrix<Q>, Matrix<Q>)> = model
         .parts
         .as_ref()
@@ -588,8 +624,10 @@ fn characteristic_roots(
     let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
         Vec::new()
     } else {
-        complex_roots(delta)
+        complex_roots_with_real(delta, &raw.iter().map(|r| r.multiplicity).collect::<Vec<_>>())
     };
+    stages.isolation = ms(clock);
+    let clock = Instant::now();
     let ix = stability_indices(&k_stab, delta, &raw, &complex);
     if !stability::check_signs(delta, &ix) {
         warnings.push("internal check failed: sign Δ ≠ ε·(−1)^index on some interval; please report this model".into());
@@ -672,35 +710,18 @@ fn characteristic_roots(
             .ok_or(NoDivergence::NoEntry)
     };
 
+    stages.classification = ms(clock);
+    let clock = Instant::now();
     let n = model.size();
     let wanted: Vec<usize> = (0..real.len())
         .filter(|&i| n <= options.all_modes_up_to || divergence == Ok(i))
         .collect();
-    if !wanted.is_empty() {
-        // A second, much tighter refinement for the modes of irrational roots.
-        // Large models refine only the wanted (simple) roots' brackets.
-        let tight = if raw.iter().all(|r| r.exact.is_some()) {
-            raw.clone()
-        } else if n > options.all_modes_up_to && wanted.iter().all(|&i| raw[i].multiplicity == 1) {
-            let mut t = raw.clone();
-            for &i in &wanted {
-                match refine_root(delta, &raw[i].lo, &raw[i].hi, 200) {
-                    Some(Isolated::Open(lo, hi)) => (t[i].lo, t[i].hi) = (lo, hi),
-                    Some(Isolated::Exact(x)) => (t[i].lo, t[i].hi) = (x.clone(), x),
-                    None => {}
-                }
-            }
-            t
-        } else {
-            real_roots_with_precision(delta, 200)
-        };
+    {
         for i in wanted {
             let mode = match &raw[i].exact {
                 Some(x) => modes::exact_mode(k, x, options.normalization),
-                None => {
-                    let t = &tight[i];
-                    modes::approximate_mode(k, &((&t.lo + &t.hi) / Q::from_integer(2.into())), options.normalization)
-                }
+                // The bracket (60 bits or more) is all the floating mode needs.
+                None => modes::approximate_mode(k, &raw[i].lo, &raw[i].hi, options.normalization),
             };
             if let Some(m) = &mode {
                 if m.nullity > 1 {
@@ -722,6 +743,8 @@ fn characteristic_roots(
             real[i].mode = mode;
         }
     }
+    stages.modes = ms(clock);
+    let clock = Instant::now();
     let intervals = (0..idx.len())
         .map(|i| Interval {
             from: i.checked_sub(1).map(|j| real[j].root.value),
@@ -731,6 +754,7 @@ fn characteristic_roots(
             undecidable: ix.undecidable[i],
         })
         .collect();
+    stages.isolation += ms(clock);
     RootAnalysis {
         real,
         complex,
