@@ -70,6 +70,25 @@ fn the_classic_families_isolate_as_by_bisection() {
     assert_same_isolation(&workloads::random_polynomial(60, 30, 7));
 }
 
+/// A dense model whose double matrix at one root has an exactly zero pivot:
+/// inverse iteration overflows there and the SVD fallback finds the mode.
+#[test]
+fn a_zero_double_pivot_still_gives_the_mode() {
+    let parts = workloads::dense(6, 3710);
+    let a = analyze(&workloads::model("dense", &parts), &AnalysisOptions::default());
+    let r = a.roots.unwrap();
+    assert_eq!(r.real.len(), 4);
+    for c in &r.real {
+        let rho = c
+            .mode
+            .as_ref()
+            .expect("every root of a 6-dof model has its mode")
+            .residual
+            .unwrap();
+        assert!(rho < 1e-12, "residual {rho} at {}", c.root.value);
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 

@@ -167,14 +167,30 @@ fn inverse_iteration(m: &DMatrix<f64>, steps: usize) -> Option<DVector<f64>> {
     }
     let mut x = DVector::from_fn(n, |i, _| 1.0 + (i as f64 + 1.0) / (n as f64 + 1.0));
     for _ in 0..steps {
-        x = lu.solve(&x)?;
-        let s = x.amax();
-        if !s.is_finite() || s == 0.0 {
-            return None;
+        let Some(y) = lu.solve(&x) else {
+            return smallest_singular_vector(m);
+        };
+        let s = y.amax();
+        // A pivot that is exactly zero in doubles overflows the solve: the
+        // SVD still finds the null direction.
+        if !s.is_finite() || s == 0.0 || y.iter().any(|v| !v.is_finite()) {
+            return smallest_singular_vector(m);
         }
-        x /= s;
+        x = y / s;
     }
     Some(x)
+}
+
+/// The right singular vector of the smallest singular value, scaled to
+/// max-norm 1: the fallback null direction when inverse iteration breaks down.
+fn smallest_singular_vector(m: &DMatrix<f64>) -> Option<DVector<f64>> {
+    let svd = m.clone().try_svd(false, true, f64::EPSILON, 1000)?;
+    let v_t = svd.v_t?;
+    let k =
+        (0..svd.singular_values.len()).min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))?;
+    let x: DVector<f64> = v_t.row(k).transpose();
+    let s = x.amax();
+    (s.is_finite() && s > 0.0).then(|| x / s)
 }
 
 fn argmax_abs(v: &DVector<f64>) -> usize {
