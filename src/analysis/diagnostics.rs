@@ -112,27 +112,12 @@ pub fn singular_everywhere(model: &Model) -> String {
 /// Leading principal minors by elimination without pivoting: the order and
 /// value of the first that is not positive, if any.
 pub fn first_nonpositive_leading_minor(a: &Matrix<Q>) -> Option<(usize, Q)> {
-    let n = a.rows();
-    let mut m: Vec<Vec<Q>> = (0..n).map(|i| a.row(i).to_vec()).collect();
-    let mut minor = Q::one();
-    for k in 0..n {
-        let pivot = m[k][k].clone();
-        minor *= &pivot;
-        if !pivot.is_positive() {
-            return Some((k + 1, minor));
-        }
-        for i in (k + 1)..n {
-            if m[i][k].is_zero() {
-                continue;
-            }
-            let f = &m[i][k] / &pivot;
-            let row_k = m[k].clone();
-            for (x, y) in m[i].iter_mut().zip(&row_k).skip(k) {
-                *x -= &f * y;
-            }
-        }
-    }
-    None
+    // Integer fraction-free minors: rational elimination is gcd-bound (0.7 s at n = 40).
+    crate::matrix::leading_minors(a)
+        .into_iter()
+        .enumerate()
+        .find(|(_, d)| !d.is_positive())
+        .map(|(k, d)| (k + 1, d))
 }
 
 fn constant(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {

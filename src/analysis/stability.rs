@@ -258,35 +258,21 @@ fn negative_roots(chi: &UPoly<Q>, flag: bool) -> (usize, bool) {
 /// intermediate an integer minor — no rational gcds. `None` when some minor
 /// vanishes (callers then pivot: [`negative_eigenvalues`]).
 fn jacobi_negative(a: &Matrix<Q>) -> Option<usize> {
-    use num_bigint::BigInt;
-    use num_integer::Integer;
-    let n = a.rows();
-    let lcm = (0..n)
-        .flat_map(|i| a.row(i).iter())
-        .fold(BigInt::from(1), |l, x| l.lcm(x.denom()));
-    let mut m: Vec<Vec<BigInt>> = (0..n)
-        .map(|i| a.row(i).iter().map(|x| x.numer() * (&lcm / x.denom())).collect())
-        .collect();
-    let mut prev = BigInt::from(1);
-    let mut changes = 0;
-    let mut last_negative = false;
-    for k in 0..n {
-        let pivot = m[k][k].clone();
-        if pivot.is_zero() {
-            return None;
-        }
-        let negative = pivot.is_negative();
-        changes += usize::from(negative != last_negative);
-        last_negative = negative;
-        for i in (k + 1)..n {
-            for j in (k + 1)..n {
-                let v = (&pivot * &m[i][j] - &m[i][k] * &m[k][j]) / &prev;
-                m[i][j] = v;
-            }
-        }
-        prev = pivot;
+    let minors = crate::matrix::leading_minors(a);
+    if minors.len() < a.rows() || minors.iter().any(|d| d.is_zero()) {
+        return None;
     }
-    Some(changes)
+    let mut last_negative = false;
+    Some(
+        minors
+            .iter()
+            .filter(|d| {
+                let change = d.is_negative() != last_negative;
+                last_negative = d.is_negative();
+                change
+            })
+            .count(),
+    )
 }
 
 /// Negative real eigenvalues of the pencil (a, k0) — of k0⁻¹a — with

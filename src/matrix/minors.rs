@@ -1,0 +1,98 @@
+//! Leading principal minors D₁, …, Dₙ of a rational matrix, exactly and
+//! without rational arithmetic.
+//!
+//! The denominators are cleared once (A = B / L with B integer, L the lcm of
+//! the denominators), then B is eliminated fraction-free without pivoting
+//! (Bareiss 1968): after step k the pivot b_kk is the leading minor of order
+//! k + 1 of B, every intermediate is an integer minor and each division is
+//! exact, so the cost is that of integer Gaussian elimination with no gcds.
+//! D_k(A) = D_k(B) / L^k. Elimination cannot go past a vanishing minor, so
+//! the list stops at the first zero (which it includes).
+//!
+//! Used for Jacobi's sign rule (the inertia of a symmetric matrix from the
+//! signs of its leading minors) and Sylvester's criterion (K_S ≻ 0).
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Zero};
+
+use super::Matrix;
+use crate::domain::Q;
+
+/// The leading principal minors of `a`, in order, up to and including the
+/// first that vanishes.
+///
+/// ```
+/// use aeropoly::domain::int;
+/// use aeropoly::matrix::{Matrix, leading_minors};
+///
+/// let a = Matrix::from_rows(vec![vec![int(2), int(1)], vec![int(1), int(2)]]).unwrap();
+/// assert_eq!(leading_minors(&a), vec![int(2), int(3)]);
+/// ```
+pub fn leading_minors(a: &Matrix<Q>) -> Vec<Q> {
+    let n = a.rows().min(a.cols());
+    let lcm = (0..a.rows())
+        .flat_map(|i| a.row(i).iter())
+        .fold(BigInt::one(), |l, x| l.lcm(x.denom()));
+    let mut m: Vec<Vec<BigInt>> = (0..n)
+        .map(|i| a.row(i)[..n].iter().map(|x| x.numer() * (&lcm / x.denom())).collect())
+        .collect();
+    let mut out = Vec::with_capacity(n);
+    let mut prev = BigInt::one();
+    let mut scale = BigInt::one();
+    for k in 0..n {
+        let pivot = m[k][k].clone();
+        scale *= &lcm;
+        out.push(Q::new(pivot.clone(), scale.clone()));
+        if pivot.is_zero() {
+            break;
+        }
+        for i in (k + 1)..n {
+            for j in (k + 1)..n {
+                m[i][j] = (&pivot * &m[i][j] - &m[i][k] * &m[k][j]) / &prev;
+            }
+        }
+        prev = pivot;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::int;
+
+    fn q(n: i64, d: i64) -> Q {
+        Q::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn minors_of_a_rational_matrix() {
+        // [[1/2, 1], [1/3, 4]]: D₁ = 1/2, D₂ = 2 − 1/3 = 5/3.
+        let a = Matrix::from_rows(vec![vec![q(1, 2), int(1)], vec![q(1, 3), int(4)]]).unwrap();
+        assert_eq!(leading_minors(&a), vec![q(1, 2), q(5, 3)]);
+    }
+
+    #[test]
+    fn stops_at_the_first_zero_minor() {
+        let a = Matrix::from_rows(vec![
+            vec![int(0), int(1), int(0)],
+            vec![int(1), int(0), int(0)],
+            vec![int(0), int(0), int(1)],
+        ])
+        .unwrap();
+        assert_eq!(leading_minors(&a), vec![int(0)]);
+    }
+
+    #[test]
+    fn agrees_with_the_determinants_of_the_leading_blocks() {
+        let rows = [[3, -1, 2, 0], [-1, 4, 1, 2], [2, 1, 5, -3], [0, 2, -3, 7]];
+        let a = Matrix::from_rows(rows.iter().map(|r| r.iter().map(|&x| q(x, 3)).collect()).collect()).unwrap();
+        let minors = leading_minors(&a);
+        for (k, d) in minors.iter().enumerate() {
+            let block = Matrix::from_rows((0..=k).map(|i| a.row(i)[..=k].to_vec()).collect()).unwrap();
+            let det = crate::matrix::determinant(&block.map(|x| crate::poly::UPoly::constant(x.clone())));
+            assert_eq!(det.coeff(0), *d, "order {}", k + 1);
+        }
+    }
+}
