@@ -15,7 +15,9 @@ index and finds divergence, reversal and crossovers.
 
 Everything is computed by the Rust library (the extension ``aeropoly._native``);
 this module only converts its JSON report into Python objects: exact numbers
-become ``fractions.Fraction``, roots become ``Root``.
+become ``fractions.Fraction``, and every real root (of Δ, of an output, of a
+crossover, a critical value's merged roots) becomes a ``Root`` with its
+certified bracket.
 """
 
 from __future__ import annotations
@@ -34,7 +36,10 @@ from ._native import ModelError
 __all__ = [
     "Analysis",
     "ComplexRoot",
+    "Critical",
+    "CriticalValue",
     "Crossover",
+    "Interval",
     "Model",
     "ModelError",
     "Output",
@@ -91,16 +96,29 @@ def _bindings(set: Optional[Mapping[str, Any]], exact: bool) -> List[Tuple[str, 
     return [(str(name), _exact_text(f"set[{name!r}]", v, exact)) for name, v in set.items()]
 
 
+def _fraction_or_none(text: Optional[str]) -> Optional[Fraction]:
+    return None if text is None else _fraction(text)
+
+
 @dataclass(frozen=True)
 class Root:
-    """A certified real root of a polynomial in q̄.
+    """A certified real root of a polynomial.
 
-    ``bracket = (lo, hi)`` are rationals with lo < root < hi (or lo = hi = root
-    when the root is rational, then also ``exact``); ``value`` is the float
-    rounded from the bracket. For roots of Δ: ``kind`` is ``"entry"``,
-    ``"exit"``, ``"transition"`` or ``"touch"``, from the stability index just
-    below and above; ``mode`` is the null vector of K at the root (floats;
-    ``mode_exact`` when rational) and ``strain_energy`` is ½ vᵀ K_S v.
+    Every real root of the report has this shape: the roots of Δ, an output's
+    roots and reversal, a crossover's roots, the merged roots at a critical
+    value. ``bracket = (lo, hi)`` are rationals with lo < root < hi, proved by
+    opposite non-zero exact signs of the square-free part of the root's
+    polynomial at lo and hi (or lo = hi = root when the root is rational, then
+    also ``exact``); ``value`` is the float rounded from the bracket;
+    ``multiplicity`` is as a root of its polynomial.
+
+    For roots of Δ only: ``kind`` is ``"entry"``, ``"exit"``, ``"transition"`` or
+    ``"touch"``, from the stability index just below and above; ``mode`` is the
+    null vector of K at the root (floats; ``mode_exact`` when rational), with
+    ``mode_residual`` an exact upper bound on the relative residual
+    ‖K(r̃) v‖∞ / (‖K(r̃)‖∞ ‖v‖∞) of a floating mode, and ``strain_energy`` is
+    ½ vᵀ K_S v. For a merged root at a critical value, ``polynomial`` is the
+    rational polynomial (ascending) whose root the bracket isolates.
     """
 
     value: float
@@ -114,6 +132,8 @@ class Root:
     mode_exact: Optional[List[Fraction]] = None
     strain_energy: Optional[float] = None
     strain_energy_exact: Optional[Fraction] = None
+    mode_residual: Optional[float] = None
+    polynomial: Optional[List[Union[Fraction, str]]] = None
 
     @classmethod
     def _from_json(cls, d: Mapping[str, Any]) -> "Root":
@@ -122,17 +142,23 @@ class Root:
             value=d["value"],
             bracket=(_fraction(lo), _fraction(hi)),
             multiplicity=d["multiplicity"],
-            exact=None if d.get("exact") is None else _fraction(d["exact"]),
-            kind=d["class"],
-            index_below=d["index_below"],
-            index_above=d["index_above"],
+            exact=_fraction_or_none(d.get("exact")),
+            kind=d.get("class"),
+            index_below=d.get("index_below"),
+            index_above=d.get("index_above"),
             mode=d.get("mode"),
             mode_exact=None if d.get("mode_exact") is None else [_fraction(x) for x in d["mode_exact"]],
             strain_energy=d.get("strain_energy"),
             strain_energy_exact=None
             if d.get("strain_energy_exact") is None
             else _fraction(d["strain_energy_exact"]),
+            mode_residual=d.get("mode_residual"),
+            polynomial=None if d.get("polynomial") is None else _coefficients(d["polynomial"]),
         )
+
+
+def _roots(ds: Optional[Iterable[Mapping[str, Any]]]) -> Optional[List[Root]]:
+    return None if ds is None else [Root._from_json(d) for d in ds]
 
 
 @dataclass(frozen=True)
@@ -154,25 +180,84 @@ class ComplexRoot:
 class Output:
     """An output (lift, rolling moment, …): its numerator N(q̄) = Δ·output, exact
     coefficients ascending (expression strings where free symbols are left), its
-    rigid value, the real roots of N and the reversal (lowest positive root), as floats."""
+    rigid value, the real roots of N and the reversal (the lowest positive root
+    of N), each a certified ``Root`` (None while free symbols are left; the
+    reversal is also None when N has no positive root)."""
 
     name: str
     input: str
     numerator: List[Union[Fraction, str]]
     rigid: List[Union[Fraction, str]]
     text: str
-    real_roots: Optional[List[float]]
-    reversal: Optional[float]
+    real_roots: Optional[List[Root]]
+    reversal: Optional[Root]
 
 
 @dataclass(frozen=True)
 class Crossover:
-    """Where two outputs are equal: the polynomial (ascending) and its real roots (floats)."""
+    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending) and its
+    real roots, each a certified ``Root`` (None while free symbols are left)."""
 
     outputs: List[str]
     coefficients: List[Union[Fraction, str]]
     text: str
-    real_roots: Optional[List[float]]
+    real_roots: Optional[List[Root]]
+
+
+@dataclass(frozen=True)
+class Interval:
+    """One interval between consecutive real roots of Δ: ``lo``/``hi`` (floats,
+    None for −∞/+∞), the exact ``sample`` point where the stability ``index``
+    was counted, and ``undecidable`` when K there has a complex pair of
+    eigenvalues with negative real part, which statics cannot decide."""
+
+    lo: Optional[float]
+    hi: Optional[float]
+    sample: Fraction
+    index: int
+    undecidable: bool
+
+
+@dataclass(frozen=True)
+class CriticalValue:
+    """A certified real root p of a critical polynomial (the root's ``value``,
+    ``bracket``, ``exact``, ``multiplicity`` as in ``Root``).
+
+    ``merged`` (for ``kind == "merge"``) lists the real multiple roots of Δ at
+    this p as ``Root`` objects, each with its ``polynomial`` and its
+    multiplicity as a root of Δ; it is ``[]`` when they are not real and None
+    when they are not certified, then ``merged_note`` says why. ``angle_deg`` is
+    atan(p) in degrees when the parameter is a tangent (``--angle-of``)."""
+
+    value: float
+    bracket: Tuple[Fraction, Fraction]
+    multiplicity: int
+    exact: Optional[Fraction]
+    merged: Optional[List[Root]]
+    merged_note: Optional[str]
+    angle_deg: Optional[float]
+
+    @property
+    def root(self) -> Root:
+        """The value itself as a ``Root`` of the critical polynomial."""
+        return Root(self.value, self.bracket, self.multiplicity, self.exact)
+
+
+@dataclass(frozen=True)
+class Critical:
+    """Critical values of one free parameter: ``kind`` is ``"merge"`` (two roots
+    of Δ merge: the discriminant vanishes), ``"leading"`` (the leading
+    coefficient vanishes: a root escapes to infinity) or ``"constant"`` (the
+    constant term vanishes: a root passes through q̄ = 0); ``polynomial`` (in
+    the parameter, ascending), ``text``,
+    ``factored`` and its certified real ``roots``."""
+
+    parameter: str
+    kind: str
+    polynomial: List[Union[Fraction, str]]
+    text: str
+    factored: Optional[str]
+    roots: List[CriticalValue]
 
 
 def _coefficients(strings: Iterable[str]) -> List[Union[Fraction, str]]:
@@ -430,6 +515,24 @@ class Analysis:
         return self._json["stability"]
 
     @property
+    def intervals(self) -> Optional[List[Interval]]:
+        """The stability index on each interval between real roots of Δ, with
+        ``undecidable`` where statics cannot decide (None while symbols are free)."""
+        st = self._json["stability"]
+        if st is None:
+            return None
+        return [
+            Interval(
+                lo=iv["from"],
+                hi=iv["to"],
+                sample=_fraction(iv["sample"]),
+                index=iv["index"],
+                undecidable=iv["undecidable"],
+            )
+            for iv in st["intervals"]
+        ]
+
+    @property
     def outputs(self) -> Dict[str, Output]:
         """The outputs by name."""
         return {
@@ -439,8 +542,8 @@ class Analysis:
                 numerator=_coefficients(o["numerator"]),
                 rigid=_coefficients(o["rigid"]),
                 text=o["text"],
-                real_roots=o["real_roots"],
-                reversal=o["reversal"],
+                real_roots=_roots(o["real_roots"]),
+                reversal=None if o["reversal"] is None else Root._from_json(o["reversal"]),
             )
             for name, o in self._json["outputs"].items()
         }
@@ -453,15 +556,41 @@ class Analysis:
                 outputs=list(c["outputs"]),
                 coefficients=_coefficients(c["coefficients"]),
                 text=c["text"],
-                real_roots=c["real_roots"],
+                real_roots=_roots(c["real_roots"]),
             )
             for c in self._json["crossovers"]
         ]
 
     @property
-    def critical(self) -> Any:
-        """Critical values of free parameters (as in the JSON report), or None."""
-        return self._json["critical"]
+    def critical(self) -> Optional[List[Critical]]:
+        """Critical values of the free parameters (one entry per parameter and
+        kind), each value a certified ``CriticalValue`` with the merged roots of Δ
+        there; None when there are none to compute."""
+        cs = self._json["critical"]
+        if cs is None:
+            return None
+        return [
+            Critical(
+                parameter=c["parameter"],
+                kind=c["kind"],
+                polynomial=_coefficients(c["polynomial"]),
+                text=c["text"],
+                factored=c["factored"],
+                roots=[
+                    CriticalValue(
+                        value=r["value"],
+                        bracket=(_fraction(r["bracket"][0]), _fraction(r["bracket"][1])),
+                        multiplicity=r["multiplicity"],
+                        exact=_fraction_or_none(r["exact"]),
+                        merged=_roots(r["merged"]),
+                        merged_note=r["merged_note"],
+                        angle_deg=r["angle_deg"],
+                    )
+                    for r in c["roots"]
+                ],
+            )
+            for c in cs
+        ]
 
     @property
     def closed_form(self) -> Any:
@@ -472,6 +601,18 @@ class Analysis:
     def checks(self) -> List[Dict[str, Any]]:
         """Comparisons with the model's ``[expected]`` printed results."""
         return list(self._json["checks"])
+
+    @property
+    def physics(self) -> Optional[Dict[str, Any]]:
+        """Physical results (as in the JSON report: ``roots``, ``units``,
+        ``omega2_at_zero`` as root objects …), or None."""
+        return self._json.get("physics")
+
+    @property
+    def timings_ms(self) -> Dict[str, float]:
+        """Milliseconds spent: ``parse``, ``determinant``, ``roots`` (with its stages
+        ``isolation``, ``classification``, ``modes``) and ``total``."""
+        return dict(self._json["timings_ms"])
 
     @property
     def warnings(self) -> List[str]:

@@ -65,8 +65,7 @@ def test_three_segment_brackets_prove_the_roots():
         assert isinstance(lo, Fraction) and lo < hi
         assert float(lo) <= r.value <= float(hi)  # the float is rounded from the bracket
         # Opposite exact signs of Δ at the bracket ends.
-        delta = lambda x: sum(c * x**k for k, c in enumerate(a.characteristic))  # noqa: E731
-        assert delta(lo) * delta(hi) < 0
+        assert _value(a.characteristic, lo) * _value(a.characteristic, hi) < 0
     assert round(a.divergence.value, 4) == 0.2079
     assert [round(x, 4) for x in a.divergence.mode] == [0.2549, 0.5842, 1.0]
 
@@ -80,12 +79,92 @@ def test_tandem_pair_and_aileron_outputs():
     lift = b.outputs["lift"]
     assert lift.numerator == [Fraction(2, 5), Fraction(-27, 10), Fraction(9, 10)]
     assert lift.rigid == [Fraction(2, 5)]
-    assert round(lift.reversal, 4) == 0.1563
-    assert round(b.outputs["roll_outboard"].reversal, 4) == 0.1815
-    assert round(b.outputs["lift_inboard"].reversal, 4) == 0.1978
+    assert round(lift.reversal.value, 4) == 0.1563
+    assert round(b.outputs["roll_outboard"].reversal.value, 4) == 0.1815
+    assert round(b.outputs["lift_inboard"].reversal.value, 4) == 0.1978
     (c,) = b.crossovers
     assert c.outputs == ["roll_outboard", "roll_inboard"]
     assert c.coefficients == [Fraction(4, 5), Fraction(-39, 10), Fraction(9, 5)]
+    assert [round(r.value, 4) for r in c.real_roots] == [0.2294, 1.9372]
+
+
+def _value(coefficients, x):
+    """An ascending polynomial at x, exactly."""
+    return sum(c * x**k for k, c in enumerate(coefficients))
+
+
+def _sign(coefficients, x):
+    v = _value(coefficients, x)
+    return (v > 0) - (v < 0)
+
+
+def test_reversal_is_a_certified_root():
+    b = aeropoly.example("two_segment_aileron").analyze()
+    lift = b.outputs["lift"]
+    r = lift.reversal
+    assert isinstance(r, aeropoly.Root)
+    assert round(r.value, 4) == 0.1563 and r.multiplicity == 1 and r.exact is None
+    assert r.kind is None and r.mode is None  # not a root of Δ
+    lo, hi = r.bracket
+    assert type(lo) is Fraction and type(hi) is Fraction and lo < hi
+    # The float is rounded from the bracket; the bracket itself holds the root 0.1563….
+    assert float(lo) <= r.value <= float(hi)
+    assert Fraction(15625, 100000) < lo < hi < Fraction(15635, 100000)  # 0.1563 to 4 places
+    # The numerator's exact coefficients, read from the JSON report itself.
+    numerator = [Fraction(c) for c in b.to_json()["outputs"]["lift"]["numerator"]]
+    assert numerator == lift.numerator
+    assert _sign(numerator, lo) * _sign(numerator, hi) == -1
+    # The reversal is the lowest positive of the numerator's certified roots.
+    assert lift.real_roots[0] == r and all(isinstance(x, aeropoly.Root) for x in lift.real_roots)
+    for name, o in b.outputs.items():
+        for x in o.real_roots:
+            assert _sign(o.numerator, x.bracket[0]) * _sign(o.numerator, x.bracket[1]) == -1, name
+    for c in b.crossovers:
+        for x in c.real_roots:
+            assert _sign(c.coefficients, x.bracket[0]) * _sign(c.coefficients, x.bracket[1]) == -1
+
+
+def test_intervals_and_mode_residual():
+    b = aeropoly.example("two_segment_aileron").analyze()
+    ivs = b.intervals
+    assert [iv.index for iv in ivs] == [0, 1, 2]
+    assert ivs[0].lo is None and ivs[-1].hi is None
+    assert all(type(iv.sample) is Fraction and iv.undecidable is False for iv in ivs)
+    assert [iv.undecidable for iv in ivs] == [iv["undecidable"] for iv in b.stability["intervals"]]
+    d = b.divergence  # (3 − √5)/2: irrational, so a floating mode with its residual bound
+    assert round(d.value, 4) == 0.382 and d.exact is None
+    assert d.mode_residual is not None and 0 <= d.mode_residual < 1e-10
+    assert d.mode_residual == b.to_json()["divergence"]["mode_residual"]
+    assert aeropoly.example("two_segment").analyze().divergence.mode_residual is None  # exact mode
+    assert aeropoly.example("twist_feedback").analyze().intervals is None
+    t = b.timings_ms
+    assert {"parse", "determinant", "roots", "isolation", "classification", "modes", "total"} <= set(t)
+
+
+def test_critical_values_expose_merged_roots():
+    a = aeropoly.example("twist_feedback").analyze()
+    assert [c.kind for c in a.critical] == ["merge", "leading", "constant"]
+    merge = a.critical[0]
+    assert merge.parameter == "k" and merge.polynomial == [25, 28, 4]
+    assert [round(v.value, 4) for v in merge.roots] == [-5.9495, -1.0505]
+    for v in merge.roots:
+        lo, hi = v.bracket
+        assert type(lo) is Fraction and lo < hi
+        assert _sign(merge.polynomial, lo) * _sign(merge.polynomial, hi) == -1
+        assert v.merged_note is None and v.root.bracket == v.bracket
+    v = merge.roots[1]  # k = −1.0505: Δ = q̄² − (2k + 7) q̄ + 6 has the double root √6
+    (m,) = v.merged
+    assert isinstance(m, aeropoly.Root)
+    assert math.isclose(m.value, math.sqrt(6), rel_tol=1e-12) and round(m.value, 3) == 2.449
+    assert m.multiplicity == 2 and m.exact is None
+    lo, hi = m.bracket
+    assert type(lo) is Fraction and type(hi) is Fraction and 0 < lo < hi
+    assert lo * lo < 6 < hi * hi  # the bracket holds √6
+    assert _sign(m.polynomial, lo) * _sign(m.polynomial, hi) == -1
+    (w,) = merge.roots[0].merged  # k = −5.9495: the double root −√6
+    assert math.isclose(w.value, -math.sqrt(6), rel_tol=1e-12)
+    assert w.bracket[0] ** 2 > 6 > w.bracket[1] ** 2
+    assert a.critical[1].roots == [] and a.critical[2].roots == []
 
 
 def test_to_json_is_the_cli_report():
@@ -250,7 +329,7 @@ def test_plots(tmp_path):
         a.plot("pie")
     locus = aeropoly.example("twist_feedback").analyze().plot("locus", param="k", param_range=(-2, 1), steps=20)
     assert "<svg" in locus.svg
-    with pytest.raises(ValueError, match="empty"):
+    with pytest.raises(ValueError, match="cannot be drawn"):
         a.plot("det", range=(3, 1))
 
 
@@ -261,7 +340,10 @@ def test_sweep_columns():
     # Δ = q̄² − (2k + 7) q̄ + 6: complex at k = −2, (q̄ − 2)(q̄ − 3) at k = −1, (q̄ − 1)(q̄ − 6) at k = 0.
     assert s["divergence"][:3] == [None, 2.0, 1.0]
     assert s["real_roots"][:3] == [[], [2.0, 3.0], [1.0, 6.0]]
-    assert s["classes"][1:3] == [["entry", "exit"], ["entry", "transition"]]
+    # The classes follow the stability index (a linear pencil: the count of roots
+    # of Δ between 0 and q̄), so 3 at k = −1 is a transition, as analyze says.
+    assert s["classes"][1:3] == [["entry", "transition"], ["entry", "transition"]]
+    assert s["classes"][1] == [r.kind for r in m.analyze(set={"k": -1}).real_roots]
     assert s["complex_pairs"] == [1, 0, 0, 0]
     assert len(s["classes"]) == 4 and set(s["path"]) <= {"fast", "exact"}
     exact = m.sweep("k", Fraction(-2), "1", 4, exact_path=True)
