@@ -253,3 +253,23 @@ fn a_non_symmetric_model_with_singular_k0_says_which_criterion_it_used() {
         a.warnings
     );
 }
+
+/// One equation of higher degree in q̄: the index is the sign of K(q̄) = Δ
+/// against K(0), read from the multiplicities (a double root keeps it), and
+/// the same whichever sign the equation is written with.
+#[test]
+fn one_equation_of_higher_degree_counts_by_sign() {
+    for (entry, method) in [
+        ("(qbar - 1)^2*(qbar - 2)*(qbar - 3)", IndexMethod::Energy),
+        ("-(qbar - 1)^2*(qbar - 2)*(qbar - 3)", IndexMethod::EnergyNegated),
+    ] {
+        let a = run(&format!("dofs = [\"x\"]\nstiffness = [[\"{entry}\"]]\n"));
+        assert_eq!(a.roots.as_ref().unwrap().index_method, method, "{entry}");
+        assert_eq!(indices(&a), vec![0, 0, 1, 0], "{entry}");
+        assert_eq!(divergence(&a), Ok(rat(2, 1)), "{entry}");
+    }
+    // K(0) = 0: a free rigid mode that the load destabilises at once.
+    let a = run("dofs = [\"x\"]\nstiffness = [[\"qbar*(qbar - 2)\"]]\n");
+    assert_eq!(indices(&a), vec![0, 1, 0]);
+    assert_eq!(classes(&a), vec![RootClass::Entry, RootClass::Exit]);
+}

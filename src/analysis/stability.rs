@@ -395,6 +395,28 @@ pub fn stability_indices(
             even_sign,
         };
     }
+    if n == 1 && matches!(method, IndexMethod::Energy | IndexMethod::EnergyNegated) {
+        // One equation: the only eigenvalue is K(s) = Δ(s), whose sign on each
+        // interval follows from the leading coefficient and the multiplicities
+        // of the roots above it; no evaluation at (possibly huge) sample points.
+        let lc_negative = delta.coeffs().last().is_some_and(|c| c.is_negative());
+        let intervals: Vec<usize> = (0..=roots.len())
+            .map(|i| {
+                let odd_above = roots[i..].iter().map(|r| r.multiplicity).sum::<usize>() % 2 == 1;
+                let negative = lc_negative != odd_above;
+                usize::from(negative == (method == IndexMethod::Energy))
+            })
+            .collect();
+        return StabilityIndices {
+            method,
+            below: intervals[..roots.len()].to_vec(),
+            above: intervals[1..].to_vec(),
+            samples,
+            undecidable: vec![false; intervals.len()],
+            intervals,
+            even_sign,
+        };
+    }
     let k0 = at_zero(k);
     // Independent exact counts: one task each (rayon).
     let counted: Vec<(usize, bool)> = samples.par_iter().map(|s| count_at(method, k, &k0, s, true)).collect();
