@@ -12,7 +12,9 @@
 //!
 //! so `-x^2` is `-(x^2)` and `9/10*q` is `(9/10)·q`. Numbers are exact
 //! (`0.4` = 2/5, `1e-3` = 1/1000); powers are non-negative integer literals;
-//! division is only by non-zero constants, keeping every value a polynomial.
+//! division is by non-zero constants, keeping every value a polynomial, except
+//! in [`parse_fraction`] (matrix entries and load vectors), which also divides
+//! by any non-zero expression free of the model variable and returns N/D.
 //! Errors carry the byte span inside the expression.
 
 use std::ops::Range;
@@ -21,7 +23,15 @@ use num_traits::{ToPrimitive, Zero};
 use thiserror::Error;
 
 use crate::domain::{Q, RationalError, parse_rational};
-use crate::poly::MPoly;
+use crate::poly::{MPoly, reduce_fraction};
+
+/// A value while parsing: numerator and denominator (the denominator is 1
+/// unless fractions are allowed).
+type Frac = (MPoly, MPoly);
+
+fn one() -> MPoly {
+    MPoly::constant(Q::from_integer(1.into()))
+}
 
 /// Names people write for the model variable; used in a model that calls
 /// it something else, the error names the model's variable.
@@ -157,9 +167,21 @@ pub enum ExprErrorKind {
     /// `x^100000`.
     #[error("the power {0} exceeds the limit {MAX_EXPONENT}")]
     PowerTooLarge(String),
-    /// Division by something that is not a constant.
-    #[error("division by `{0}`, which is not a constant (only division by numbers keeps entries polynomial)")]
+    /// Division by something that is not a constant, where only numbers may divide.
+    #[error(
+        "division by `{0}`, which is not a constant (division by free symbols and parameters is allowed in matrix entries and `rhs` only)"
+    )]
     DivisionBySymbol(String),
+    /// Division by an expression containing the model variable.
+    #[error(
+        "division by `{divisor}`, which contains the variable `{variable}` (a denominator may contain free symbols and parameters, never the variable: the entries must stay polynomial in `{variable}`)"
+    )]
+    DivisionByVariable {
+        /// The divisor as written.
+        divisor: String,
+        /// The model's variable.
+        variable: String,
+    },
     /// Division by zero.
     #[error("division by zero")]
     DivisionByZero,
@@ -301,6 +323,8 @@ struct Parser<'a> {
     scope: &'a dyn Scope,
     depth: usize,
     work: usize,
+    /// Whether division by a non-constant (variable-free) expression is allowed.
+    fractions: bool,
 }
 
 impl Parser<'_> {
@@ -319,18 +343,29 @@ impl Parser<'_> {
         Err(ExprError { kind, span })
     }
 
-    fn expr(&mut self) -> Result<MPoly, ExprError> {
+    fn expr(&mut self) -> Result<Frac, ExprError> {
         let mut acc = self.term()?;
         while let Some(Tok::Op(op @ ('+' | '-'))) = self.peek() {
             let op = *op;
             self.pos += 1;
+            let start = self.span().start;
             let rhs = self.term()?;
-            acc = if op == '+' { acc.add(&rhs) } else { acc.sub(&rhs) };
+            let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
+            let rhs = if op == '+' { rhs } else { (rhs.0.neg(), rhs.1) };
+            acc = if acc.1 == rhs.1 {
+                (acc.0.add(&rhs.0), acc.1)
+            } else {
+                let at = |kind| ExprError { kind, span: start..end };
+                let a = checked_mul(&acc.0, &rhs.1, &mut self.work).map_err(at)?;
+                let b = checked_mul(&rhs.0, &acc.1, &mut self.work).map_err(at)?;
+                let d = checked_mul(&acc.1, &rhs.1, &mut self.work).map_err(at)?;
+                reduce_fraction(&a.add(&b), &d).expect("a product of non-zero denominators")
+            };
         }
         Ok(acc)
     }
 
-    fn term(&mut self) -> Result<MPoly, ExprError> {
+    fn term(&mut self) -> Result<Frac, ExprError> {
         let mut acc = self.unary()?;
         while let Some(Tok::Op(op @ ('*' | '/'))) = self.peek() {
             let op = *op;
@@ -338,19 +373,49 @@ impl Parser<'_> {
             let start = self.span().start;
             let rhs = self.unary()?;
             let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
+            let at = |kind| ExprError { kind, span: start..end };
             if op == '*' {
-                acc = checked_mul(&acc, &rhs, &mut self.work).map_err(|kind| ExprError { kind, span: start..end })?;
+                let n = checked_mul(&acc.0, &rhs.0, &mut self.work).map_err(at)?;
+                acc = if rhs.1 == one() {
+                    (n, acc.1)
+                } else {
+                    let d = checked_mul(&acc.1, &rhs.1, &mut self.work).map_err(at)?;
+                    reduce_fraction(&n, &d).expect("a product of non-zero denominators")
+                };
             } else {
-                match rhs.as_constant() {
+                let (rn, rd) = rhs;
+                match rn.as_constant() {
                     Some(c) if c.is_zero() => {
                         return self.err(ExprErrorKind::DivisionByZero, start..end);
                     }
-                    Some(c) => acc = acc.scale(&(Q::from_integer(1.into()) / c)),
-                    None => {
+                    Some(c) => {
+                        let n = if rd == one() {
+                            acc.0
+                        } else {
+                            checked_mul(&acc.0, &rd, &mut self.work).map_err(at)?
+                        };
+                        acc = (n.scale(&(Q::from_integer(1.into()) / c)), acc.1);
+                    }
+                    None if !self.fractions => {
                         return self.err(
                             ExprErrorKind::DivisionBySymbol(self.src[start..end].to_string()),
                             start..end,
                         );
+                    }
+                    None if rn.vars().contains(&0) => {
+                        let variable = self
+                            .scope
+                            .known_names()
+                            .into_iter()
+                            .find(|k| self.scope.resolve(k) == Some(Binding::Var(0)))
+                            .unwrap_or_else(|| "qbar".into());
+                        let divisor = self.src[start..end].to_string();
+                        return self.err(ExprErrorKind::DivisionByVariable { divisor, variable }, start..end);
+                    }
+                    None => {
+                        let n = checked_mul(&acc.0, &rd, &mut self.work).map_err(at)?;
+                        let d = checked_mul(&acc.1, &rn, &mut self.work).map_err(at)?;
+                        acc = reduce_fraction(&n, &d).expect("a non-zero divisor");
                     }
                 }
             }
@@ -358,21 +423,22 @@ impl Parser<'_> {
         Ok(acc)
     }
 
-    fn unary(&mut self) -> Result<MPoly, ExprError> {
+    fn unary(&mut self) -> Result<Frac, ExprError> {
         self.depth += 1;
         let out = self.unary_inner();
         self.depth -= 1;
         out
     }
 
-    fn unary_inner(&mut self) -> Result<MPoly, ExprError> {
+    fn unary_inner(&mut self) -> Result<Frac, ExprError> {
         if self.depth > MAX_NESTING {
             return self.err(ExprErrorKind::TooDeep, self.span());
         }
         match self.peek() {
             Some(Tok::Op('-')) => {
                 self.pos += 1;
-                Ok(self.unary()?.neg())
+                let (n, d) = self.unary()?;
+                Ok((n.neg(), d))
             }
             Some(Tok::Op('+')) => {
                 self.pos += 1;
@@ -382,14 +448,21 @@ impl Parser<'_> {
         }
     }
 
-    fn power(&mut self) -> Result<MPoly, ExprError> {
+    fn power(&mut self) -> Result<Frac, ExprError> {
         let start = self.span().start;
         let base = self.atom()?;
         if let Some(Tok::Op('^')) = self.peek() {
             self.pos += 1;
             let e = self.exponent()?;
             let end = self.toks.get(self.pos - 1).map_or(start, |t| t.1.end);
-            return checked_pow(&base, e, &mut self.work).map_err(|kind| ExprError { kind, span: start..end });
+            let at = |kind| ExprError { kind, span: start..end };
+            let n = checked_pow(&base.0, e, &mut self.work).map_err(at)?;
+            let d = if base.1 == one() {
+                base.1
+            } else {
+                checked_pow(&base.1, e, &mut self.work).map_err(at)?
+            };
+            return Ok((n, d));
         }
         Ok(base)
     }
@@ -441,7 +514,7 @@ impl Parser<'_> {
         Ok(e)
     }
 
-    fn atom(&mut self) -> Result<MPoly, ExprError> {
+    fn atom(&mut self) -> Result<Frac, ExprError> {
         let (tok, span) = match self.toks.get(self.pos) {
             Some(t) => t.clone(),
             None => {
@@ -492,7 +565,7 @@ impl Parser<'_> {
                     Some(Tok::RParen) => self.pos += 1,
                     _ => return self.err(ExprErrorKind::Unbalanced, span),
                 }
-                inner
+                return self.no_operand_after(inner);
             }
             Tok::RParen => return self.err(ExprErrorKind::Unbalanced, span),
             Tok::Op(c) => {
@@ -505,7 +578,11 @@ impl Parser<'_> {
                 );
             }
         };
-        // Two operands side by side (`2qbar`, `2 (x)`) is a missing operator.
+        self.no_operand_after((value, one()))
+    }
+
+    /// Two operands side by side (`2qbar`, `2 (x)`) is a missing operator.
+    fn no_operand_after(&self, value: Frac) -> Result<Frac, ExprError> {
         if let Some((Tok::Num(t) | Tok::Ident(t), s)) = self.toks.get(self.pos) {
             return self.err(ExprErrorKind::MissingOperator(t.clone()), s.clone());
         }
@@ -532,6 +609,36 @@ impl Parser<'_> {
 /// assert!(parse_expression("1/qbar", &OnlyQbar).is_err());
 /// ```
 pub fn parse_expression(src: &str, scope: &dyn Scope) -> Result<MPoly, ExprError> {
+    parse(src, scope, false).map(|(n, _)| n)
+}
+
+/// Parses `src` into an exact fraction `(N, D)` in lowest terms, `D` with
+/// coprime integer coefficients and a positive leading term (`D = 1` for a
+/// polynomial). Division by any non-zero expression in the free symbols and
+/// parameters is allowed; division by one containing the variable
+/// (`Binding::Var(0)`) is [`ExprErrorKind::DivisionByVariable`].
+///
+/// ```
+/// use aeropoly::domain::int;
+/// use aeropoly::model::expr::{parse_fraction, Binding, Scope};
+/// use aeropoly::poly::MPoly;
+/// struct S;
+/// impl Scope for S {
+///     fn resolve(&self, n: &str) -> Option<Binding> {
+///         match n { "qbar" => Some(Binding::Var(0)), "d" => Some(Binding::Var(1)), _ => None }
+///     }
+///     fn known_names(&self) -> Vec<String> { vec!["qbar".into(), "d".into()] }
+/// }
+/// let (n, d) = parse_fraction("4*qbar/d^3", &S).unwrap();
+/// assert_eq!((n, d), (MPoly::var(0).scale(&int(4)), MPoly::var(1).pow(3)));
+/// assert!(parse_fraction("1/qbar", &S).is_err());
+/// ```
+pub fn parse_fraction(src: &str, scope: &dyn Scope) -> Result<(MPoly, MPoly), ExprError> {
+    let (n, d) = parse(src, scope, true)?;
+    Ok(reduce_fraction(&n, &d).expect("denominators are non-zero"))
+}
+
+fn parse(src: &str, scope: &dyn Scope, fractions: bool) -> Result<Frac, ExprError> {
     if src.len() > MAX_EXPRESSION_LEN {
         return Err(ExprError {
             kind: ExprErrorKind::TooLong,
@@ -552,6 +659,7 @@ pub fn parse_expression(src: &str, scope: &dyn Scope) -> Result<MPoly, ExprError
         scope,
         depth: 0,
         work: 0,
+        fractions,
     };
     let value = p.expr()?;
     if let Some((tok, span)) = p.toks.get(p.pos) {
@@ -726,6 +834,53 @@ mod tests {
         assert!(matches!(kind("1e99999"), ExprErrorKind::Number(_)));
         assert!(matches!(kind("2*NaN"), ExprErrorKind::NotFinite(s) if s == "NaN"));
         assert!(matches!(kind("-Infinity"), ExprErrorKind::NotFinite(_)));
+    }
+
+    #[test]
+    fn fractions_divide_by_symbols_but_not_by_the_variable() {
+        let (q, k) = (MPoly::var(0), MPoly::var(1));
+        let frac = |s: &str| parse_fraction(s, &S);
+        // `k` is a free symbol here (Var(1)); `G` a parameter (3/2).
+        assert_eq!(frac("qbar/k").unwrap(), (q.clone(), k.clone()));
+        assert_eq!(frac("4*G*qbar^2/k^3").unwrap(), (q.mul(&q).scale(&int(6)), k.pow(3)));
+        // Lowest terms, the denominator normalised, constants to the numerator.
+        assert_eq!(
+            frac("k^2/(2*k)").unwrap(),
+            (k.scale(&rat(1, 2)), MPoly::constant(int(1)))
+        );
+        assert_eq!(frac("1/(-2*k)").unwrap(), (MPoly::constant(rat(-1, 2)), k.clone()));
+        assert_eq!(frac("1/(1/k)").unwrap(), (k.clone(), MPoly::constant(int(1))));
+        let one = MPoly::constant(int(1));
+        assert_eq!(
+            frac("1/k + 1/(k+1)").unwrap(),
+            (k.scale(&int(2)).add(&one), k.mul(&k).add(&k))
+        );
+        assert_eq!(frac("(qbar/k)^2").unwrap(), (q.mul(&q), k.mul(&k)));
+        assert_eq!(frac("qbar/G").unwrap(), (q.scale(&rat(2, 3)), one.clone()));
+        // Polynomials parse as before, with denominator 1.
+        assert_eq!(frac("2 - qbar/2").unwrap().1, one);
+        // The variable may not divide, even inside a fraction.
+        match kind_of(frac("1/(k*qbar)")) {
+            ExprErrorKind::DivisionByVariable { divisor, variable } => {
+                assert_eq!((divisor.as_str(), variable.as_str()), ("(k*qbar)", "qbar"));
+            }
+            k => panic!("{k:?}"),
+        }
+        assert!(matches!(
+            kind_of(frac("k/(qbar/k)")),
+            ExprErrorKind::DivisionByVariable { .. }
+        ));
+        assert_eq!(kind_of(frac("1/(k-k)")), ExprErrorKind::DivisionByZero);
+        assert_eq!(kind_of(frac("1/(k/k - 1)")), ExprErrorKind::DivisionByZero);
+        assert!(matches!(kind_of(frac("1/theta1")), ExprErrorKind::Forbidden { .. }));
+        // Without fractions (outputs, [expected], mass): still refused, saying where it is allowed.
+        let e = parse("qbar/k").unwrap_err();
+        assert!(matches!(&e.kind, ExprErrorKind::DivisionBySymbol(s) if s == "k"));
+        assert!(e.to_string().contains("matrix entries and `rhs` only"), "{e}");
+    }
+
+    fn kind_of<T: std::fmt::Debug>(r: Result<T, ExprError>) -> ExprErrorKind {
+        r.unwrap_err().kind
     }
 
     #[test]

@@ -12,11 +12,39 @@ use std::ops::Range;
 use thiserror::Error;
 use toml_edit::{Item, TableLike, Value};
 
-use super::expr::{Binding, ExprError, ExprErrorKind, PI_DIGITS, Scope, closest, parse_expression, uses_pi};
+use super::expr::{
+    Binding, ExprError, ExprErrorKind, PI_DIGITS, Scope, closest, parse_expression, parse_fraction, uses_pi,
+};
 use super::model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
 use crate::domain::{Q, RationalError, parse_rational};
 use crate::matrix::Matrix;
-use crate::poly::{MPoly, Symbols};
+use crate::poly::{MPoly, Symbols, gcd, reduce_fraction};
+
+/// An entry as read: numerator and denominator (1 unless it divides by a symbol).
+type Frac = (MPoly, MPoly);
+
+fn one() -> MPoly {
+    MPoly::constant(Q::from_integer(1.into()))
+}
+
+fn frac_add(a: &Frac, b: &Frac) -> Frac {
+    if a.1 == b.1 {
+        return (a.0.add(&b.0), a.1.clone());
+    }
+    let n = a.0.mul(&b.1).add(&b.0.mul(&a.1));
+    reduce_fraction(&n, &a.1.mul(&b.1)).expect("non-zero denominators")
+}
+
+/// Least common multiple of two normalised denominators.
+fn lcm(a: &MPoly, b: &MPoly) -> MPoly {
+    if a == b || *b == one() {
+        return a.clone();
+    }
+    if *a == one() {
+        return b.clone();
+    }
+    a.mul(&b.exact_div(&gcd(a, b)).expect("the gcd divides"))
+}
 
 /// A 1-based line and column in the model file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -441,8 +469,14 @@ impl Loader<'_> {
 
     /// Reads a number or an expression string.
     fn scalar(&self, v: &Value, entry: &str, scope: &ModelScope) -> Result<MPoly, ModelError> {
+        self.fraction(v, entry, scope, false).map(|(n, _)| n)
+    }
+
+    /// Reads a number or an expression string as N/D; with `fractions`,
+    /// division by expressions in the free symbols and parameters is allowed.
+    fn fraction(&self, v: &Value, entry: &str, scope: &ModelScope, fractions: bool) -> Result<Frac, ModelError> {
         match v {
-            Value::Integer(i) => Ok(MPoly::constant(Q::from_integer((*i.value()).into()))),
+            Value::Integer(i) => Ok((MPoly::constant(Q::from_integer((*i.value()).into())), one())),
             Value::Float(f) => {
                 let raw = f
                     .span()
@@ -452,14 +486,19 @@ impl Loader<'_> {
                     return Err(self.err(ModelErrorKind::NotFinite(raw), entry, v.span()));
                 }
                 parse_rational(&raw)
-                    .map(MPoly::constant)
+                    .map(|q| (MPoly::constant(q), one()))
                     .map_err(|e| self.err(ModelErrorKind::Number(e), entry, v.span()))
             }
             Value::String(s) => {
                 if uses_pi(s.value(), scope) {
                     self.uses_pi.set(true);
                 }
-                parse_expression(s.value(), scope).map_err(|e| {
+                let parsed = if fractions {
+                    parse_fraction(s.value(), scope)
+                } else {
+                    parse_expression(s.value(), scope).map(|p| (p, one()))
+                };
+                parsed.map_err(|e| {
                     // Point inside the string when its text is the expression verbatim.
                     let span = v.span().map(|sp| {
                         let raw = &self.src[sp.clone()];
@@ -485,6 +524,23 @@ impl Loader<'_> {
     }
 
     fn matrix(&self, item: &Item, entry: &str, n: usize, scope: &ModelScope) -> Result<Matrix<MPoly>, ModelError> {
+        let rows = self.fraction_matrix(item, entry, n, scope, false)?;
+        Ok(Matrix::from_rows(
+            rows.into_iter()
+                .map(|r| r.into_iter().map(|(x, _)| x).collect())
+                .collect(),
+        )
+        .expect("square"))
+    }
+
+    fn fraction_matrix(
+        &self,
+        item: &Item,
+        entry: &str,
+        n: usize,
+        scope: &ModelScope,
+        fractions: bool,
+    ) -> Result<Vec<Vec<Frac>>, ModelError> {
         let wrong = |found: String, span| {
             self.err(
                 ModelErrorKind::WrongType {
@@ -506,7 +562,7 @@ impl Loader<'_> {
                 item.span(),
             ));
         }
-        let mut m = Matrix::zeros(n, n);
+        let mut m = vec![vec![(MPoly::zero(), one()); n]; n];
         for (i, row) in rows.iter().enumerate() {
             let cells = row
                 .as_array()
@@ -523,14 +579,19 @@ impl Loader<'_> {
                 ));
             }
             for (j, cell) in cells.iter().enumerate() {
-                let e = self.scalar(cell, &format!("{entry}, row {}, column {}", i + 1, j + 1), scope)?;
-                m.set(i, j, e);
+                let e = self.fraction(
+                    cell,
+                    &format!("{entry}, row {}, column {}", i + 1, j + 1),
+                    scope,
+                    fractions,
+                )?;
+                m[i][j] = e;
             }
         }
         Ok(m)
     }
 
-    fn vector(&self, item: &Item, entry: &str, n: usize, scope: &ModelScope) -> Result<Vec<MPoly>, ModelError> {
+    fn vector(&self, item: &Item, entry: &str, n: usize, scope: &ModelScope) -> Result<Vec<Frac>, ModelError> {
         let arr = item.as_array().ok_or_else(|| {
             self.err(
                 ModelErrorKind::WrongType {
@@ -553,7 +614,7 @@ impl Loader<'_> {
         }
         arr.iter()
             .enumerate()
-            .map(|(i, v)| self.scalar(v, &format!("{entry}, entry {}", i + 1), scope))
+            .map(|(i, v)| self.fraction(v, &format!("{entry}, entry {}", i + 1), scope, true))
             .collect()
     }
 
@@ -786,14 +847,20 @@ impl Loader<'_> {
         let entry_scope = ModelScope { names: &entry_names };
 
         // K = explicit + structural − variable·aerodynamic, from any mix of forms.
-        let zero = Matrix::<MPoly>::zeros(n, n);
-        // Indexed like MATRIX_KEYS: explicit K, K_S, K_A.
+        let zero = vec![vec![(MPoly::zero(), one()); n]; n];
+        // Indexed like MATRIX_KEYS: explicit K, K_S, K_A; entries N/D until
+        // the rows are cleared of denominators below.
         let mut sums = [zero.clone(), zero.clone(), zero];
         let mut given = [false; 3];
         self.one_form(top)?;
         for (k, key) in MATRIX_KEYS.iter().enumerate() {
             if let Some(item) = top.get(key) {
-                sums[k] = sums[k].add(&self.matrix(item, key, n, &entry_scope)?);
+                let m = self.fraction_matrix(item, key, n, &entry_scope, true)?;
+                for (target, row) in sums[k].iter_mut().zip(m) {
+                    for (t, x) in target.iter_mut().zip(row) {
+                        *t = frac_add(t, &x);
+                    }
+                }
                 given[k] = true;
             }
         }
@@ -843,11 +910,11 @@ impl Loader<'_> {
                 for (k, key) in MATRIX_KEYS.iter().enumerate() {
                     if let Some(item) = table.get(key) {
                         let target = &mut sums[k];
-                        let local = self.matrix(item, &format!("{label} {key}"), map.len(), &entry_scope)?;
+                        let local =
+                            self.fraction_matrix(item, &format!("{label} {key}"), map.len(), &entry_scope, true)?;
                         for (a, &ga) in map.iter().enumerate() {
                             for (b, &gb) in map.iter().enumerate() {
-                                let v = target.get(ga, gb).add(local.get(a, b));
-                                target.set(ga, gb, v);
+                                target[ga][gb] = frac_add(&target[ga][gb], &local[a][b]);
                             }
                         }
                         given[k] = true;
@@ -862,10 +929,6 @@ impl Loader<'_> {
         if !given.iter().any(|&g| g) {
             return Err(self.err(ModelErrorKind::NoStiffness, "file", Some(0..0)));
         }
-        let [explicit, structural, aerodynamic] = sums;
-        let stiffness = explicit.add(&structural).add(&aerodynamic.scale(&MPoly::var(0).neg()));
-        let parts = (!given[0]).then_some((structural, aerodynamic));
-
         // Load cases.
         let mut inputs = Vec::new();
         if let Some(item) = top.get("inputs") {
@@ -879,12 +942,57 @@ impl Loader<'_> {
                     .get("rhs")
                     .ok_or_else(|| self.err(ModelErrorKind::MissingKey("rhs"), &entry, case.span()))?;
                 let rhs = self.vector(rhs_item, &format!("{entry}.rhs"), n, &entry_scope)?;
-                inputs.push(Input {
-                    name: name.to_string(),
-                    rhs,
-                });
+                inputs.push((name.to_string(), rhs));
             }
         }
+
+        // Clear denominators row by row: row i of K_S, K_A, K and of every
+        // rhs is multiplied by the lcm D_i of that row's denominators.
+        let mut division_notes = Vec::new();
+        let mut row_factor = Vec::with_capacity(n);
+        for i in 0..n {
+            let dens = sums
+                .iter()
+                .flat_map(|m| m[i].iter())
+                .chain(inputs.iter().map(|(_, rhs)| &rhs[i]));
+            let d = dens.fold(one(), |acc, (_, den)| lcm(&acc, den));
+            if d != one() {
+                let text = d.to_text(&symbols);
+                let text = if d.len() > 1 { format!("({text})") } else { text };
+                division_notes.push(format!(
+                    "row {} (equation of `{}`) multiplied by {text} to clear denominators: Δ here is {text} · det K; the roots in {variable} are unchanged where {text} ≠ 0",
+                    i + 1,
+                    dofs[i],
+                ));
+            }
+            row_factor.push(d);
+        }
+        let unit = one();
+        let clear = |i: usize, (num, den): &Frac| -> MPoly {
+            if row_factor[i] == unit {
+                return num.clone();
+            }
+            num.mul(&row_factor[i].exact_div(den).expect("the lcm is a multiple"))
+        };
+        let cleared = |m: &[Vec<Frac>]| -> Matrix<MPoly> {
+            Matrix::from_rows(
+                m.iter()
+                    .enumerate()
+                    .map(|(i, row)| row.iter().map(|x| clear(i, x)).collect())
+                    .collect(),
+            )
+            .expect("square")
+        };
+        let [explicit, structural, aerodynamic] = [cleared(&sums[0]), cleared(&sums[1]), cleared(&sums[2])];
+        let stiffness = explicit.add(&structural).add(&aerodynamic.scale(&MPoly::var(0).neg()));
+        let parts = (!given[0]).then_some((structural, aerodynamic));
+        let inputs: Vec<Input> = inputs
+            .into_iter()
+            .map(|(name, rhs)| Input {
+                name,
+                rhs: rhs.iter().enumerate().map(|(i, x)| clear(i, x)).collect(),
+            })
+            .collect();
         let input_names: Vec<String> = inputs.iter().map(|i| i.name.clone()).collect();
 
         // Outputs: linear in the dofs, with the dofs as extra variables.
@@ -1046,7 +1154,7 @@ impl Loader<'_> {
             continuous: None,
             assumed_modes: None,
             constraints,
-            notes: self.notes(&given),
+            notes: self.notes(&given).into_iter().chain(division_notes).collect(),
         })
     }
 
