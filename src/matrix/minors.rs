@@ -47,9 +47,20 @@ pub fn leading_minors(a: &Matrix<Q>) -> Vec<Q> {
         if pivot.is_zero() {
             break;
         }
-        for i in (k + 1)..n {
+        let (top, rest) = m.split_at_mut(k + 1);
+        let row_k = &top[k];
+        for row in rest.iter_mut() {
+            // Sparse rows (chains, banded models) stay cheap: a zero stays zero,
+            // and a row with no entry in column k is only rescaled.
+            let factor = row[k].clone();
             for j in (k + 1)..n {
-                m[i][j] = (&pivot * &m[i][j] - &m[i][k] * &m[k][j]) / &prev;
+                if factor.is_zero() {
+                    if !row[j].is_zero() {
+                        row[j] = &row[j] * &pivot / &prev;
+                    }
+                } else if !(row[j].is_zero() && row_k[j].is_zero()) {
+                    row[j] = (&pivot * &row[j] - &factor * &row_k[j]) / &prev;
+                }
             }
         }
         prev = pivot;

@@ -28,6 +28,12 @@ fn one() -> MPoly {
 }
 
 fn frac_add(a: &Frac, b: &Frac) -> Frac {
+    if a.0.is_zero() {
+        return b.clone();
+    }
+    if b.0.is_zero() {
+        return a.clone();
+    }
     if a.1 == b.1 {
         return (a.0.add(&b.0), a.1.clone());
     }
@@ -35,12 +41,18 @@ fn frac_add(a: &Frac, b: &Frac) -> Frac {
     reduce_fraction(&n, &a.1.mul(&b.1)).expect("non-zero denominators")
 }
 
+/// Whether a denominator is 1, without building the polynomial 1 (the
+/// loader asks this once per matrix entry).
+fn is_unit(p: &MPoly) -> bool {
+    p.len() == 1 && p.as_constant().is_some_and(|c| num_traits::One::is_one(&c))
+}
+
 /// Least common multiple of two normalised denominators.
 fn lcm(a: &MPoly, b: &MPoly) -> MPoly {
-    if a == b || *b == one() {
+    if is_unit(b) || a == b {
         return a.clone();
     }
-    if *a == one() {
+    if is_unit(a) {
         return b.clone();
     }
     a.mul(&b.exact_div(&gcd(a, b)).expect("the gcd divides"))
@@ -858,7 +870,7 @@ impl Loader<'_> {
                 let m = self.fraction_matrix(item, key, n, &entry_scope, true)?;
                 for (target, row) in sums[k].iter_mut().zip(m) {
                     for (t, x) in target.iter_mut().zip(row) {
-                        *t = frac_add(t, &x);
+                        *t = if t.0.is_zero() { x } else { frac_add(t, &x) };
                     }
                 }
                 given[k] = true;
@@ -967,9 +979,8 @@ impl Loader<'_> {
             }
             row_factor.push(d);
         }
-        let unit = one();
         let clear = |i: usize, (num, den): &Frac| -> MPoly {
-            if row_factor[i] == unit {
+            if is_unit(&row_factor[i]) {
                 return num.clone();
             }
             num.mul(&row_factor[i].exact_div(den).expect("the lcm is a multiple"))
