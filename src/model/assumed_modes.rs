@@ -38,7 +38,7 @@
 
 use toml_edit::{Item, Table, Value};
 
-use super::continuous::{RootCondition, TipCondition, err, flexibility, invalid, section};
+use super::continuous::{RootCondition, TipCondition, end_conditions, err, invalid, section};
 use super::expr::{Binding, Scope, parse_expression};
 use super::file::{ModelError, ModelErrorKind};
 use crate::domain::{Q, format_rational, int};
@@ -257,65 +257,7 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
             shapes_item,
         ));
     }
-    let root_kind = table.get("root").map(|i| (i, i.as_str()));
-    let root = match (root_kind, flexibility(src, table, "beta", "stiffness_ratio")?) {
-        (None | Some((_, Some("clamped"))), None) => RootCondition::Clamped,
-        (Some((_, Some("spring"))), Some((beta, _))) => RootCondition::Spring { beta },
-        (Some((_, Some("spring"))), None) => {
-            return Err(err(
-                src,
-                ModelErrorKind::MissingKey("beta"),
-                "assumed_modes",
-                Some(item),
-            ));
-        }
-        (None | Some((_, Some("clamped"))), Some((_, key))) => {
-            return Err(invalid(
-                src,
-                format!("`{key}` is for root = \"spring\""),
-                &format!("assumed_modes.{key}"),
-                table.get(key).unwrap_or(item),
-            ));
-        }
-        (Some((i, _)), _) => {
-            return Err(invalid(
-                src,
-                "`root` must be \"clamped\" or \"spring\"".into(),
-                "assumed_modes.root",
-                i,
-            ));
-        }
-    };
-    let tip_kind = table.get("tip").map(|i| (i, i.as_str()));
-    let tip = match (tip_kind, flexibility(src, table, "tip_beta", "tip_stiffness_ratio")?) {
-        (None | Some((_, Some("free"))), None) => TipCondition::Free,
-        (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
-        (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
-        (Some((_, Some("spring"))), None) => {
-            return Err(err(
-                src,
-                ModelErrorKind::MissingKey("tip_beta"),
-                "assumed_modes",
-                Some(item),
-            ));
-        }
-        (None | Some((_, Some("free" | "clamped"))), Some((_, key))) => {
-            return Err(invalid(
-                src,
-                format!("`{key}` is for tip = \"spring\""),
-                &format!("assumed_modes.{key}"),
-                table.get(key).unwrap_or(item),
-            ));
-        }
-        (Some((i, _)), _) => {
-            return Err(invalid(
-                src,
-                "`tip` must be \"free\", \"clamped\" or \"spring\"".into(),
-                "assumed_modes.tip",
-                i,
-            ));
-        }
-    };
+    let (root, tip) = end_conditions(src, table, item, "assumed_modes")?;
     let weight = |key: &str| -> Result<UPoly<Q>, ModelError> {
         match table.get(key) {
             None => Ok(UPoly::constant(int(1))),

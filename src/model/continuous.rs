@@ -231,6 +231,78 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
     parse_rational(&text).map_err(|e| err(src, ModelErrorKind::Number(e), entry, Some(item)))
 }
 
+/// The root and tip conditions of a wing section (`[continuous]`,
+/// `[assumed_modes]`): `root` clamped | spring (`beta` or `stiffness_ratio`),
+/// `tip` free | clamped | spring (`tip_beta` or `tip_stiffness_ratio`), with
+/// errors located in `section`.
+pub(crate) fn end_conditions(
+    src: &str,
+    table: &dyn toml_edit::TableLike,
+    item: &Item,
+    section: &str,
+) -> Result<(RootCondition, TipCondition), ModelError> {
+    let root_kind = match table.get("root") {
+        None => "clamped".to_string(),
+        Some(i) => i.as_str().map(str::to_string).ok_or_else(|| {
+            invalid(
+                src,
+                "`root` must be \"clamped\" or \"spring\"".into(),
+                &format!("{section}.root"),
+                i,
+            )
+        })?,
+    };
+    let root = match (root_kind.as_str(), flexibility(src, table, "beta", "stiffness_ratio")?) {
+        ("clamped", None) => RootCondition::Clamped,
+        ("clamped", Some((_, key))) => {
+            return Err(invalid(
+                src,
+                format!("`{key}` is for root = \"spring\""),
+                &format!("{section}.{key}"),
+                table.get(key).unwrap_or(item),
+            ));
+        }
+        ("spring", Some((beta, _))) => RootCondition::Spring { beta },
+        ("spring", None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("beta"), section, Some(item)));
+        }
+        _ => {
+            return Err(invalid(
+                src,
+                format!("`root` must be \"clamped\" or \"spring\", not \"{root_kind}\""),
+                &format!("{section}.root"),
+                table.get("root").unwrap_or(item),
+            ));
+        }
+    };
+    let tip_flexibility = flexibility(src, table, "tip_beta", "tip_stiffness_ratio")?;
+    let tip = match (table.get("tip").map(|i| (i, i.as_str())), tip_flexibility) {
+        (None | Some((_, Some("free"))), None) => TipCondition::Free,
+        (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
+        (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
+        (Some((_, Some("spring"))), None) => {
+            return Err(err(src, ModelErrorKind::MissingKey("tip_beta"), section, Some(item)));
+        }
+        (Some((_, Some("free" | "clamped"))) | None, Some((_, key))) => {
+            return Err(invalid(
+                src,
+                format!("`{key}` is for tip = \"spring\""),
+                &format!("{section}.{key}"),
+                table.get(key).unwrap_or(item),
+            ));
+        }
+        (Some((i, _)), _) => {
+            return Err(invalid(
+                src,
+                "`tip` must be \"free\", \"clamped\" (a second support) or \"spring\" (a tip spring)".into(),
+                &format!("{section}.tip"),
+                i,
+            ));
+        }
+    };
+    Ok((root, tip))
+}
+
 /// A spring's β = GJ/(K L) from `flex_key` (that convention) or from
 /// `stiff_key` (its inverse K L/GJ, the homework's β = kb/GJ), with the key
 /// used; giving both is an error, and either must be positive.
@@ -294,70 +366,7 @@ pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>,
             }
         },
     };
-    let root_kind = match table.get("root") {
-        None => "clamped".to_string(),
-        Some(i) => i.as_str().map(str::to_string).ok_or_else(|| {
-            invalid(
-                src,
-                "`root` must be \"clamped\" or \"spring\"".into(),
-                "continuous.root",
-                i,
-            )
-        })?,
-    };
-    let root = match (root_kind.as_str(), flexibility(src, table, "beta", "stiffness_ratio")?) {
-        ("clamped", None) => RootCondition::Clamped,
-        ("clamped", Some((_, key))) => {
-            return Err(invalid(
-                src,
-                format!("`{key}` is for root = \"spring\""),
-                &format!("continuous.{key}"),
-                table.get(key).unwrap_or(item),
-            ));
-        }
-        ("spring", Some((beta, _))) => RootCondition::Spring { beta },
-        ("spring", None) => {
-            return Err(err(src, ModelErrorKind::MissingKey("beta"), "continuous", Some(item)));
-        }
-        _ => {
-            return Err(invalid(
-                src,
-                format!("`root` must be \"clamped\" or \"spring\", not \"{root_kind}\""),
-                "continuous.root",
-                table.get("root").unwrap_or(item),
-            ));
-        }
-    };
-    let tip_flexibility = flexibility(src, table, "tip_beta", "tip_stiffness_ratio")?;
-    let tip = match (table.get("tip").map(|i| (i, i.as_str())), tip_flexibility) {
-        (None | Some((_, Some("free"))), None) => TipCondition::Free,
-        (Some((_, Some("clamped"))), None) => TipCondition::Clamped,
-        (Some((_, Some("spring"))), Some((beta, _))) => TipCondition::Spring { beta },
-        (Some((_, Some("spring"))), None) => {
-            return Err(err(
-                src,
-                ModelErrorKind::MissingKey("tip_beta"),
-                "continuous",
-                Some(item),
-            ));
-        }
-        (Some((_, Some("free" | "clamped"))) | None, Some((_, key))) => {
-            return Err(invalid(
-                src,
-                format!("`{key}` is for tip = \"spring\""),
-                &format!("continuous.{key}"),
-                table.get(key).unwrap_or(item),
-            ));
-        }
-        (Some((i, _)), _) => {
-            return Err(invalid(
-                src,
-                "`tip` must be \"free\", \"clamped\" (a second support) or \"spring\" (a tip spring)".into(),
-                "continuous.tip",
-                i,
-            ));
-        }
-    };
+    let (root, tip) = end_conditions(src, table, item, "continuous")?;
     let names = ["length", "GJ", "chord", "e", "lift_slope"];
     let given: Vec<Option<Q>> = names
         .iter()
