@@ -1,81 +1,14 @@
 //! The JSON report of every built-in example (and a bound variant) matches
-//! `docs/report.schema.json`. The validator below covers the subset of JSON
-//! Schema 2020-12 the schema uses: `$ref` into `$defs`, `type` (one or a list),
-//! `enum`, `properties`, `required`, `additionalProperties`, `items`,
-//! `minItems`/`maxItems`.
+//! `docs/report.schema.json`, checked by the tests' one schema validator
+//! (`tests/common/schema.rs`).
 
 use std::process::Command;
 
 use serde_json::Value;
 
-fn type_ok(v: &Value, t: &str) -> bool {
-    match t {
-        "object" => v.is_object(),
-        "array" => v.is_array(),
-        "string" => v.is_string(),
-        "number" => v.is_number(),
-        "integer" => v.is_u64() || v.is_i64(),
-        "boolean" => v.is_boolean(),
-        "null" => v.is_null(),
-        other => panic!("schema type {other} not supported by this validator"),
-    }
-}
+mod common;
 
-fn validate(v: &Value, s: &Value, root: &Value, path: &str, errors: &mut Vec<String>) {
-    if let Some(r) = s.get("$ref").and_then(Value::as_str) {
-        let name = r.strip_prefix("#/$defs/").expect("local $defs ref");
-        return validate(v, &root["$defs"][name], root, path, errors);
-    }
-    if let Some(t) = s.get("type") {
-        let ok = match t {
-            Value::String(t) => type_ok(v, t),
-            Value::Array(ts) => ts.iter().any(|t| type_ok(v, t.as_str().expect("type name"))),
-            _ => panic!("bad type"),
-        };
-        if !ok {
-            errors.push(format!("{path}: {v} is not of type {t}"));
-            return;
-        }
-    }
-    if let Some(e) = s.get("enum").and_then(Value::as_array)
-        && !e.contains(v)
-    {
-        errors.push(format!("{path}: {v} not in {e:?}"));
-    }
-    if let Some(obj) = v.as_object() {
-        let props = s.get("properties").and_then(Value::as_object);
-        for r in s.get("required").and_then(Value::as_array).into_iter().flatten() {
-            let k = r.as_str().expect("key");
-            if !obj.contains_key(k) {
-                errors.push(format!("{path}: missing required `{k}`"));
-            }
-        }
-        for (k, x) in obj {
-            let p = format!("{path}.{k}");
-            match props.and_then(|p| p.get(k)) {
-                Some(ps) => validate(x, ps, root, &p, errors),
-                None => match s.get("additionalProperties") {
-                    Some(Value::Bool(false)) => errors.push(format!("{p}: not in the schema")),
-                    Some(extra @ Value::Object(_)) => validate(x, extra, root, &p, errors),
-                    _ => {}
-                },
-            }
-        }
-    }
-    if let Some(arr) = v.as_array() {
-        let n = arr.len() as u64;
-        if s.get("minItems").and_then(Value::as_u64).is_some_and(|m| n < m)
-            || s.get("maxItems").and_then(Value::as_u64).is_some_and(|m| n > m)
-        {
-            errors.push(format!("{path}: {n} items out of bounds"));
-        }
-        if let Some(items) = s.get("items") {
-            for (i, x) in arr.iter().enumerate() {
-                validate(x, items, root, &format!("{path}[{i}]"), errors);
-            }
-        }
-    }
-}
+use common::schema::validate;
 
 fn report(args: &[&str]) -> Value {
     let o = Command::new(env!("CARGO_BIN_EXE_aeropoly"))

@@ -1,21 +1,14 @@
 //! Every shipped example validates against `docs/model.schema.json`, and the
 //! schema rejects the structural mistakes the loader rejects. The validator
-//! below covers the draft-07 keywords the schema uses (`$ref` into
-//! `definitions`, `type`, `enum`, `pattern` — only the name pattern —,
-//! `properties`, `additionalProperties`, `required`, `items`, `minItems`,
-//! `minimum`, `propertyNames`, `anyOf`) and panics on any other, so it cannot
-//! pass a schema it does not understand. `python/tests/test_schema.py` runs the
+//! (`tests/common/schema.rs`) panics on any keyword it does not know, so it
+//! cannot pass a schema it does not understand. `python/tests/test_schema.py` runs the
 //! same check with the `jsonschema` package.
 
+mod common;
+
+use common::schema::validate;
 use serde_json::{Map, Value, json};
 use toml_edit::{DocumentMut, Item};
-
-const NAME_PATTERN: &str = "^[A-Za-z_][A-Za-z0-9_]*$";
-
-fn is_name(s: &str) -> bool {
-    let mut c = s.chars();
-    c.next().is_some_and(|f| f.is_ascii_alphabetic() || f == '_') && c.all(|x| x.is_ascii_alphanumeric() || x == '_')
-}
 
 /// TOML as the JSON a schema validator sees (what taplo does).
 fn value_json(v: &toml_edit::Value) -> Value {
@@ -53,123 +46,6 @@ fn item_json(item: &Item) -> Value {
 
 fn toml_json(text: &str) -> Value {
     item_json(text.parse::<DocumentMut>().expect("valid TOML").as_item())
-}
-
-fn type_ok(v: &Value, t: &str) -> bool {
-    match t {
-        "object" => v.is_object(),
-        "array" => v.is_array(),
-        "string" => v.is_string(),
-        "number" => v.is_number(),
-        "integer" => v.is_i64() || v.is_u64(),
-        "boolean" => v.is_boolean(),
-        other => panic!("type {other} is not supported by this validator"),
-    }
-}
-
-fn validate(v: &Value, s: &Value, root: &Value, path: &str, errors: &mut Vec<String>) {
-    let obj = s.as_object().expect("a schema is an object");
-    for key in obj.keys() {
-        let known = [
-            "$schema",
-            "$id",
-            "$ref",
-            "title",
-            "description",
-            "type",
-            "enum",
-            "pattern",
-            "properties",
-            "additionalProperties",
-            "required",
-            "items",
-            "minItems",
-            "minimum",
-            "propertyNames",
-            "anyOf",
-            "definitions",
-        ];
-        assert!(
-            known.contains(&key.as_str()),
-            "keyword {key} is not supported by this validator"
-        );
-    }
-    if let Some(r) = s.get("$ref").and_then(Value::as_str) {
-        let name = r.strip_prefix("#/definitions/").expect("a local definition");
-        return validate(v, &root["definitions"][name], root, path, errors);
-    }
-    if let Some(t) = s.get("type") {
-        let ok = match t {
-            Value::String(t) => type_ok(v, t),
-            Value::Array(ts) => ts.iter().any(|t| type_ok(v, t.as_str().unwrap())),
-            _ => panic!("bad type"),
-        };
-        if !ok {
-            errors.push(format!("{path}: {v} is not of type {t}"));
-            return;
-        }
-    }
-    if let Some(e) = s.get("enum").and_then(Value::as_array)
-        && !e.contains(v)
-    {
-        errors.push(format!("{path}: {v} is not one of {e:?}"));
-    }
-    if let Some(p) = s.get("pattern").and_then(Value::as_str) {
-        assert_eq!(p, NAME_PATTERN, "only the name pattern is supported");
-        if let Some(text) = v.as_str()
-            && !is_name(text)
-        {
-            errors.push(format!("{path}: `{text}` is not a name"));
-        }
-    }
-    if let (Some(m), Some(x)) = (s.get("minimum").and_then(Value::as_f64), v.as_f64())
-        && x < m
-    {
-        errors.push(format!("{path}: {x} < {m}"));
-    }
-    if let Some(alts) = s.get("anyOf").and_then(Value::as_array) {
-        let fits = alts.iter().any(|alt| {
-            let mut e = Vec::new();
-            validate(v, alt, root, path, &mut e);
-            e.is_empty()
-        });
-        if !fits {
-            errors.push(format!("{path}: matches none of anyOf"));
-        }
-    }
-    if let Some(o) = v.as_object() {
-        for r in s.get("required").and_then(Value::as_array).into_iter().flatten() {
-            let r = r.as_str().unwrap();
-            if !o.contains_key(r) {
-                errors.push(format!("{path}: `{r}` is required"));
-            }
-        }
-        let props = s.get("properties").and_then(Value::as_object);
-        for (k, x) in o {
-            let sub = format!("{path}.{k}");
-            if let Some(names) = s.get("propertyNames") {
-                validate(&json!(k), names, root, &sub, errors);
-            }
-            match (props.and_then(|p| p.get(k)), s.get("additionalProperties")) {
-                (Some(ps), _) => validate(x, ps, root, &sub, errors),
-                (None, Some(Value::Bool(false))) => errors.push(format!("{sub}: unknown key")),
-                (None, Some(extra)) if extra.is_object() => validate(x, extra, root, &sub, errors),
-                _ => {}
-            }
-        }
-    }
-    if let Some(a) = v.as_array() {
-        if let Some(n) = s.get("minItems").and_then(Value::as_u64)
-            && (a.len() as u64) < n
-        {
-            errors.push(format!("{path}: fewer than {n} items"));
-        }
-        if let Some(items) = s.get("items") {
-            for (i, x) in a.iter().enumerate() {
-                validate(x, items, root, &format!("{path}[{i}]"), errors);
-            }
-        }
-    }
 }
 
 fn schema() -> Value {
@@ -221,4 +97,12 @@ fn the_schema_rejects_structural_mistakes() {
             "{text:?}: expected `{why}`, got {errors:?}"
         );
     }
+}
+
+/// The loader takes Unicode letters in names (`θ1`): so does the schema.
+#[test]
+fn unicode_names_validate() {
+    let text = "dofs = [\"θ1\", \"θ2\"]\nstructural = [[2, -1], [-1, 1]]\naerodynamic = [[1, 0], [0, 1]]\n";
+    aeropoly::model::parse_model(text, &Default::default()).expect("the loader takes θ1");
+    assert_eq!(errors_of(text), Vec::<String>::new());
 }

@@ -123,7 +123,7 @@ fn multiple_roots(d: &UPoly<Q>) -> Vec<MergedRoot> {
 }
 
 /// The merged roots at the `index`-th real root of the discriminant
-/// polynomial `disc` (ascending, as [`real_roots`] lists them).
+/// polynomial `disc` (ascending, as [`real_roots()`] lists them).
 pub fn merged_roots(delta: &ParamPoly, disc: &UPoly<Q>, index: usize, critical: &RealRoot) -> Merged {
     let Some(coeffs) = coefficients_in_parameter(delta) else {
         return Merged::Uncertified("the coefficients hold more than one symbol");

@@ -461,7 +461,11 @@ pub const KEYS: &[Key] = &[
     ),
 ];
 
-const NAME_PATTERN: &str = "^[A-Za-z_][A-Za-z0-9_]*$";
+/// Names: a letter or `_`, then letters, digits or `_`. The loader takes any
+/// Unicode letter (`θ1`); a portable regex (ECMA 262 without the `u` flag,
+/// Python's `re`) has no letter class, so everything from U+00C0 up passes
+/// here and the loader has the last word.
+const NAME_PATTERN: &str = "^[A-Za-z_\\u00C0-\\uFFFF][A-Za-z0-9_\\u00C0-\\uFFFF]*$";
 
 fn scalar() -> Value {
     json!({"type": ["number", "string"], "description": "A number (read exactly) or an expression string."})

@@ -3,6 +3,8 @@
 // Each test crate uses only some of these.
 #![allow(dead_code)]
 
+pub mod schema;
+
 use std::process::{Command, Output};
 
 use aeropoly::domain::parse_rational;
