@@ -34,14 +34,6 @@ fn check_by_evaluation(k: &Matrix<UPoly<Q>>, delta: &UPoly<Q>) {
     }
 }
 
-const METHODS: [DetMethod; 5] = [
-    DetMethod::Auto,
-    DetMethod::Bareiss,
-    DetMethod::Tridiagonal,
-    DetMethod::Modular,
-    DetMethod::ModularEvaluation,
-];
-
 #[test]
 fn all_methods_agree_on_small_random_matrices() {
     let mut rng = SplitMix64(7);
@@ -49,7 +41,7 @@ fn all_methods_agree_on_small_random_matrices() {
         for deg in 0..=2 {
             let k = random_poly_matrix(n, deg, &mut rng, 3);
             let b = determinant(&k);
-            for m in METHODS {
+            for m in DetMethod::ALL {
                 assert_eq!(determinant_with(&k, m), b, "n = {n}, deg = {deg}, {m:?}");
             }
         }

@@ -169,12 +169,7 @@ fn walk(v: &Value, run: &str) -> usize {
 
 #[test]
 fn every_root_of_every_example_is_bracketed_and_confirmed() {
-    let mut runs: Vec<Vec<&str>> = aeropoly::builtin::EXAMPLES
-        .iter()
-        .map(|e| vec!["--example", e.name])
-        .collect();
-    runs.push(vec!["--example", "twist_feedback", "--set", "k=-2"]);
-    runs.push(vec!["--example", "staggered_equilibrium", "--set", "t=0.3"]);
+    let mut runs = common::report_runs();
     runs.push(vec!["--example", "staggered_equilibrium", "--angle-of", "t"]);
     let mut total = 0;
     let mut merged = 0;

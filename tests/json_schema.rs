@@ -23,12 +23,7 @@ fn report(args: &[&str]) -> Value {
 #[test]
 fn every_report_matches_the_documented_schema() {
     let schema: Value = serde_json::from_str(include_str!("../docs/report.schema.json")).expect("the schema parses");
-    let mut runs: Vec<Vec<&str>> = aeropoly::builtin::EXAMPLES
-        .iter()
-        .map(|e| vec!["--example", e.name])
-        .collect();
-    runs.push(vec!["--example", "twist_feedback", "--set", "k=-2"]);
-    runs.push(vec!["--example", "staggered_equilibrium", "--set", "t=0.3"]);
+    let runs = common::report_runs();
     for args in runs {
         let mut errors = Vec::new();
         validate(&report(&args), &schema, &schema, "$", &mut errors);

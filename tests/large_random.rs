@@ -12,14 +12,6 @@ use aeropoly::poly::UPoly;
 use aeropoly::workloads::{self, SplitMix64};
 use proptest::prelude::*;
 
-const METHODS: [DetMethod; 5] = [
-    DetMethod::Auto,
-    DetMethod::Bareiss,
-    DetMethod::Tridiagonal,
-    DetMethod::Modular,
-    DetMethod::ModularEvaluation,
-];
-
 /// A symmetric tridiagonal pencil with random small entries.
 fn tridiagonal(n: usize, seed: u64) -> (Matrix<Q>, Matrix<Q>) {
     let mut rng = SplitMix64(seed);
@@ -41,7 +33,7 @@ fn tridiagonal(n: usize, seed: u64) -> (Matrix<Q>, Matrix<Q>) {
 fn check_all_methods(parts: &(Matrix<Q>, Matrix<Q>)) -> Result<UPoly<Q>, TestCaseError> {
     let k = workloads::pencil(parts);
     let reference = determinant_with(&k, DetMethod::Bareiss);
-    for m in METHODS {
+    for m in DetMethod::ALL {
         prop_assert_eq!(&determinant_with(&k, m), &reference, "{:?} at n = {}", m, k.rows());
     }
     Ok(reference)

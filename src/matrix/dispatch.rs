@@ -31,6 +31,15 @@ pub enum DetMethod {
 }
 
 impl DetMethod {
+    /// Every method, for cross-checks that must reach each one.
+    pub const ALL: [DetMethod; 5] = [
+        DetMethod::Auto,
+        DetMethod::Bareiss,
+        DetMethod::Tridiagonal,
+        DetMethod::Modular,
+        DetMethod::ModularEvaluation,
+    ];
+
     /// The method [`DetMethod::Auto`] picks for `m`.
     pub fn choose(m: &Matrix<UPoly<Q>>) -> DetMethod {
         if m.rows() <= BAREISS_MAX {

@@ -44,3 +44,15 @@ pub fn load_example(name: &str, set: &[(&str, &str)]) -> Model {
     )
     .expect("example parses")
 }
+
+/// The `analyze` argument lists whose JSON reports the report tests walk:
+/// every built-in example, plus free symbols bound to values.
+pub fn report_runs() -> Vec<Vec<&'static str>> {
+    let mut runs: Vec<Vec<&str>> = aeropoly::builtin::EXAMPLES
+        .iter()
+        .map(|e| vec!["--example", e.name])
+        .collect();
+    runs.push(vec!["--example", "twist_feedback", "--set", "k=-2"]);
+    runs.push(vec!["--example", "staggered_equilibrium", "--set", "t=0.3"]);
+    runs
+}
