@@ -19,7 +19,7 @@
 //! assert_eq!(a.characteristic.to_text("qbar", &model.symbols), "qbar^2 - 7*qbar + 6");
 //!
 //! let roots = a.roots.as_ref().unwrap();
-//! let divergence = &roots.real[roots.divergence.unwrap()];
+//! let divergence = roots.divergence().unwrap();
 //! assert_eq!(divergence.root.exact, Some(aeropoly::domain::int(1)));
 //! assert_eq!(divergence.class.name(), "entry");
 //! // Above q̄ = 6 the determinant is positive again, yet the index is 2: unstable.

@@ -164,7 +164,7 @@ pub fn check_expected(model: &Model, a: &Analysis) -> Vec<Check> {
         });
     }
     if let (Some(printed), Some(r)) = (&e.divergence, &a.roots) {
-        let computed = r.divergence.ok().map(|i| &r.real[i].root);
+        let computed = r.divergence().ok().map(|c| &c.root);
         out.push(Check {
             what: "divergence".into(),
             printed: printed.text.clone(),

@@ -232,6 +232,13 @@ pub struct RootAnalysis {
     pub divergence: Result<usize, NoDivergence>,
 }
 
+impl RootAnalysis {
+    /// The divergence root, or why there is none.
+    pub fn divergence(&self) -> Result<&CharacteristicRoot, NoDivergence> {
+        self.divergence.map(|i| &self.real[i])
+    }
+}
+
 /// An output's exact numerator and its roots.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OutputAnalysis {
@@ -312,7 +319,7 @@ impl Analysis {
         let divergence = self
             .roots
             .as_ref()
-            .and_then(|r| r.divergence.ok().map(|i| (None, r.real[i].root.value)));
+            .and_then(|r| r.divergence().ok().map(|c| (None, c.root.value)));
         let reversals = self
             .outputs
             .iter()

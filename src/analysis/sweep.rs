@@ -457,7 +457,7 @@ impl<'m> Sweeper<'m> {
             Some(r) => (
                 r.real.iter().map(|c| (c.root.value, c.class)).collect(),
                 r.complex.iter().map(|z| z.multiplicity).sum(),
-                r.divergence.ok().map(|i| r.real[i].root.value),
+                r.divergence().ok().map(|c| c.root.value),
             ),
             None => (Vec::new(), 0, None),
         };

@@ -52,17 +52,17 @@ fn text(p: &ParamPoly, m: &Model) -> String {
 /// or when symbols are left free and there is no verdict).
 fn verdict_difference(a: &Analysis, b: &Analysis, var: &str) -> Option<String> {
     let (ra, rb) = (a.roots.as_ref()?, b.roots.as_ref()?);
-    let divergence = |r: &RootAnalysis| match r.divergence {
-        Ok(i) => format!("{var}_D = {}", r.real[i].root.value),
+    let divergence = |r: &RootAnalysis| match r.divergence() {
+        Ok(c) => format!("{var}_D = {}", c.root.value),
         Err(_) => "no divergence".to_string(),
     };
     let apart = |x: f64, y: f64| (x - y).abs() > 1e-12 * x.abs().max(1.0);
     let moved = ra
-        .divergence
+        .divergence()
         .ok()
-        .zip(rb.divergence.ok())
-        .is_some_and(|(i, j)| apart(ra.real[i].root.value, rb.real[j].root.value));
-    if ra.divergence.is_ok() != rb.divergence.is_ok() || moved {
+        .zip(rb.divergence().ok())
+        .is_some_and(|(c, d)| apart(c.root.value, d.root.value));
+    if ra.divergence().is_ok() != rb.divergence().is_ok() || moved {
         return Some(format!("A: {}, B: {}", divergence(ra), divergence(rb)));
     }
     for (x, y) in ra.real.iter().zip(&rb.real) {

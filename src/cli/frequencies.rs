@@ -69,7 +69,7 @@ fn frequencies(args: FrequenciesArgs) -> Result<String, InputError> {
             let a = analyze(&model, &AnalysisOptions::default());
             a.roots
                 .as_ref()
-                .and_then(|r| r.divergence.ok().map(|i| r.real[i].root.value * 1.25))
+                .and_then(|r| r.divergence().ok().map(|c| c.root.value * 1.25))
                 .and_then(|v| {
                     f64_to_q(v)
                         .map(|q| aeropoly::algo::simplest_rational_between(&(&q * aeropoly::domain::rat(99, 100)), &q))

@@ -178,10 +178,10 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
         pieces: vec![points],
     });
     push_root_markers(&mut chart, r.real.iter().map(|c| (c.root.value, 0.0, c.class)));
-    match r.divergence {
-        Ok(i) => chart.vlines.push(VLine {
-            x: r.real[i].root.value,
-            label: format!("divergence {v}_D = {}", short(r.real[i].root.value)),
+    match r.divergence() {
+        Ok(d) => chart.vlines.push(VLine {
+            x: d.root.value,
+            label: format!("divergence {v}_D = {}", short(d.root.value)),
             stroke: Stroke::dashed(ENTRY, 1.5),
         }),
         Err(why) => chart.notes.push(format!("No divergence: {}.", why.describe())),
@@ -342,10 +342,10 @@ pub fn effectiveness_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Re
     chart.y_range = robust_range(&all, &[0.0, 1.0], 20.0);
     // Past divergence a static equilibrium exists but is unstable: shade it as on the Δ plot.
     unstable_bands(&mut chart, r, 0.08);
-    if let Ok(i) = r.divergence {
+    if let Ok(d) = r.divergence() {
         chart.vlines.push(VLine {
-            x: r.real[i].root.value,
-            label: format!("divergence asymptote {v}_D = {}", short(r.real[i].root.value)),
+            x: d.root.value,
+            label: format!("divergence asymptote {v}_D = {}", short(d.root.value)),
             stroke: Stroke::dashed(ENTRY, 1.5),
         });
     }
@@ -433,10 +433,10 @@ pub fn locus_chart(
         })?;
         let a = analyze(&m, &analysis_options);
         if let Some(r) = &a.roots {
-            for (j, c) in r.real.iter().enumerate() {
+            for c in &r.real {
                 if c.root.value >= q_range.0 && c.root.value <= q_range.1 {
                     roots.push((x, c.root.value, c.class));
-                    if r.divergence == Ok(j) {
+                    if r.divergence().is_ok_and(|d| std::ptr::eq(d, c)) {
                         divergence.push((x, c.root.value));
                     }
                 }

@@ -423,9 +423,8 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
         ));
 
         b.push(Block::Heading(1, "Divergence".into()));
-        match r.divergence {
-            Ok(i) => {
-                let c = &r.real[i];
+        match r.divergence() {
+            Ok(c) => {
                 b.push(Block::Para(vec![
                     t("The lowest stability entry at non-negative pressure is the divergence pressure "),
                     m(eq_root(&format!("{v}_D"), &c.root)),

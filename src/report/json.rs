@@ -152,9 +152,8 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
                     })).collect::<Vec<_>>(),
                 }),
             );
-            let divergence = match r.divergence {
-                Ok(i) => {
-                    let c = &r.real[i];
+            let divergence = match r.divergence() {
+                Ok(c) => {
                     let mut m = Map::new();
                     m.insert("value".into(), float(c.root.value));
                     m.insert("qbar".into(), float(c.root.value));
@@ -183,7 +182,7 @@ pub fn report(model: &Model, a: &Analysis) -> Value {
             out.insert("divergence".into(), divergence);
             out.insert(
                 "divergence_note".into(),
-                match r.divergence {
+                match r.divergence() {
                     Ok(_) => Value::Null,
                     Err(why) => json!(why.describe()),
                 },

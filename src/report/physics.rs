@@ -85,21 +85,21 @@ fn compute(model: &Model, a: &Analysis) -> Option<Physical> {
     }
     if let Some(c) = &model.continuous
         && let Some(r) = &a.roots
-        && let Ok(i) = r.divergence
+        && let Ok(d) = r.divergence()
     {
         p.continuous = Some((
             c.elements,
-            r.real[i].root.value,
+            d.root.value,
             analytic_qbar(&c.root, &c.tip),
             c.qbar_to_q().map(|k| q_to_f64(&k)),
         ));
     }
     if let Some(am) = &model.assumed_modes
         && let Some(r) = &a.roots
-        && let Ok(i) = r.divergence
+        && let Ok(d) = r.divergence()
     {
         let exact = exact_qbar(am, 53).map(|(lo, hi)| q_to_f64(&((lo + hi) / int(2))));
-        p.assumed_modes = Some((am.shapes.len(), r.real[i].root.value, exact));
+        p.assumed_modes = Some((am.shapes.len(), d.root.value, exact));
     }
     if let Some(m) = &model.mass
         && model.free_symbols().is_empty()

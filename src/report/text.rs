@@ -235,9 +235,8 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         let _ = writeln!(o, "  method: {}", r.index_method.describe());
         let _ = writeln!(o);
-        match r.divergence {
-            Ok(i) => {
-                let c = &r.real[i];
+        match r.divergence() {
+            Ok(c) => {
                 let _ = writeln!(o, "Divergence: {var}_D = {}", value(&c.root));
                 if let Some(m) = &c.mode {
                     let _ = writeln!(
@@ -268,12 +267,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         let other_modes: Vec<_> = r
             .real
             .iter()
-            .enumerate()
-            .filter(|(i, c)| r.divergence != Ok(*i) && c.mode.is_some())
+            .filter(|c| !r.divergence().is_ok_and(|d| std::ptr::eq(d, *c)) && c.mode.is_some())
             .collect();
         if !other_modes.is_empty() {
             let _ = writeln!(o, "Other modes (null vectors of K at the roots):");
-            for (_, c) in other_modes {
+            for c in other_modes {
                 let m = c.mode.as_ref().expect("filtered");
                 let energy = c
                     .strain_energy
