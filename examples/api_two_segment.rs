@@ -4,10 +4,9 @@
 //! Δ = qbar^2 - 7*qbar + 6, the roots 1 (entry, the divergence) and 6
 //! (transition), and the divergence mode.
 
-use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::int;
 use aeropoly::matrix::Matrix;
-use aeropoly::model::Model;
+use aeropoly::{AnalysisOptions, Model, analyze};
 
 fn main() {
     // K_S: root spring 3K plus 2K between the segments; K_A = I (each
@@ -33,7 +32,7 @@ fn main() {
             r.index_above
         );
     }
-    let d = &roots.real[roots.divergence.expect("the model diverges")];
+    let d = roots.divergence().expect("the model diverges");
     assert_eq!(d.root.value, 1.0);
     println!(
         "divergence q̄_D = {}, mode {:?}",

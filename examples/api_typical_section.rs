@@ -4,9 +4,8 @@
 //! `cargo run --example api_typical_section` prints Δ(q̄) with the symbol
 //! kept, then the divergence pressure for a few exact values of `s`.
 
-use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::{Q, parse_rational};
-use aeropoly::model::{LoadOptions, parse_model};
+use aeropoly::{AnalysisOptions, LoadOptions, analyze, parse_model};
 
 const MODEL: &str = r#"
 title = "Typical section, torsion spring s·K"
@@ -29,7 +28,7 @@ fn main() {
         };
         let m = parse_model(MODEL, &options).expect("a valid model");
         let roots = analyze(&m, &AnalysisOptions::default()).roots.expect("numeric now");
-        let d = &roots.real[roots.divergence.expect("one entry")];
+        let d = roots.divergence().expect("one entry");
         // The root is rational, so it comes out exact: q̄_D = s.
         assert_eq!(d.root.exact.as_ref(), Some(&value));
         println!("s = {s}: q̄_D = {} (exact)", d.root.exact.as_ref().expect("rational"));

@@ -1,13 +1,27 @@
 //! aeropoly: exact polynomials and certified answers for static aeroelasticity.
 //!
 //! A model is the aeroelastic stiffness matrix K(q̄) = K_S − q̄·K_A, written as
-//! TOML text or built in code; [`analysis::analyze`] expands Δ(q̄) = det K(q̄)
-//! exactly, certifies its real roots, classifies them with the stability index
-//! and finds the divergence pressure, responses, reversal and crossovers.
+//! TOML text ([`parse_model`]) or built in code ([`Model::from_parts`]).
+//! [`analyze`] expands the characteristic polynomial Δ(q̄) = det K(q̄)
+//! exactly, certifies its real roots (each with a rational bracket that
+//! proves it), classifies them with the stability index and finds the
+//! divergence pressure, responses, reversal and crossovers. The result is an
+//! [`Analysis`]; the reports in [`report`] and the charts in [`plot`] render it.
+//!
+//! # The front door
+//!
+//! The items at the crate root are all a typical program needs:
+//!
+//! | item | what |
+//! |---|---|
+//! | [`parse_model`], [`LoadOptions`], [`ModelError`] | TOML text → [`Model`] (errors carry line and column) |
+//! | [`Model`] | K(q̄) = K_S − q̄·K_A, dofs, inputs, outputs, crossovers, printed results |
+//! | [`analyze`], [`AnalysisOptions`] | the exact analysis |
+//! | [`Analysis`], [`RootAnalysis`], [`CharacteristicRoot`], [`CertifiedRoot`], [`RootClass`], [`NoDivergence`] | what it found |
+//! | [`Warning`] | what the reader should know (its `Display` is the sentence reports print) |
 //!
 //! ```
-//! use aeropoly::analysis::{analyze, AnalysisOptions};
-//! use aeropoly::model::parse_model;
+//! use aeropoly::{AnalysisOptions, RootClass, analyze, parse_model};
 //!
 //! let model = parse_model(r#"
 //!     title = "Two segments"
@@ -21,9 +35,10 @@
 //! let roots = a.roots.as_ref().unwrap();
 //! let divergence = roots.divergence().unwrap();
 //! assert_eq!(divergence.root.exact, Some(aeropoly::domain::int(1)));
-//! assert_eq!(divergence.class.name(), "entry");
+//! assert_eq!(divergence.class, RootClass::Entry);
 //! // Above q̄ = 6 the determinant is positive again, yet the index is 2: unstable.
 //! assert_eq!(roots.intervals[2].index, 2);
+//! assert!(a.warnings.is_empty());
 //!
 //! // The derivation for a report, and a plot.
 //! let tex = aeropoly::report::latex::report(&model, &a, false);
@@ -32,9 +47,29 @@
 //! assert!(svg.starts_with("<svg"));
 //! ```
 //!
+//! # Beyond the front door
+//!
+//! The layers, lowest first (each imports only those below it):
+//! [`domain`] (exact rationals ℚ), [`poly`] (dense and sparse polynomials),
+//! [`algo`] (square-free decomposition, factoring over ℚ, certified real-root
+//! isolation: useful on their own), [`matrix`] (exact determinants and
+//! solves), [`numeric`] (floating candidates), [`model`], [`analysis`],
+//! [`physics`] (dimensional results beside the analysis), [`report`],
+//! [`plot`].
+//!
+//! ```
+//! use aeropoly::{algo::real_roots, poly::UPoly};
+//! // x² − 2: two irrational roots, each with a certified bracket.
+//! let roots = real_roots(&UPoly::from_ints(&[-2, 0, 1]));
+//! assert_eq!(roots.len(), 2);
+//! assert!(roots[1].lo.clone() * &roots[1].lo < aeropoly::domain::int(2));
+//! ```
+//!
 //! Guides: `docs/guide.md`, `docs/model-format.md`, `docs/theory.md`, `docs/json-schema.md`.
 pub mod algo;
 pub mod analysis;
+#[doc(hidden)]
+/// The example models compiled into the command line (not an API).
 pub mod builtin;
 pub mod domain;
 pub mod matrix;
@@ -46,4 +81,12 @@ pub mod poly;
 pub mod report;
 #[cfg(feature = "proptest")]
 pub mod testing;
+#[doc(hidden)]
+/// The benchmark models of `aeropoly bench`, `benches/` and the tests (not an API).
 pub mod workloads;
+
+pub use analysis::{
+    Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, NoDivergence, RootAnalysis, RootClass, Warning,
+    analyze,
+};
+pub use model::{LoadOptions, Model, ModelError, parse_model};

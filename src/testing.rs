@@ -24,7 +24,7 @@
 
 use proptest::prelude::*;
 
-use crate::analysis::{AnalysisOptions, analyze, equivalence};
+use crate::analysis::{AnalysisOptions, RootAnalysis, analyze, equivalence};
 use crate::domain::{Q, int};
 use crate::matrix::{Matrix, determinant};
 use crate::model::{Input, Model};
@@ -229,8 +229,10 @@ pub fn same_roots(a: &Model, b: &Model) -> Result<(), String> {
             ));
         }
     }
-    if symmetric && xa.divergence != xb.divergence {
-        return Err(format!("divergence {:?} against {:?}", xa.divergence, xb.divergence));
+    // Which root (by position) is the divergence.
+    let at = |r: &RootAnalysis| r.divergence().map(|d| r.real.iter().position(|x| std::ptr::eq(x, d)));
+    if symmetric && at(xa) != at(xb) {
+        return Err(format!("divergence {:?} against {:?}", at(xa), at(xb)));
     }
     Ok(())
 }

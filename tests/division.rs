@@ -115,7 +115,9 @@ fn with_d_bound_delta_is_det_k_and_roots_and_reversals_match_the_hand_cleared_mo
         same_root(&x.root, &y.root);
         assert_eq!((x.index_below, x.index_above), (y.index_below, y.index_above));
     }
-    assert_eq!(ra.divergence, rb.divergence);
+    // The same root (by position) is the divergence in both.
+    let at = |r: &aeropoly::RootAnalysis| r.divergence().map(|d| r.real.iter().position(|x| std::ptr::eq(x, d)));
+    assert_eq!(at(ra), at(rb));
     // The rhs was scaled with its row: the response, hence every reversal, is unchanged.
     let mut reversals = 0;
     for (x, y) in a.outputs.iter().zip(&b.outputs) {

@@ -129,7 +129,7 @@ fn chain_roots_match_the_closed_form() {
     }
     let low = roots.real[0].root.value;
     assert!(((low - workloads::chain_lowest_root(n)) / low).abs() < 1e-14);
-    assert_eq!(roots.divergence, Ok(0));
+    assert!(std::ptr::eq(roots.divergence().unwrap(), &roots.real[0]));
     // The certified fast path and Descartes give overlapping brackets.
     let delta = a.numeric.expect("numeric Δ");
     let slow = real_roots(&delta);

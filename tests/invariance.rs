@@ -76,7 +76,7 @@ proptest! {
         let ix: Vec<usize> = rx.intervals.iter().map(|i| i.index).collect();
         let iy: Vec<usize> = ry.intervals.iter().map(|i| i.index).collect();
         prop_assert_eq!(ix, iy);
-        prop_assert_eq!(rx.divergence.is_ok(), ry.divergence.is_ok());
+        prop_assert_eq!(rx.divergence().is_ok(), ry.divergence().is_ok());
 
         // A one-sided change K·T (other generalised coordinates, same equations).
         let m3 = whole(&m.stiffness.mul(&tp), n);

@@ -26,7 +26,7 @@ inputs.alpha.rhs = [1, 0]
     assert!(
         a.warnings
             .iter()
-            .any(|w| w.contains("π is the exact rational 3.14159265358979323846")),
+            .any(|w| w.to_string().contains("π is the exact rational 3.14159265358979323846")),
         "{:?}",
         a.warnings
     );
@@ -39,7 +39,11 @@ inputs.alpha.rhs = [1, 0]
 fn a_parameter_named_pi_shadows_the_constant() {
     let m = load("dofs = [\"a\"]\nparameters.pi = 3\nstiffness = [[\"pi - qbar\"]]\n").unwrap();
     let a = analyze(&m, &AnalysisOptions::default());
-    assert!(a.warnings.iter().all(|w| !w.contains('π')), "{:?}", a.warnings);
+    assert!(
+        a.warnings.iter().all(|w| !w.to_string().contains('π')),
+        "{:?}",
+        a.warnings
+    );
     assert_eq!(a.roots.unwrap().real[0].root.exact, Some(aeropoly::domain::int(3)));
 }
 
@@ -64,7 +68,9 @@ fn stiffness_beside_parts_is_refused_in_one_table_and_stated_across_elements() {
     .unwrap();
     let a = analyze(&m, &AnalysisOptions::default());
     assert!(
-        a.warnings.iter().any(|w| w.contains("K = stiffness + structural")),
+        a.warnings
+            .iter()
+            .any(|w| w.to_string().contains("K = stiffness + structural")),
         "{:?}",
         a.warnings
     );

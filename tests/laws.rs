@@ -136,7 +136,8 @@ proptest! {
             r.real.iter().map(|x| (x.index_below, x.index_above)).collect()
         };
         prop_assert_eq!(classes(&ra), classes(&rb));
-        prop_assert_eq!(ra.divergence, rb.divergence);
+        let at = |r: &aeropoly::RootAnalysis| r.divergence().map(|d| r.real.iter().position(|x| std::ptr::eq(x, d)));
+        prop_assert_eq!(at(&ra), at(&rb));
     }
 
     #[test]
@@ -266,7 +267,7 @@ fn a_singular_model_names_its_dependent_dofs() {
     .unwrap();
     let a = analyze(&m, &AnalysisOptions::default());
     assert!(a.characteristic.is_zero());
-    let w = &a.warnings[0];
+    let w = a.warnings[0].to_string();
     assert!(w.contains("the columns of a, b are linearly dependent"), "{w}");
     assert!(w.contains("v = -2*a + b"), "{w}");
     assert!(w.ends_with("and so are their rows"), "{w}");
@@ -280,6 +281,9 @@ fn a_zero_k_s_minor_is_not_called_indefinite_but_a_negative_one_is() {
             &AnalysisOptions::default(),
         )
         .warnings
+        .iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
     };
     let w = warn("dofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]");
     assert!(

@@ -69,7 +69,7 @@ fn staggered_pair_discriminant_and_critical_sweep_angles() {
     for t in ["0.11", "0.3", "0.49"] {
         let m = load_example("staggered_equilibrium", &[("t", t)]);
         let r = analyze(&m, &AnalysisOptions::default()).roots.unwrap();
-        assert_eq!(r.divergence, Err(NoDivergence::AllComplex), "t = {t}");
+        assert_eq!(r.divergence().err(), Some(NoDivergence::AllComplex), "t = {t}");
     }
     let m = load_example("staggered_equilibrium", &[]);
     let s = Sweeper::new(&m, false);

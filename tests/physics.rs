@@ -86,7 +86,7 @@ fn three_segment_match_point_at_35000_ft() {
     assert_eq!(r.units, Units::Us);
     let a = analyze(&m, &AnalysisOptions::default());
     let roots = a.roots.unwrap();
-    let qd = roots.real[roots.divergence.unwrap()].root.value;
+    let qd = roots.divergence().unwrap().root.value;
     let fc = flight_condition(&r).unwrap().unwrap();
     assert_eq!((fc.density, fc.speed_of_sound), (7.365e-4, 973.0));
     let d = dimensional(qd, &r, Some(&fc));

@@ -60,7 +60,7 @@ fn two_segment_roots_classes_modes_and_energies() {
     assert_eq!(r.real[0].class, RootClass::Entry);
     assert_eq!(r.real[1].class, RootClass::Transition);
     assert_eq!(r.intervals.iter().map(|i| i.index).collect::<Vec<_>>(), [0, 1, 2]);
-    assert_eq!(r.divergence, Ok(0));
+    assert!(std::ptr::eq(r.divergence().unwrap(), &r.real[0]));
     // Default normalisation: largest component +1.
     assert_eq!(r.real[0].mode.as_ref().unwrap().shape, [0.5, 1.0]);
     assert_eq!(r.real[1].mode.as_ref().unwrap().shape, [1.0, -0.5]);
@@ -109,7 +109,7 @@ fn three_segment_polynomial_roots_and_mode() {
         assert!((got - want).abs() < 1e-4, "{v:?}");
     }
     let r = a.roots.unwrap();
-    let mode = &r.real[r.divergence.unwrap()].mode.as_ref().unwrap().shape;
+    let mode = &r.divergence().unwrap().mode.as_ref().unwrap().shape;
     for (got, want) in mode.iter().zip([0.2549, 0.5842, 1.0]) {
         assert!((got - want).abs() < 1e-4, "{mode:?}");
     }
@@ -170,7 +170,7 @@ fn feedback_model_symbolic_and_bound() {
     assert!(r.real.is_empty());
     assert_eq!(r.complex.len(), 1);
     assert!(close(r.complex[0].re, 1.5, 1e-12) && close(r.complex[0].im, 15f64.sqrt() / 2.0, 1e-12));
-    assert!(r.divergence.is_err());
+    assert!(r.divergence().is_err());
 }
 
 #[test]
@@ -199,7 +199,7 @@ fn plunge_pitch_section_has_singular_aerodynamics_and_kh_free_divergence() {
     for kh in ["10", "1/7", "1000"] {
         let (_, a) = run("typical_section_plunge", &[("Kh", kh)]);
         let r = a.roots.unwrap();
-        let qd = r.real[r.divergence.unwrap()].root.value;
+        let qd = r.divergence().unwrap().root.value;
         assert!(close(qd, 4.0 / (2.0 * 0.25 * 5.7), 1e-15), "{qd}");
     }
 }

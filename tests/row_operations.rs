@@ -148,7 +148,8 @@ fn same_verdict(x: &Analysis, y: &Analysis) -> Result<(), TestCaseError> {
     let ix: Vec<usize> = rx.intervals.iter().map(|i| i.index).collect();
     let iy: Vec<usize> = ry.intervals.iter().map(|i| i.index).collect();
     prop_assert_eq!(ix, iy);
-    prop_assert_eq!(rx.divergence, ry.divergence);
+    let at = |r: &aeropoly::RootAnalysis| r.divergence().map(|d| r.real.iter().position(|x| std::ptr::eq(x, d)));
+    prop_assert_eq!(at(rx), at(ry));
     Ok(())
 }
 

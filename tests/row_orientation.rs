@@ -17,8 +17,8 @@ fn run(src: &str) -> Analysis {
 
 fn divergence(a: &Analysis) -> Result<Q, NoDivergence> {
     let r = a.roots.as_ref().unwrap();
-    r.divergence.map(|i| {
-        let root = &r.real[i].root;
+    r.divergence().map(|c| {
+        let root = &c.root;
         root.exact.clone().unwrap_or_else(|| root.lo.clone())
     })
 }
@@ -138,7 +138,7 @@ fn steady_roll_with_a_declared_constraint_reports_reversal_and_no_divergence() {
         constrained
             .warnings
             .iter()
-            .any(|w| w.contains("constraint equations of w eliminated")),
+            .any(|w| w.to_string().contains("constraint equations of w eliminated")),
         "{:?}",
         constrained.warnings
     );
@@ -165,7 +165,8 @@ fn textbook_results_keep_their_classes() {
         let m = load_example(name, &set);
         let a = analyze(&m, &AnalysisOptions::default());
         assert_eq!(classes(&a), expect, "{name}");
-        assert_eq!(a.roots.as_ref().unwrap().divergence, Ok(0), "{name}");
+        let r = a.roots.as_ref().unwrap();
+        assert!(std::ptr::eq(r.divergence().unwrap(), &r.real[0]), "{name}");
     }
 }
 
@@ -181,7 +182,7 @@ fn root_table_and_intervals_agree_on_the_staggered_pair() {
         assert_eq!(root.index_above, r.intervals[i + 1].index);
     }
     assert!(
-        !a.warnings.iter().any(|w| w.contains("varies inside")),
+        !a.warnings.iter().any(|w| w.to_string().contains("varies inside")),
         "{:?}",
         a.warnings
     );
@@ -199,7 +200,7 @@ fn complex_eigenvalues_with_negative_real_part_are_undecidable() {
     assert!(
         a.warnings
             .iter()
-            .any(|w| w.contains("q̄ > 2.000000") && w.contains("cannot decide")),
+            .any(|w| w.to_string().contains("q̄ > 2.000000") && w.to_string().contains("cannot decide")),
         "{:?}",
         a.warnings
     );
@@ -248,7 +249,9 @@ fn a_non_symmetric_model_with_singular_k0_says_which_criterion_it_used() {
     let r = a.roots.as_ref().unwrap();
     assert_eq!(r.index_method, IndexMethod::AsWritten);
     assert!(
-        a.warnings.iter().any(|w| w.contains("as the equations are written")),
+        a.warnings
+            .iter()
+            .any(|w| w.to_string().contains("as the equations are written")),
         "{:?}",
         a.warnings
     );

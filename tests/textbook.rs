@@ -456,7 +456,7 @@ fn row_hw_2_10_wing_fuselage_tail() {
     };
     let a = analyze(&parse_model(&src, &options).unwrap(), &AnalysisOptions::default());
     let r = a.roots.as_ref().unwrap();
-    assert_eq!(r.real[*r.divergence.as_ref().unwrap()].root.exact, Some(rat(1, 2)));
+    assert_eq!(r.divergence().unwrap().root.exact, Some(rat(1, 2)));
     assert_eq!(a.outputs[0].reversal.as_ref().unwrap().exact, Some(int(1)));
 }
 

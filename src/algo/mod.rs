@@ -1,16 +1,19 @@
 //! Polynomial algorithms over ℚ: square-free decomposition, root bounds,
 //! real-root isolation and refinement. Exact; no I/O, no `f64`.
+//!
+//! One algorithm per file; users reach every item through the re-exports
+//! below (`aeropoly::algo::real_roots`), the files are not public paths.
 
-pub mod bounds;
-pub mod descartes;
-pub mod factor;
+pub(crate) mod bounds;
+pub(crate) mod descartes;
+pub(crate) mod factor;
 mod fixed_eval;
-pub mod rational_roots;
-pub mod real_roots;
-pub mod refine;
-pub mod separators;
-pub mod squarefree;
-pub mod sturm;
+pub(crate) mod rational_roots;
+pub(crate) mod real_roots;
+pub(crate) mod refine;
+pub(crate) mod separators;
+pub(crate) mod squarefree;
+pub(crate) mod sturm;
 
 pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
 pub use descartes::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection};

@@ -20,9 +20,9 @@
 
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, Zero};
 
-use crate::domain::Q;
+use crate::domain::{Q, Zp};
 use crate::poly::UPoly;
 
 /// One factor of a square-free decomposition: `factor` is primitive (coprime
@@ -203,7 +203,7 @@ pub(crate) fn primitive_ints(mut a: Vec<BigInt>) -> Vec<BigInt> {
     a
 }
 
-/// Large primes below 2³¹ (products of two residues fit in a `u64`).
+/// Large primes below 2³¹ (any odd prime below 2⁶² would do for [`Zp`]).
 const PRIMES: [u64; 5] = [2147483647, 2147483629, 2147483587, 2147483579, 2147483563];
 
 /// `true` only if the integer polynomial is certainly square-free: it is so
@@ -214,8 +214,9 @@ pub(crate) fn is_square_free_modular(a: &[BigInt]) -> bool {
         return !a.is_empty();
     }
     PRIMES.iter().any(|&prime| {
-        let pb = BigInt::from(prime);
-        let f: Vec<u64> = a.iter().map(|c| c.mod_floor(&pb).to_u64().unwrap_or(0)).collect();
+        let field = Zp::new(prime);
+        // Residues in Montgomery form; zero stays 0, so trailing zeros still mean a lost degree.
+        let f: Vec<u64> = a.iter().map(|c| field.reduce(c)).collect();
         if f.last() == Some(&0) {
             return false;
         }
@@ -223,26 +224,10 @@ pub(crate) fn is_square_free_modular(a: &[BigInt]) -> bool {
             .iter()
             .enumerate()
             .skip(1)
-            .map(|(i, &c)| mul_mod(c, i as u64 % prime, prime))
+            .map(|(i, &c)| field.mul(c, field.small(i as i64)))
             .collect();
-        gcd_mod(f, df, prime).len() == 1
+        gcd_mod(f, df, &field).len() == 1
     })
-}
-
-fn mul_mod(a: u64, b: u64, m: u64) -> u64 {
-    ((a as u128 * b as u128) % m as u128) as u64
-}
-
-fn pow_mod(mut a: u64, mut e: u64, m: u64) -> u64 {
-    let mut r = 1;
-    while e > 0 {
-        if e & 1 == 1 {
-            r = mul_mod(r, a, m);
-        }
-        a = mul_mod(a, a, m);
-        e >>= 1;
-    }
-    r
 }
 
 fn trim_mod(a: &mut Vec<u64>) {
@@ -251,18 +236,18 @@ fn trim_mod(a: &mut Vec<u64>) {
     }
 }
 
-/// Euclid's gcd in 𝔽_m[x] (m prime); returns the empty vector for 0.
-fn gcd_mod(mut a: Vec<u64>, mut b: Vec<u64>, m: u64) -> Vec<u64> {
+/// Euclid's gcd in 𝔽_p[x] (residues in `field`'s Montgomery form); returns the empty vector for 0.
+fn gcd_mod(mut a: Vec<u64>, mut b: Vec<u64>, field: &Zp) -> Vec<u64> {
     trim_mod(&mut a);
     trim_mod(&mut b);
     while !b.is_empty() {
         let db = b.len() - 1;
-        let inv = pow_mod(b[db], m - 2, m);
+        let inv = field.inv(b[db]);
         while a.len() > db {
             let k = a.len() - 1 - db;
-            let q = mul_mod(a[a.len() - 1], inv, m);
+            let q = field.mul(a[a.len() - 1], inv);
             for (i, &bc) in b.iter().enumerate() {
-                a[k + i] = (a[k + i] + m - mul_mod(q, bc, m)) % m;
+                a[k + i] = field.sub(a[k + i], field.mul(q, bc));
             }
             trim_mod(&mut a);
         }

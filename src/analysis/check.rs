@@ -10,35 +10,12 @@
 use num_bigint::BigInt;
 use num_traits::{One, Signed, Zero};
 
-use super::{Analysis, CertifiedRoot, ParamPoly, to_rational};
+use super::param_poly::{ParamPoly, to_rational};
+use super::types::{Analysis, CertifiedRoot, Check, CheckStatus};
 use crate::algo::{Isolated, refine_root, square_free_part};
-use crate::domain::{Q, format_rational};
+use crate::domain::Q;
 use crate::model::{Model, PrintedNumber};
 use crate::poly::{MPoly, UPoly};
-
-/// The outcome of one check.
-#[derive(Clone, Debug, PartialEq)]
-pub enum CheckStatus {
-    /// Printed and computed agree.
-    Agrees,
-    /// The polynomials agree up to this constant factor (computed = factor · printed).
-    AgreesUpToFactor(Q),
-    /// They disagree: the computed value is the exact one.
-    Disagrees,
-}
-
-/// One printed-versus-computed comparison.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Check {
-    /// What was compared, e.g. `characteristic polynomial`.
-    pub what: String,
-    /// The printed value.
-    pub printed: String,
-    /// The computed value.
-    pub computed: String,
-    /// The verdict.
-    pub status: CheckStatus,
-}
 
 /// 10^(−decimals), exactly.
 fn tolerance(decimals: i32) -> Q {
@@ -212,24 +189,6 @@ pub fn check_expected(model: &Model, a: &Analysis) -> Vec<Check> {
     out
 }
 
-impl CheckStatus {
-    /// A short verdict for reports.
-    pub fn describe(&self) -> String {
-        match self {
-            CheckStatus::Agrees => "agrees".into(),
-            CheckStatus::AgreesUpToFactor(f) => {
-                format!("agrees up to the constant factor {}", format_rational(f))
-            }
-            CheckStatus::Disagrees => "DISAGREES — exact algebra gives the computed value".into(),
-        }
-    }
-
-    /// Whether this is a disagreement.
-    pub fn is_disagreement(&self) -> bool {
-        matches!(self, CheckStatus::Disagrees)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -238,7 +197,7 @@ mod tests {
 
     #[test]
     fn proportional_polynomials_agree_up_to_a_factor() {
-        let p = |c: &[i64]| super::super::to_param(&UPoly::from_ints(c));
+        let p = |c: &[i64]| crate::analysis::to_param(&UPoly::from_ints(c));
         assert_eq!(poly_status(&p(&[6, -7, 1]), &p(&[6, -7, 1])), CheckStatus::Agrees);
         assert_eq!(
             poly_status(&p(&[-3, 18, -18, 4]), &p(&[6, -36, 36, -8])),

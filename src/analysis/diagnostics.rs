@@ -16,7 +16,10 @@
 
 use num_traits::{One, Signed, Zero};
 
-use super::{IndexMethod, ParamPoly, Reduced};
+use super::constraints::Reduced;
+use super::param_poly::ParamPoly;
+use super::stability::IndexMethod;
+use super::warning::{Dependence, Warning};
 use crate::domain::{Q, format_rational};
 use crate::matrix::{Matrix, null_space};
 use crate::model::Model;
@@ -45,11 +48,9 @@ fn sampled(model: &Model) -> Option<(Q, Matrix<Q>)> {
     Some((s, out))
 }
 
-fn named(model: &Model, idx: &[usize]) -> String {
-    idx.iter()
-        .map(|&i| model.dofs[i].as_str())
-        .collect::<Vec<_>>()
-        .join(", ")
+/// The names of the dofs `idx`.
+pub(super) fn named(model: &Model, idx: &[usize]) -> Vec<String> {
+    idx.iter().map(|&i| model.dofs[i].clone()).collect()
 }
 
 /// The dofs with a non-zero component in some vector of `basis`.
@@ -84,29 +85,23 @@ fn combination(model: &Model, v: &[Q]) -> String {
 }
 
 /// The warning for det K ≡ 0, naming the dependent rows and columns.
-pub fn singular_everywhere(model: &Model) -> String {
-    let base = "det K(q̄) ≡ 0: the model is singular at every q̄, so it has no characteristic polynomial";
-    let Some((s, k)) = sampled(model) else {
-        return format!("{base} (its rows are linearly dependent)");
-    };
-    let cols = null_space(&k);
-    let rows = null_space(&k.transpose());
-    if cols.is_empty() {
-        return format!("{base} (its rows are linearly dependent)");
+pub fn singular_everywhere(model: &Model) -> Warning {
+    let dependence = sampled(model).and_then(|(s, k)| {
+        let cols = null_space(&k);
+        let first = cols.first()?;
+        let rows = support(&null_space(&k.transpose()));
+        let columns = support(&cols);
+        Some(Dependence {
+            columns: named(model, &columns),
+            sample: s,
+            combination: combination(model, first),
+            rows: (rows != columns).then(|| named(model, &rows)),
+        })
+    });
+    Warning::SingularEverywhere {
+        variable: model.variable.clone(),
+        dependence,
     }
-    let (c, r) = (support(&cols), support(&rows));
-    let mut msg = format!(
-        "{base}: the columns of {} are linearly dependent (K·v = 0 at q̄ = {} for v = {})",
-        named(model, &c),
-        format_rational(&s),
-        combination(model, &cols[0])
-    );
-    if r == c {
-        msg.push_str(", and so are their rows");
-    } else {
-        msg.push_str(&format!("; the dependent rows are those of {}", named(model, &r)));
-    }
-    msg
 }
 
 /// Leading principal minors by elimination without pivoting: the order and
@@ -132,89 +127,66 @@ fn constant(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {
 
 /// Warnings about degenerate models beyond det K ≡ 0 and a singular K_S
 /// (which [`super::analyze`] reports itself).
-pub fn degenerate(model: &Model, characteristic: &ParamPoly) -> Vec<String> {
+pub fn degenerate(model: &Model, characteristic: &ParamPoly) -> Vec<Warning> {
     let mut out = Vec::new();
+    let variable = || model.variable.clone();
     let ka_zero = model.parts.as_ref().is_some_and(|(_, ka)| ka.is_zero());
     if ka_zero {
-        out.push("K_A = 0: the model has no aerodynamic stiffness, so nothing depends on q̄".to_string());
+        out.push(Warning::NoAerodynamicStiffness { variable: variable() });
     }
     if !characteristic.is_zero() && characteristic.degree() == Some(0) {
-        out.push(
-            "the characteristic polynomial has degree 0 (Δ does not depend on q̄): no divergence is possible"
-                .to_string(),
-        );
+        out.push(Warning::ConstantDeterminant { variable: variable() });
     }
     if let Some((ks, _)) = &model.parts {
         if let Some((i, j)) = ks.first_asymmetry() {
             let sy = &model.symbols;
-            out.push(format!(
-                "K_S is not symmetric: K_S[{},{}] = {} but K_S[{},{}] = {} ({} / {}); a structural stiffness matrix must be symmetric",
-                i + 1,
-                j + 1,
-                ks.get(i, j).to_text(sy),
-                j + 1,
-                i + 1,
-                ks.get(j, i).to_text(sy),
-                model.dofs[i],
-                model.dofs[j]
-            ));
+            out.push(Warning::StructureAsymmetric {
+                row: i,
+                col: j,
+                upper: ks.get(i, j).to_text(sy),
+                lower: ks.get(j, i).to_text(sy),
+                dofs: [model.dofs[i].clone(), model.dofs[j].clone()],
+            });
         } else if let Some(ksq) = constant(ks)
             && let Some((order, minor)) = first_nonpositive_leading_minor(&ksq)
             && !minor.is_zero()
         {
             // A zero minor with the rest fine is a rigid-body freedom, reported elsewhere.
-            out.push(format!(
-                "K_S is not positive definite: its leading minor of order {order} ({}) is {} ≤ 0; the structure is unstable at rest (q̄ = 0)",
-                named(model, &(0..order).collect::<Vec<_>>()),
-                format_rational(&minor)
-            ));
+            out.push(Warning::StructureIndefinite {
+                order,
+                dofs: named(model, &(0..order).collect::<Vec<_>>()),
+                minor,
+                variable: variable(),
+            });
         }
     }
     out
 }
 
 /// The warning that says which constraints were eliminated and what is left.
-pub fn constraints_eliminated(model: &Model, reduced: &Reduced, reduced_det: &UPoly<Q>) -> String {
-    let var = &model.variable;
-    let mut msg = format!(
-        "constraint equations of {} eliminated exactly: stability is judged on the stiffness of {} once the constraints hold, det K_r = Δ / det D = {} (det D = {})",
-        named(model, &model.constraints),
-        named(model, &reduced.kept),
-        reduced_det.to_text(var),
-        reduced.block_det.to_text(var)
-    );
-    if reduced.block_det.degree().is_some_and(|d| d > 0) {
-        msg.push_str("; the roots of det D are where the constraints cannot be solved, not stability roots");
+pub fn constraints_eliminated(model: &Model, reduced: &Reduced, reduced_det: &UPoly<Q>) -> Warning {
+    Warning::ConstraintsEliminated {
+        constrained: named(model, &model.constraints),
+        kept: named(model, &reduced.kept),
+        reduced_det: reduced_det.clone(),
+        block_det: reduced.block_det.clone(),
+        variable: model.variable.clone(),
     }
-    if reduced_det.coeff(0).is_zero() && !reduced_det.is_zero() {
-        msg.push_str("; K_r(0) is singular: a rigid-body freedom remains that no constraint fixes");
-    }
-    msg
 }
 
 /// What the reader must know about the stability criterion the analysis
 /// used (module doc of `stability`): nothing when the index is fixed by the
 /// physics alone.
-pub fn criterion(model: &Model, k: &Matrix<UPoly<Q>>, method: IndexMethod, reduced: bool) -> Vec<String> {
-    let k0 = k.map(|p| p.coeff(0));
-    let mut out = Vec::new();
+pub fn criterion(model: &Model, k: &Matrix<UPoly<Q>>, method: IndexMethod, reduced: bool) -> Option<Warning> {
     match method {
-        IndexMethod::AsWritten => out.push(format!(
-            "K(0) is singular and K is not symmetric{}: the unloaded structure is no reference for its rigid freedoms, so the stability index counts the negative real eigenvalues of K({}) as the equations are written — it changes if an equation is multiplied by −1. Declare trim or equilibrium equations as `constraints`, or write the equations as the gradient of an energy (K symmetric, K(0) positive semi-definite)",
-            if reduced { " (after eliminating the constraints)" } else { "" },
-            model.variable
-        )),
-        IndexMethod::EnergyNegated => out.push(
-            "K is symmetric and K(0) is negative semi-definite: the equations are read as an energy gradient with every sign reversed, and the index is the inertia of −K"
-                .to_string(),
-        ),
-        IndexMethod::Energy if k0.is_zero() && !k.is_zero() => out.push(
-            "K(0) = 0: there is no structural stiffness to orient the equations, so the energy criterion takes K as written (symmetric); multiplying every equation by −1 would reverse the verdict"
-                .to_string(),
-        ),
-        _ => {}
+        IndexMethod::AsWritten => Some(Warning::IndexAsWritten {
+            reduced,
+            variable: model.variable.clone(),
+        }),
+        IndexMethod::EnergyNegated => Some(Warning::IndexEnergyNegated),
+        IndexMethod::Energy if k.map(|p| p.coeff(0)).is_zero() && !k.is_zero() => Some(Warning::IndexUnoriented),
+        _ => None,
     }
-    out
 }
 
 #[cfg(test)]
@@ -249,7 +221,7 @@ mod tests {
         let ks = m(&[&[1, 1, 0], &[1, 1, 0], &[0, 0, 3]]);
         let ka = m(&[&[1, 1, 0], &[1, 1, 0], &[0, 0, 1]]);
         let model = Model::from_parts("s", &["theta1", "theta2", "theta3"], &ks, &ka);
-        let w = singular_everywhere(&model);
+        let w = singular_everywhere(&model).to_string();
         assert!(
             w.contains("the columns of theta1, theta2 are linearly dependent"),
             "{w}"

@@ -10,7 +10,7 @@
 
 use num_traits::Zero;
 
-use super::ParamPoly;
+use super::param_poly::ParamPoly;
 use crate::domain::Q;
 use crate::poly::MPoly;
 

@@ -27,7 +27,7 @@
 
 use num_traits::{One, Signed, Zero};
 
-use super::ParamPoly;
+use super::param_poly::ParamPoly;
 use crate::algo::{RealRoot, real_roots, real_roots_with_precision, square_free_part};
 use crate::domain::Q;
 use crate::matrix::{Matrix, determinant, resultant};

@@ -16,83 +16,16 @@
 //! Each polynomial's real roots are certified by [`real_roots_with_precision`].
 
 use super::closed_form::{ClosedForm, closed_form};
-use super::merged::{Merged, merged_roots};
-use super::{Analysis, AnalysisOptions, CertifiedRoot, ParamPoly, to_param};
+use super::merged::merged_roots;
+use super::param_poly::{ParamPoly, to_param};
+use super::types::{
+    AnalysisOptions, CertifiedRoot, Critical, CriticalKind, CriticalValue, OutputAnalysis, SymbolicAnalysis,
+};
 use crate::algo::real_roots_with_precision;
 use crate::domain::Q;
 use crate::matrix::discriminant;
 use crate::model::Model;
 use crate::poly::{MPoly, UPoly};
-
-/// What happens at a critical parameter value.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CriticalKind {
-    /// Two roots of Δ merge (the discriminant vanishes).
-    Merge,
-    /// The leading coefficient vanishes: a root escapes to infinity.
-    Leading,
-    /// The constant term vanishes: a root passes through q̄ = 0.
-    Constant,
-}
-
-impl CriticalKind {
-    /// The name used in reports and JSON.
-    pub fn name(self) -> &'static str {
-        match self {
-            CriticalKind::Merge => "merge",
-            CriticalKind::Leading => "leading",
-            CriticalKind::Constant => "constant",
-        }
-    }
-
-    /// A phrase for reports.
-    pub fn describe(self) -> &'static str {
-        match self {
-            CriticalKind::Merge => "discriminant: two roots merge (divergence appears or disappears)",
-            CriticalKind::Leading => "leading coefficient: a root escapes to infinity",
-            CriticalKind::Constant => "constant term: a root passes through the origin",
-        }
-    }
-}
-
-/// One real root of a critical polynomial.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CriticalValue {
-    /// The parameter value, certified.
-    pub root: CertifiedRoot,
-    /// For `merge`: the merged roots of Δ at this value, certified exactly
-    /// (or why not). `None` for the other kinds (`constant`: the root
-    /// concerned is q̄ = 0; `leading`: it escapes to infinity).
-    pub merged: Option<Merged>,
-    /// atan(value) in degrees, when the parameter is declared a tangent.
-    pub angle_deg: Option<f64>,
-}
-
-/// A critical polynomial in the parameter and its real roots.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Critical {
-    /// The parameter's name.
-    pub parameter: String,
-    /// What vanishes.
-    pub kind: CriticalKind,
-    /// The polynomial in the parameter, exact.
-    pub polynomial: UPoly<Q>,
-    /// Its factorisation and closed-form roots.
-    pub closed_form: Option<ClosedForm>,
-    /// Its real roots, ascending.
-    pub values: Vec<CriticalValue>,
-}
-
-/// Closed forms and critical values, for reports.
-#[derive(Clone, Debug, PartialEq, Default)]
-pub struct SymbolicAnalysis {
-    /// Δ factored, with its roots in closed form.
-    pub characteristic: Option<ClosedForm>,
-    /// Per output: its numerator factored, with roots in closed form.
-    pub outputs: Vec<(String, ClosedForm)>,
-    /// Critical values of the single free parameter (empty otherwise).
-    pub critical: Vec<Critical>,
-}
 
 fn in_parameter(c: &MPoly) -> Option<UPoly<Q>> {
     c.to_rational_upoly(1)
@@ -163,11 +96,16 @@ fn bounded_closed_form(p: &ParamPoly) -> Option<ClosedForm> {
 
 /// Closed forms of Δ and the output numerators, and critical values when
 /// exactly one symbol is free.
-pub fn symbolic_analysis(model: &Model, a: &Analysis, options: &AnalysisOptions) -> SymbolicAnalysis {
+pub fn symbolic_analysis(
+    model: &Model,
+    characteristic: &ParamPoly,
+    outputs: &[OutputAnalysis],
+    options: &AnalysisOptions,
+) -> SymbolicAnalysis {
     let free = model.free_symbols();
     let critical = if free.len() == 1 {
         critical_values(
-            &a.characteristic,
+            characteristic,
             &free[0],
             options.angle_of.as_deref() == Some(free[0].as_str()),
         )
@@ -175,9 +113,8 @@ pub fn symbolic_analysis(model: &Model, a: &Analysis, options: &AnalysisOptions)
         Vec::new()
     };
     SymbolicAnalysis {
-        characteristic: bounded_closed_form(&a.characteristic),
-        outputs: a
-            .outputs
+        characteristic: bounded_closed_form(characteristic),
+        outputs: outputs
             .iter()
             .filter_map(|o| Some((o.name.clone(), bounded_closed_form(&o.numerator)?)))
             .collect(),

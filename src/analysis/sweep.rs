@@ -25,7 +25,8 @@
 
 use rayon::prelude::*;
 
-use super::{AnalysisOptions, RootClass, analyze};
+use super::pipeline::analyze;
+use super::types::{AnalysisOptions, RootClass};
 use crate::domain::Q;
 use crate::model::Model;
 use crate::numeric::q_to_f64;

@@ -1,11 +1,14 @@
-//! Coefficient domain: exact rationals ℚ and the ring abstraction every
-//! polynomial and matrix algorithm is written against.
+//! Coefficient domain: exact rationals ℚ, the ring abstraction every
+//! polynomial and matrix algorithm is written against, and word-size prime
+//! fields ℤ/pℤ (`Zp`) for the modular algorithms above.
 //!
 //! **Invariant**: nothing in `domain`, `poly`, `algo` or `matrix` does I/O or
 //! uses `f64`; floating point starts in `analysis`.
 
 mod rational;
 mod ring;
+mod zp;
 
 pub use rational::{Q, RationalError, format_rational, int, parse_rational, rat};
 pub use ring::Ring;
+pub(crate) use zp::{Zp, primes};

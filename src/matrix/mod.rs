@@ -12,7 +12,6 @@ mod minors;
 mod modular;
 mod nullspace;
 mod resultant;
-mod zp;
 
 pub use banded::{determinant_tridiagonal, is_tridiagonal};
 pub use bareiss::{determinant, solve};
@@ -89,13 +88,34 @@ impl<R: Ring> Matrix<R> {
     }
 
     /// Entry (i, j).
+    ///
+    /// # Panics
+    ///
+    /// If `i ≥ rows` or `j ≥ cols` (a column past the end would otherwise
+    /// read the next row).
     pub fn get(&self, i: usize, j: usize) -> &R {
-        &self.data[i * self.cols + j]
+        &self.data[self.index(i, j)]
     }
 
     /// Sets entry (i, j).
+    ///
+    /// # Panics
+    ///
+    /// If `i ≥ rows` or `j ≥ cols`.
     pub fn set(&mut self, i: usize, j: usize, v: R) {
-        self.data[i * self.cols + j] = v;
+        let k = self.index(i, j);
+        self.data[k] = v;
+    }
+
+    #[inline]
+    fn index(&self, i: usize, j: usize) -> usize {
+        assert!(
+            i < self.rows && j < self.cols,
+            "index ({i}, {j}) out of a {} × {} matrix",
+            self.rows,
+            self.cols
+        );
+        i * self.cols + j
     }
 
     /// Row `i` as a slice.

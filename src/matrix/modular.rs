@@ -26,8 +26,7 @@ use num_traits::{One, Zero};
 
 use super::Matrix;
 use super::intpoly::IntPolyMatrix;
-use super::zp::{Zp, primes};
-use crate::domain::Q;
+use crate::domain::{Q, Zp, primes};
 use crate::poly::UPoly;
 
 /// Which per-prime method [`determinant_modular`] uses.

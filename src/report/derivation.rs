@@ -13,9 +13,9 @@
 
 use num_traits::{One, Zero};
 
-use super::factor::factor_over_q;
 use super::primitive;
 use super::text::fmt_f;
+use crate::algo::factor_over_q;
 use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
 use crate::domain::Q;
 use crate::matrix::{Matrix, determinant};
@@ -564,7 +564,7 @@ pub fn build(model: &Model, a: &Analysis) -> Derivation {
     }
     if !a.warnings.is_empty() {
         b.push(Block::Heading(1, "Warnings".into()));
-        b.push(Block::List(a.warnings.iter().map(|w| vec![t(w)]).collect()));
+        b.push(Block::List(a.warnings.iter().map(|w| vec![t(w.to_string())]).collect()));
     }
     for block in &mut b {
         if let Block::Display(lines) = block {

@@ -2,7 +2,6 @@
 //! Reports build strings; only the CLI writes them anywhere.
 
 pub mod derivation;
-pub mod factor;
 pub mod json;
 pub mod latex;
 pub mod markdown;

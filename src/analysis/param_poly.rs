@@ -1,0 +1,19 @@
+//! Polynomials in the model variable whose coefficients may hold free
+//! symbols, and their conversions from and to rational polynomials.
+
+use crate::domain::Q;
+use crate::poly::{MPoly, UPoly};
+
+/// A polynomial in the model variable whose coefficients may hold free symbols.
+pub type ParamPoly = UPoly<MPoly>;
+
+/// Converts a rational polynomial to a [`ParamPoly`] with constant coefficients.
+pub fn to_param(p: &UPoly<Q>) -> ParamPoly {
+    p.map(|c| MPoly::constant(c.clone()))
+}
+
+/// The rational polynomial, if every coefficient is a constant.
+pub fn to_rational(p: &ParamPoly) -> Option<UPoly<Q>> {
+    let coeffs: Option<Vec<Q>> = p.coeffs().iter().map(MPoly::as_constant).collect();
+    Some(UPoly::new(coeffs?))
+}
