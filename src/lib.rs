@@ -68,8 +68,8 @@
 //! Guides: `docs/guide.md`, `docs/model-format.md`, `docs/theory.md`, `docs/json-schema.md`.
 pub mod algo;
 pub mod analysis;
+// The example models compiled into the command line: not an API.
 #[doc(hidden)]
-/// The example models compiled into the command line (not an API).
 pub mod builtin;
 pub mod domain;
 pub mod matrix;
@@ -81,8 +81,8 @@ pub mod poly;
 pub mod report;
 #[cfg(feature = "proptest")]
 pub mod testing;
+// The benchmark models of `aeropoly bench`, `benches/` and the tests: not an API.
 #[doc(hidden)]
-/// The benchmark models of `aeropoly bench`, `benches/` and the tests (not an API).
 pub mod workloads;
 
 pub use analysis::{
