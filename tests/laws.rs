@@ -310,3 +310,39 @@ fn a_zero_k_s_minor_is_not_called_indefinite_but_a_negative_one_is() {
     let ok = warn("dofs = [\"a\", \"b\"]\nstructural = [[5, -2], [-2, 2]]\naerodynamic = [[1, 0], [0, 1]]");
     assert!(ok.is_empty(), "{ok:?}");
 }
+
+#[test]
+fn warnings_name_the_model_variable() {
+    let warn = |src: &str| -> Vec<String> {
+        let m = parse_model(src, &Default::default()).unwrap();
+        analyze(&m, &AnalysisOptions::default())
+            .warnings
+            .iter()
+            .map(ToString::to_string)
+            .collect()
+    };
+    let w = warn("variable = \"x\"\ndofs = [\"a\"]\nstructural = [[2]]\naerodynamic = [[0]]");
+    assert!(
+        w.contains(&"K_A = 0: the model has no aerodynamic stiffness, so nothing depends on x".to_string()),
+        "{w:?}"
+    );
+    assert!(
+        w.contains(
+            &"the characteristic polynomial has degree 0 (Δ does not depend on x): no divergence is possible"
+                .to_string()
+        ),
+        "{w:?}"
+    );
+    let w = warn("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]");
+    assert!(w.iter().any(|w| w.ends_with("the structure is unstable at rest (x = 0)")), "{w:?}");
+    let w = warn("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstiffness = [[\"1 - x\", \"1 - x\"], [\"2 - 2*x\", \"2 - 2*x\"]]");
+    assert!(
+        w[0].starts_with("det K(x) ≡ 0: the model is singular at every x, so it has no characteristic polynomial"),
+        "{w:?}"
+    );
+    assert!(w[0].contains("(K·v = 0 at x = 1009/997 for v = -a + b)"), "{w:?}");
+    assert!(w.iter().all(|w| !w.contains('q')), "{w:?}");
+    // The default variable keeps its symbol.
+    let w = warn("dofs = [\"a\"]\nstructural = [[2]]\naerodynamic = [[0]]");
+    assert!(w[0].ends_with("so nothing depends on q̄"), "{w:?}");
+}

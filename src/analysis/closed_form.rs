@@ -47,6 +47,7 @@ pub struct Factorization {
 
 /// A root as an exact expression in the free symbols.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum RootExpr {
     /// `num / den` in lowest terms (`den` normalised, 1 for a polynomial).
     Rational {

@@ -27,6 +27,7 @@ use crate::poly::UPoly;
 
 /// Why the constraints could not be eliminated.
 #[derive(Clone, Debug, PartialEq, Eq, Error)]
+#[non_exhaustive]
 pub enum ConstraintError {
     /// det D ≡ 0: the constraint equations do not determine their dofs.
     #[error("the constraint equations do not determine their dofs (their block D of K is singular for every value)")]

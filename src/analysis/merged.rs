@@ -47,6 +47,7 @@ pub struct MergedRoot {
 
 /// What is known about the merged roots at one critical value.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum Merged {
     /// The real multiple roots of Δ(·; p*), certified (empty: none is real).
     Roots(Vec<MergedRoot>),

@@ -65,6 +65,7 @@ use crate::poly::UPoly;
 
 /// Which criterion defines the index and how it was counted.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum IndexMethod {
     /// Reference pencil, linear in q̄, K(0) non-singular: roots of Δ between
     /// 0 and q̄, no per-interval work.

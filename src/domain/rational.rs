@@ -26,6 +26,7 @@ pub fn int(n: i64) -> Q {
 
 /// Why a number could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[non_exhaustive]
 pub enum RationalError {
     /// Not a number at all.
     #[error("`{0}` is not a number")]
