@@ -333,9 +333,16 @@ fn warnings_name_the_model_variable() {
         ),
         "{w:?}"
     );
-    let w = warn("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]");
-    assert!(w.iter().any(|w| w.ends_with("the structure is unstable at rest (x = 0)")), "{w:?}");
-    let w = warn("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstiffness = [[\"1 - x\", \"1 - x\"], [\"2 - 2*x\", \"2 - 2*x\"]]");
+    let w =
+        warn("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstructural = [[1, 2], [2, 1]]\naerodynamic = [[1, 0], [0, 1]]");
+    assert!(
+        w.iter()
+            .any(|w| w.ends_with("the structure is unstable at rest (x = 0)")),
+        "{w:?}"
+    );
+    let w = warn(
+        "variable = \"x\"\ndofs = [\"a\", \"b\"]\nstiffness = [[\"1 - x\", \"1 - x\"], [\"2 - 2*x\", \"2 - 2*x\"]]",
+    );
     assert!(
         w[0].starts_with("det K(x) ≡ 0: the model is singular at every x, so it has no characteristic polynomial"),
         "{w:?}"

@@ -263,7 +263,12 @@ fn scopes(code: &str) -> Vec<(usize, Vec<String>)> {
 }
 
 fn scope_at(scopes: &[(usize, Vec<String>)], at: usize) -> Vec<String> {
-    scopes.iter().rev().find(|(k, _)| *k <= at).map(|s| s.1.clone()).unwrap_or_default()
+    scopes
+        .iter()
+        .rev()
+        .find(|(k, _)| *k <= at)
+        .map(|s| s.1.clone())
+        .unwrap_or_default()
 }
 
 fn uses(code: &str) -> Vec<Use> {
@@ -283,7 +288,9 @@ fn uses(code: &str) -> Vec<Use> {
         let tree = &code[at + 4..at + end];
         // `pub use`, `pub(crate) use`, `pub(in …) use`.
         let reexport = before.ends_with("pub")
-            || before.strip_suffix(')').is_some_and(|b| b.rfind('(').is_some_and(|k| b[..k].ends_with("pub")));
+            || before
+                .strip_suffix(')')
+                .is_some_and(|b| b.rfind('(').is_some_and(|k| b[..k].ends_with("pub")));
         for path in expand(tree) {
             out.push(Use {
                 reexport,
@@ -319,12 +326,15 @@ fn uses(code: &str) -> Vec<Use> {
     out
 }
 
+/// A file's re-exports: item name → (inline scope, path re-exported).
+type Reexports = HashMap<String, (Vec<String>, Vec<String>)>;
+
 /// The module tree of both crates.
 struct Tree<'a> {
     files: &'a [File],
     by_module: HashMap<(bool, Vec<String>), usize>,
     /// Per file, its re-exports: item name → (scope, path).
-    reexports: Vec<HashMap<String, (Vec<String>, Vec<String>)>>,
+    reexports: Vec<Reexports>,
 }
 
 impl Tree<'_> {
@@ -453,7 +463,10 @@ fn edges(files: &[File]) -> BTreeMap<(usize, usize), String> {
             continue; // lib.rs and main.rs declare modules and name the front door
         }
         // A unit test may cross-check against any file: `mod tests` is not counted.
-        for u in us.iter().filter(|u| !u.reexport && !u.scope.iter().any(|s| s == "tests")) {
+        for u in us
+            .iter()
+            .filter(|u| !u.reexport && !u.scope.iter().any(|s| s == "tests"))
+        {
             if let Some(j) = tree.resolve(i, &u.scope, &u.path, 0)
                 && j != i
             {
@@ -469,7 +482,11 @@ fn layer_violations(files: &[File], ranks: &BTreeMap<String, usize>) -> Vec<Stri
     let mut wrong = Vec::new();
     for f in files {
         if let Some(t) = top(f) {
-            assert!(ranks.contains_key(&t), "module `{t}` ({}) is missing from the layer table", f.path);
+            assert!(
+                ranks.contains_key(&t),
+                "module `{t}` ({}) is missing from the layer table",
+                f.path
+            );
         }
     }
     for ((i, j), path) in edges(files) {
@@ -489,7 +506,11 @@ fn layer_violations(files: &[File], ranks: &BTreeMap<String, usize>) -> Vec<Stri
 #[test]
 fn imports_point_down_the_layers() {
     let wrong = layer_violations(&read_files(), &layer_table());
-    assert!(wrong.is_empty(), "imports against the layer table:\n  {}", wrong.join("\n  "));
+    assert!(
+        wrong.is_empty(),
+        "imports against the layer table:\n  {}",
+        wrong.join("\n  ")
+    );
 }
 
 /// The strongly connected components with more than one file (Tarjan).
@@ -561,11 +582,9 @@ fn allowed(files: &[File], circle: &[usize]) -> bool {
             path == pattern
         }
     };
-    ALLOWED_CIRCLES.iter().any(|entry| {
-        circle
-            .iter()
-            .all(|&f| entry.iter().any(|p| matches(p, &files[f].path)))
-    })
+    ALLOWED_CIRCLES
+        .iter()
+        .any(|entry| circle.iter().all(|&f| entry.iter().any(|p| matches(p, &files[f].path))))
 }
 
 #[test]
@@ -629,7 +648,10 @@ fn an_upward_import_and_a_circle_are_found() {
     let files = [
         file("domain/mod.rs", "mod q;\npub use q::Q;\n"),
         file("domain/q.rs", "use crate::poly::UPoly;\npub struct Q;\n"),
-        file("poly/mod.rs", "pub struct UPoly;\nfn f() { let _ = crate::domain::Q; }\n"),
+        file(
+            "poly/mod.rs",
+            "pub struct UPoly;\nfn f() { let _ = crate::domain::Q; }\n",
+        ),
         file("lib.rs", "pub mod domain;\npub mod poly;\n"),
     ];
     let ranks: BTreeMap<String, usize> = [("domain".to_string(), 0), ("poly".to_string(), 1)].into();

@@ -17,13 +17,13 @@
 use num_traits::{One, Signed, Zero};
 
 use super::constraints::Reduced;
-use super::param_poly::ParamPoly;
+use super::param_poly::{ParamPoly, constant_matrix};
 use super::stability::IndexMethod;
 use super::warning::{Dependence, Warning};
 use crate::domain::{Q, format_rational};
 use crate::matrix::{Matrix, null_space};
 use crate::model::Model;
-use crate::poly::{MPoly, UPoly};
+use crate::poly::UPoly;
 
 /// The rational point where K is sampled to find a dependence.
 fn sample_point(k: usize) -> Q {
@@ -115,16 +115,6 @@ pub fn first_nonpositive_leading_minor(a: &Matrix<Q>) -> Option<(usize, Q)> {
         .map(|(k, d)| (k + 1, d))
 }
 
-fn constant(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {
-    let mut out = Matrix::zeros(m.rows(), m.cols());
-    for i in 0..m.rows() {
-        for j in 0..m.cols() {
-            out.set(i, j, m.get(i, j).as_constant()?);
-        }
-    }
-    Some(out)
-}
-
 /// Warnings about degenerate models beyond det K ≡ 0 and a singular K_S
 /// (which [`super::analyze`] reports itself).
 pub fn degenerate(model: &Model, characteristic: &ParamPoly) -> Vec<Warning> {
@@ -147,7 +137,7 @@ pub fn degenerate(model: &Model, characteristic: &ParamPoly) -> Vec<Warning> {
                 lower: ks.get(j, i).to_text(sy),
                 dofs: [model.dofs[i].clone(), model.dofs[j].clone()],
             });
-        } else if let Some(ksq) = constant(ks)
+        } else if let Some(ksq) = constant_matrix(ks)
             && let Some((order, minor)) = first_nonpositive_leading_minor(&ksq)
             && !minor.is_zero()
         {

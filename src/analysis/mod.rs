@@ -19,7 +19,7 @@ mod check;
 mod closed_form;
 mod closed_form_text;
 mod constraints;
-pub mod diagnostics;
+mod diagnostics;
 mod equivalence;
 mod fast;
 mod merged;
@@ -32,24 +32,19 @@ pub mod sweep;
 mod types;
 mod warning;
 
-pub use check::check_expected;
 pub use closed_form::{
     ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
 };
 pub use constraints::{ConstraintError, Reduced, eliminate_constraints};
 pub use equivalence::{Difference, equivalence};
-pub use merged::{Merged, MergedRoot, merged_roots};
+pub use merged::{Merged, MergedRoot};
 pub use modes::{Mode, Normalization, strain_energy};
 pub use param_poly::{ParamPoly, to_param, to_rational};
-pub use params::{critical_values, symbolic_analysis};
 pub use pipeline::{analyze, certified_roots};
-pub use stability::{
-    IndexMethod, StabilityIndices, complex_pair_threshold, index_method, negative_eigenvalues, sample_points,
-    stability_indices,
-};
+pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
     CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, RootAnalysis, RootClass,
     SymbolicAnalysis, Timings,
 };
-pub use warning::{Dependence, Warning, variable_symbol};
+pub use warning::{Dependence, Warning};

@@ -1,7 +1,9 @@
 //! Polynomials in the model variable whose coefficients may hold free
-//! symbols, and their conversions from and to rational polynomials.
+//! symbols, and their conversions from and to rational polynomials (and of
+//! matrices of them).
 
 use crate::domain::Q;
+use crate::matrix::Matrix;
 use crate::poly::{MPoly, UPoly};
 
 /// A polynomial in the model variable whose coefficients may hold free symbols.
@@ -16,4 +18,15 @@ pub fn to_param(p: &UPoly<Q>) -> ParamPoly {
 pub fn to_rational(p: &ParamPoly) -> Option<UPoly<Q>> {
     let coeffs: Option<Vec<Q>> = p.coeffs().iter().map(MPoly::as_constant).collect();
     Some(UPoly::new(coeffs?))
+}
+
+/// The rational matrix, if every entry is a constant.
+pub(super) fn constant_matrix(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {
+    let mut out = Matrix::zeros(m.rows(), m.cols());
+    for i in 0..m.rows() {
+        for j in 0..m.cols() {
+            out.set(i, j, m.get(i, j).as_constant()?);
+        }
+    }
+    Some(out)
 }

@@ -12,7 +12,7 @@ use super::constraints::eliminate_constraints;
 use super::diagnostics;
 use super::fast;
 use super::modes;
-use super::param_poly::{ParamPoly, to_param, to_rational};
+use super::param_poly::{ParamPoly, constant_matrix, to_param, to_rational};
 use super::params::symbolic_analysis;
 use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_threshold, stability_indices};
 use super::types::{
@@ -36,16 +36,6 @@ fn lowest_positive(roots: &[CertifiedRoot]) -> Option<CertifiedRoot> {
         .iter()
         .find(|r| r.exact.as_ref().map_or(!r.lo.is_negative(), |x| x.is_positive()))
         .cloned()
-}
-
-fn constant_matrix(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {
-    let mut out = Matrix::zeros(m.rows(), m.cols());
-    for i in 0..m.rows() {
-        for j in 0..m.cols() {
-            out.set(i, j, m.get(i, j).as_constant()?);
-        }
-    }
-    Some(out)
 }
 
 /// Analyses a model.
