@@ -14,7 +14,7 @@ fn main() {
     // segment's lift feeds its own twist). K(q̄) = K_S − q̄ K_A.
     let ks = Matrix::from_rows(vec![vec![int(5), int(-2)], vec![int(-2), int(2)]]).expect("rows of equal length");
     let ka = Matrix::identity(2);
-    let model = Model::from_parts("two segments", &["theta1", "theta2"], &ks, &ka);
+    let model = Model::from_parts("two segments", &["theta1", "theta2"], &ks, &ka).expect("2×2 parts for two dofs");
 
     let a = analyze(&model, &AnalysisOptions::default());
     let delta = a.characteristic.to_text("qbar", &model.symbols);

@@ -139,7 +139,7 @@ pub fn symmetric_model(dofs: std::ops::RangeInclusive<usize>) -> impl Strategy<V
 fn from_parts(ks: &Matrix<Q>, ka: &Matrix<Q>) -> Model {
     let names: Vec<String> = (1..=ks.rows()).map(|i| format!("theta{i}")).collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    Model::from_parts("random model", &refs, ks, ka)
+    Model::from_parts("random model", &refs, ks, ka).expect("the strategies give square parts of one size")
 }
 
 fn with_load(mut m: Model, rhs: &[i64]) -> Model {

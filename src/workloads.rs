@@ -85,10 +85,13 @@ pub fn dense(n: usize, seed: u64) -> (Matrix<Q>, Matrix<Q>) {
 }
 
 /// A model from `(K_S, K_A)` with dofs `t1..tn`.
+///
+/// # Panics
+/// If `K_S` and `K_A` are not square matrices of one size.
 pub fn model(title: &str, parts: &(Matrix<Q>, Matrix<Q>)) -> Model {
     let names: Vec<String> = (1..=parts.0.rows()).map(|i| format!("t{i}")).collect();
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    Model::from_parts(title, &refs, &parts.0, &parts.1)
+    Model::from_parts(title, &refs, &parts.0, &parts.1).expect("K_S and K_A square, of one size")
 }
 
 /// `K(q̄) = K_S − q̄ K_A` over ℚ[q̄].

@@ -20,11 +20,11 @@ fn matrix(n: usize, v: &[i64]) -> Matrix<Q> {
 fn whole(k: &Matrix<MPoly>, n: usize) -> Model {
     let dofs: Vec<String> = (0..n).map(|i| format!("x{i}")).collect();
     let refs: Vec<&str> = dofs.iter().map(String::as_str).collect();
-    let mut m = Model::from_parts("t", &refs, &Matrix::identity(n), &Matrix::identity(n));
-    m.stiffness = k.clone();
-    m.parts = None;
-    m.symbols = Symbols::new(vec!["qbar".into()]);
-    m
+    Model::builder(&refs, k.clone())
+        .title("t")
+        .symbols(Symbols::new(vec!["qbar".into()]))
+        .build()
+        .unwrap()
 }
 
 fn models() -> impl Strategy<Value = (usize, Vec<i64>, Vec<i64>, Vec<i64>)> {
@@ -56,7 +56,7 @@ proptest! {
         let det_t = determinant(&tm);
         prop_assume!(!det_t.is_zero());
 
-        let m = Model::from_parts("k", &["a", "b", "c"][..n], &ks, &ka);
+        let m = Model::from_parts("k", &["a", "b", "c"][..n], &ks, &ka).unwrap();
         let tp = tm.map(|q| MPoly::constant(q.clone()));
         let k2 = tp.transpose().mul(&m.stiffness).mul(&tp);
         let m2 = whole(&k2, n);

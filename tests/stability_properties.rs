@@ -91,7 +91,9 @@ proptest! {
     fn index_matches_floating_eigenvalues((n, b, a) in dims()) {
         let ks = spd(n, &b);
         let ka = matrix(n, &a);
-        let model = Model::from_parts("random", &vec!["x"; n], &ks, &ka);
+        let names: Vec<String> = (1..=n).map(|i| format!("x{i}")).collect();
+        let dofs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let model = Model::from_parts("random", &dofs, &ks, &ka).unwrap();
         let analysis = analyze(&model, &AnalysisOptions::default());
         let roots = analysis.roots.expect("numeric model");
         let k = k_of(&ks, &ka);

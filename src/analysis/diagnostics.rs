@@ -248,7 +248,7 @@ mod tests {
         // Columns 1 and 2 equal: theta1 − theta2 is a null vector for every q̄.
         let ks = m(&[&[1, 1, 0], &[1, 1, 0], &[0, 0, 3]]);
         let ka = m(&[&[1, 1, 0], &[1, 1, 0], &[0, 0, 1]]);
-        let model = Model::from_parts("s", &["theta1", "theta2", "theta3"], &ks, &ka);
+        let model = Model::from_parts("s", &["theta1", "theta2", "theta3"], &ks, &ka).unwrap();
         let w = singular_everywhere(&model);
         assert!(
             w.contains("the columns of theta1, theta2 are linearly dependent"),

@@ -38,9 +38,10 @@
 
 use toml_edit::{Item, Table, Value};
 
-use super::continuous::{RootCondition, TipCondition, end_conditions, err, invalid, section};
+use super::continuous::{RootCondition, TipCondition, end_conditions};
+use super::error::{Location, ModelError, ModelErrorKind};
 use super::expr::{Binding, Scope, parse_expression};
-use super::file::{ModelError, ModelErrorKind};
+use super::read::{err, invalid, number, section};
 use crate::domain::{Q, format_rational, int};
 use crate::poly::{MPoly, UPoly};
 
@@ -209,7 +210,7 @@ fn polynomial(src: &str, item: &Item, entry: &str) -> Result<UPoly<Q>, ModelErro
             .map(|p| to_upoly(&p))
             .map_err(|e| err(src, ModelErrorKind::Expression(e), entry, Some(item)));
     }
-    super::continuous::number(src, item, entry).map(UPoly::constant)
+    number(src, item, entry).map(UPoly::constant)
 }
 
 /// The rank of a small rational matrix (Gaussian elimination).
@@ -285,15 +286,11 @@ pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> 
         let item_k = Item::Value(v.clone());
         let p = polynomial(src, &item_k, &entry).map_err(|mut e| {
             if e.location.is_none() {
-                e.location = v.span().map(|s| super::file::Location::of_offset(src, s.start));
+                e.location = v.span().map(|s| Location::of_offset(src, s.start));
             }
             e
         })?;
-        let located = |msg: String| ModelError {
-            kind: ModelErrorKind::InvalidValue(msg),
-            entry: entry.clone(),
-            location: v.span().map(|s| super::file::Location::of_offset(src, s.start)),
-        };
+        let located = |msg: String| ModelError::at(src, ModelErrorKind::InvalidValue(msg), entry.clone(), v.span());
         if p.is_zero() {
             return Err(located("a shape must not be zero".into()));
         }
@@ -420,10 +417,13 @@ pub fn describe(model: &AssumedModes) -> String {
 /// The `[assumed_modes]` section of a model file's text, if it has one
 /// (for commands that report on the shapes beyond the matrix model).
 pub fn read_assumed_modes(src: &str) -> Result<Option<AssumedModes>, ModelError> {
-    let doc = toml_edit::Document::parse(src).map_err(|e| ModelError {
-        kind: ModelErrorKind::Toml(e.message().trim().to_string()),
-        entry: "file".into(),
-        location: e.span().map(|s| super::file::Location::of_offset(src, s.start)),
+    let doc = toml_edit::Document::parse(src).map_err(|e| {
+        ModelError::at(
+            src,
+            ModelErrorKind::Toml(e.message().trim().to_string()),
+            "file",
+            e.span(),
+        )
     })?;
     read(doc.as_table(), src)
 }

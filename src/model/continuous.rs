@@ -25,9 +25,9 @@
 
 use toml_edit::{Item, Table, Value};
 
-use super::expr::{Binding, Scope, parse_expression};
-use super::file::{Location, ModelError, ModelErrorKind};
-use crate::domain::{Q, format_rational, int, parse_rational};
+use super::error::{ModelError, ModelErrorKind};
+use super::read::{err, invalid, number, section};
+use crate::domain::{Q, format_rational, int};
 
 /// Keys of `[continuous]`.
 pub const CONTINUOUS_KEYS: &[&str] = &[
@@ -131,104 +131,6 @@ pub fn chain_entries(n: usize, root: &RootCondition, tip: &TipCondition) -> (Vec
         })
         .collect();
     (diag, -nq.clone(), vec![int(1) / nq; n])
-}
-
-/// The table `[name]` of the model file, if present, with its keys checked
-/// against `keys` (an unknown key is an error naming the closest valid one).
-pub(crate) fn section<'t>(
-    top: &'t Table,
-    src: &str,
-    name: &str,
-    keys: &[&str],
-) -> Result<Option<(&'t Item, &'t dyn toml_edit::TableLike)>, ModelError> {
-    let Some(item) = top.get(name) else {
-        return Ok(None);
-    };
-    let Some(table) = item.as_table_like() else {
-        return Err(err(
-            src,
-            ModelErrorKind::WrongType {
-                expected: "a table",
-                found: item.type_name().into(),
-            },
-            name,
-            Some(item),
-        ));
-    };
-    for (key, _) in table.iter() {
-        if !keys.contains(&key) {
-            let known: Vec<String> = keys.iter().map(|s| s.to_string()).collect();
-            return Err(ModelError {
-                kind: ModelErrorKind::UnknownKey {
-                    key: key.to_string(),
-                    suggestion: super::expr::closest(key, &known),
-                },
-                entry: format!("{name}.{key}"),
-                location: table
-                    .key(key)
-                    .and_then(|k| k.span())
-                    .map(|s| Location::of_offset(src, s.start)),
-            });
-        }
-    }
-    Ok(Some((item, table)))
-}
-
-pub(crate) fn err(src: &str, kind: ModelErrorKind, entry: &str, item: Option<&Item>) -> ModelError {
-    ModelError {
-        kind,
-        entry: entry.to_string(),
-        location: item.and_then(|i| i.span()).map(|s| Location::of_offset(src, s.start)),
-    }
-}
-
-pub(crate) fn invalid(src: &str, msg: String, entry: &str, item: &Item) -> ModelError {
-    err(src, ModelErrorKind::InvalidValue(msg), entry, Some(item))
-}
-
-/// No names resolve: constants only.
-struct NoNames;
-
-impl Scope for NoNames {
-    fn resolve(&self, _: &str) -> Option<Binding> {
-        None
-    }
-    fn known_names(&self) -> Vec<String> {
-        Vec::new()
-    }
-}
-
-/// An exact number: an integer, a float read from its source text, or a
-/// string holding a constant expression.
-pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelError> {
-    let text = match item.as_value() {
-        Some(Value::Integer(i)) => return Ok(int(*i.value())),
-        Some(Value::Float(f)) => f
-            .span()
-            .map(|s| src[s].to_string())
-            .unwrap_or_else(|| f.value().to_string()),
-        // A string is a constant expression: "2*1500", "1/4".
-        Some(Value::String(s)) => {
-            return parse_expression(s.value(), &NoNames)
-                .map_err(|e| err(src, ModelErrorKind::Expression(e), entry, Some(item)))
-                .and_then(|p| {
-                    p.as_constant()
-                        .ok_or_else(|| invalid(src, "expected a constant (no symbols)".into(), entry, item))
-                });
-        }
-        _ => {
-            return Err(err(
-                src,
-                ModelErrorKind::WrongType {
-                    expected: "a number",
-                    found: item.type_name().into(),
-                },
-                entry,
-                Some(item),
-            ));
-        }
-    };
-    parse_rational(&text).map_err(|e| err(src, ModelErrorKind::Number(e), entry, Some(item)))
 }
 
 /// The root and tip conditions of a wing section (`[continuous]`,

@@ -15,8 +15,8 @@
 
 use toml_edit::{Item, Table, Value};
 
-use super::continuous::{err, invalid, number, section};
-use super::file::{Location, ModelError, ModelErrorKind};
+use super::error::{ModelError, ModelErrorKind};
+use super::read::{err, invalid, number, section};
 use crate::domain::{Q, format_rational, int, parse_rational};
 use crate::numeric::q_to_f64;
 
@@ -92,17 +92,15 @@ pub fn expand_flap(top: &Table, src: &str) -> Result<Option<Table>, ModelError> 
         };
         for (key, value) in existing.iter() {
             if FLAP_PARAMETERS.contains(&key) {
-                return Err(ModelError {
-                    kind: ModelErrorKind::DuplicateName {
+                return Err(ModelError::at(
+                    src,
+                    ModelErrorKind::DuplicateName {
                         name: key.to_string(),
                         previous: "a flap parameter (from [flap])",
                     },
-                    entry: format!("parameters.{key}"),
-                    location: existing
-                        .key(key)
-                        .and_then(|k| k.span())
-                        .map(|s| Location::of_offset(src, s.start)),
-                });
+                    format!("parameters.{key}"),
+                    existing.key(key).and_then(|k| k.span()),
+                ));
             }
             let k = existing.key(key).cloned().unwrap_or_else(|| toml_edit::Key::new(key));
             params.insert_formatted(&k, value.clone());

@@ -1,23 +1,42 @@
 //! Aeroelastic models: the expression language, the TOML model file and the
 //! assembled [`Model`] with K(q̄) as a matrix of exact polynomials.
+//!
+//! The loader in parts, lowest first: `error` (errors and locations), `read`
+//! (typed TOML readers, the one number reader), `fraction` (entries N/D),
+//! `names`, `params`, `assemble` (K, constraints), `io` (inputs, outputs,
+//! crossovers), `expected`; the sections `flap`, `continuous`,
+//! `assumed_modes`, `reference` on the readers; `file` orchestrates.
 
+mod assemble;
 mod assumed_modes;
+mod build;
 mod continuous;
+mod error;
+mod expected;
 pub mod expr;
 mod file;
 mod flap;
+mod fraction;
+mod io;
 #[allow(clippy::module_inception)]
 mod model;
+mod names;
+mod options;
+mod params;
+mod read;
 mod reference;
 pub mod schema;
 
 pub use assumed_modes::{
     ASSUMED_MODES_KEYS, AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes,
 };
+pub use build::{ModelBuildError, ModelBuilder};
 pub use continuous::{
     CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
 };
-pub use file::{LoadOptions, Location, MAX_DOFS, ModelError, ModelErrorKind, parse_model};
+pub use error::{Location, ModelError, ModelErrorKind};
+pub use file::parse_model;
 pub use flap::{FLAP_KEYS, FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
+pub use options::{LoadOptions, MAX_DOFS};
 pub use reference::{REFERENCE_KEYS, Reference, Units};

@@ -3,6 +3,7 @@
 
 use super::assumed_modes::AssumedModes;
 use super::continuous::ContinuousSpec;
+use super::options::Origin;
 use super::reference::Reference;
 use crate::domain::Q;
 use crate::matrix::Matrix;
@@ -83,7 +84,12 @@ pub struct ExpectedOutput {
 /// Polynomials are [`MPoly`]s whose variable 0 is the model variable (q̄) and
 /// variables 1.. are the free symbols, named by [`Model::symbols`]; bound
 /// parameters have already been substituted exactly.
+///
+/// A model comes from [`parse_model`](super::parse_model), [`Model::new`],
+/// [`Model::builder`] or [`Model::from_parts`], which check that the pieces
+/// fit together; the fields stay public to read.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Model {
     /// A one-line title.
     pub title: String,
@@ -125,44 +131,11 @@ pub struct Model {
     /// What the loader did that the report must state (π replaced by a
     /// rational; matrices of several forms added together).
     pub notes: Vec<String>,
+    /// The document the model was read from, for [`Model::with_parameters`].
+    pub(crate) origin: Origin,
 }
 
 impl Model {
-    /// A model `K = K_S − q̄ K_A` from rational matrices, with no inputs.
-    ///
-    /// ```
-    /// use aeropoly::{domain::int, matrix::Matrix, model::Model};
-    /// let ks = Matrix::from_rows(vec![vec![int(5), int(-2)], vec![int(-2), int(2)]]).unwrap();
-    /// let ka = Matrix::identity(2);
-    /// let m = Model::from_parts("two segments", &["theta1", "theta2"], &ks, &ka);
-    /// assert_eq!(m.stiffness.get(0, 0).to_text(&m.symbols), "-qbar + 5");
-    /// ```
-    pub fn from_parts(title: &str, dofs: &[&str], structural: &Matrix<Q>, aerodynamic: &Matrix<Q>) -> Model {
-        let ks = structural.map(|q| MPoly::constant(q.clone()));
-        let ka = aerodynamic.map(|q| MPoly::constant(q.clone()));
-        let k = ks.add(&ka.scale(&MPoly::var(0).neg()));
-        Model {
-            title: title.to_string(),
-            description: None,
-            variable: "qbar".into(),
-            dofs: dofs.iter().map(|s| s.to_string()).collect(),
-            symbols: Symbols::new(vec!["qbar".into()]),
-            parameters: Vec::new(),
-            stiffness: k,
-            parts: Some((ks, ka)),
-            inputs: Vec::new(),
-            outputs: Vec::new(),
-            crossovers: Vec::new(),
-            expected: None,
-            mass: None,
-            reference: None,
-            continuous: None,
-            assumed_modes: None,
-            constraints: Vec::new(),
-            notes: Vec::new(),
-        }
-    }
-
     /// Number of degrees of freedom.
     pub fn size(&self) -> usize {
         self.dofs.len()

@@ -12,8 +12,8 @@
 
 use toml_edit::{Item, Table};
 
-use super::continuous::{err, invalid, number, section};
-use super::file::{ModelError, ModelErrorKind};
+use super::error::{ModelError, ModelErrorKind};
+use super::read::{err, invalid, number, section};
 use crate::domain::{Q, int};
 
 /// Keys of `[reference]`.

@@ -13,12 +13,13 @@
 
 use serde_json::{Map, Value, json};
 
+use super::assemble::ELEMENT_KEYS;
 use super::assumed_modes::ASSUMED_MODES_KEYS;
 use super::continuous::CONTINUOUS_KEYS;
-use super::file::{
-    CROSSOVER_KEYS, ELEMENT_KEYS, EXPECTED_KEYS, EXPECTED_OUTPUT_KEYS, INPUT_KEYS, OUTPUT_KEYS, TOP_KEYS,
-};
+use super::expected::{EXPECTED_KEYS, EXPECTED_OUTPUT_KEYS};
+use super::file::TOP_KEYS;
 use super::flap::FLAP_KEYS;
+use super::io::{CROSSOVER_KEYS, INPUT_KEYS, OUTPUT_KEYS};
 use super::reference::REFERENCE_KEYS;
 
 /// The `$id` of the schema: where the repository publishes it.

@@ -364,8 +364,8 @@ pub fn effectiveness_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Re
 
 /// The root locus: real roots of Δ in `q_range` against the parameter `name`
 /// swept over `p_range` in `steps` steps, each root coloured by its class.
-/// Each sample reloads the model text with `name` bound exactly (as
-/// `--set name=value` does), so classes come from the full analysis.
+/// Each sample is the model with `name` bound exactly ([`Model::with_parameters`],
+/// as `--set name=value` does), so classes come from the full analysis.
 /// `progress(done, total)` is called after each sample.
 pub fn locus_chart(
     source: &str,
@@ -423,14 +423,13 @@ pub fn locus_chart(
         let x = p_range.0 + (p_range.1 - p_range.0) * i as f64 / steps as f64;
         // An exact short decimal near the grid value (the model stays exact).
         let value: Q = f64_to_q((x * 1e6).round() / 1e6).unwrap_or_default();
-        let mut o = options.clone();
-        o.overrides.retain(|(n, _)| *n != name);
-        o.overrides.push((name.clone(), value.clone()));
-        let m = parse_model(source, &o).map_err(|e| PlotError::Sample {
-            name: name.clone(),
-            value: crate::domain::format_rational(&value),
-            error: Box::new(e),
-        })?;
+        let m = base
+            .with_parameters(&[(&name, value.clone())])
+            .map_err(|e| PlotError::Sample {
+                name: name.clone(),
+                value: crate::domain::format_rational(&value),
+                error: Box::new(e),
+            })?;
         let a = analyze(&m, &analysis_options);
         if let Some(r) = &a.roots {
             for c in &r.real {

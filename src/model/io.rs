@@ -1,0 +1,189 @@
+//! Load cases (`[inputs.NAME] rhs`), outputs (`[outputs.NAME] expr`, which
+//! must be linear in the dofs: weights and a rigid part) and crossovers (two
+//! outputs compared on one structure).
+
+use std::collections::HashMap;
+
+use toml_edit::{Item, Table};
+
+use super::error::{ModelError, ModelErrorKind};
+use super::expr::{Binding, Scope, closest};
+use super::fraction::Frac;
+use super::model::{Crossover, Input, Output};
+use super::names::ModelScope;
+use super::read::Reader;
+use crate::poly::{MPoly, Symbols};
+
+/// Keys of an `[inputs.NAME]` table.
+pub(crate) const INPUT_KEYS: &[&str] = &["description", "rhs"];
+/// Keys of an `[outputs.NAME]` table.
+pub(crate) const OUTPUT_KEYS: &[&str] = &["description", "input", "expr"];
+/// Keys of a `[[crossover]]`.
+pub(crate) const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
+
+/// The load cases, each rhs a fraction per dof (cleared with K's rows later).
+pub(crate) fn read_inputs(
+    r: &Reader,
+    top: &Table,
+    n: usize,
+    scope: &dyn Scope,
+) -> Result<Vec<(String, Vec<Frac>)>, ModelError> {
+    let mut inputs = Vec::new();
+    if let Some(item) = top.get("inputs") {
+        let table = r.table(item, "inputs")?;
+        for (name, case) in table.iter() {
+            let entry = format!("inputs.{name}");
+            r.name(name, &entry, table.key(name).and_then(|k| k.span()))?;
+            let case_table = r.table(case, &entry)?;
+            r.check_keys(case_table, INPUT_KEYS, &format!("{entry}."))?;
+            let rhs_item = case_table
+                .get("rhs")
+                .ok_or_else(|| r.err(ModelErrorKind::MissingKey("rhs"), &entry, case.span()))?;
+            let rhs = r.vector(rhs_item, &format!("{entry}.rhs"), n, scope)?;
+            inputs.push((name.to_string(), rhs));
+        }
+    }
+    Ok(inputs)
+}
+
+/// The outputs: `names` is the model's scope (variable, free symbols,
+/// parameters); the dofs become extra variables after `symbols`.
+pub(crate) fn read_outputs(
+    r: &Reader,
+    top: &Table,
+    symbols: &Symbols,
+    names: &HashMap<String, Binding>,
+    dofs: &[String],
+    inputs: &[Input],
+) -> Result<Vec<Output>, ModelError> {
+    let n = dofs.len();
+    let input_names: Vec<String> = inputs.iter().map(|i| i.name.clone()).collect();
+    // Outputs: linear in the dofs, with the dofs as extra variables.
+    let mut outputs = Vec::new();
+    if let Some(item) = top.get("outputs") {
+        let table = r.table(item, "outputs")?;
+        let first_dof_var = symbols.names().len();
+        let mut out_names = names.clone();
+        for (i, d) in dofs.iter().enumerate() {
+            out_names.insert(d.clone(), Binding::Var(first_dof_var + i));
+        }
+        let out_scope = ModelScope { names: &out_names };
+        for (name, spec) in table.iter() {
+            let entry = format!("outputs.{name}");
+            r.name(name, &entry, table.key(name).and_then(|k| k.span()))?;
+            let spec_table = r.table(spec, &entry)?;
+            r.check_keys(spec_table, OUTPUT_KEYS, &format!("{entry}."))?;
+            let input = match spec_table.get("input") {
+                Some(it) => {
+                    let iname = r.string(it, &format!("{entry}.input"))?;
+                    input_names.iter().position(|x| *x == iname).ok_or_else(|| {
+                        r.err(
+                            ModelErrorKind::UnknownReference {
+                                what: "input",
+                                suggestion: closest(&iname, &input_names),
+                                name: iname,
+                            },
+                            format!("{entry}.input"),
+                            it.span(),
+                        )
+                    })?
+                }
+                None if inputs.len() == 1 => 0,
+                None if inputs.is_empty() => {
+                    return Err(r.err(
+                        ModelErrorKind::UnknownReference {
+                            what: "input",
+                            name: "(none)".into(),
+                            suggestion: None,
+                        },
+                        format!("{entry}.input"),
+                        spec.span(),
+                    ));
+                }
+                None => {
+                    return Err(r.err(ModelErrorKind::AmbiguousInput, format!("{entry}.input"), spec.span()));
+                }
+            };
+            let expr_item = spec_table
+                .get("expr")
+                .ok_or_else(|| r.err(ModelErrorKind::MissingKey("expr"), &entry, spec.span()))?;
+            let expr_entry = format!("{entry}.expr");
+            let expr_text = r.string(expr_item, &expr_entry)?;
+            let value = match expr_item {
+                Item::Value(v) => r.scalar(v, &expr_entry, &out_scope)?,
+                _ => unreachable!("checked to be a string"),
+            };
+            let mut weights = vec![MPoly::zero(); n];
+            let mut rigid = MPoly::zero();
+            for (m, c) in value.terms() {
+                let dof_exps: Vec<(usize, u32)> = (0..n)
+                    .map(|i| (i, m.exp(first_dof_var + i)))
+                    .filter(|(_, e)| *e > 0)
+                    .collect();
+                let term = MPoly::term(c.clone(), m.clone());
+                match dof_exps.as_slice() {
+                    [] => rigid = rigid.add(&term),
+                    [(i, 1)] => {
+                        let w = term
+                            .exact_div(&MPoly::var(first_dof_var + i))
+                            .expect("monomial divides");
+                        weights[*i] = weights[*i].add(&w);
+                    }
+                    _ => {
+                        let mut all = symbols.clone();
+                        for d in dofs {
+                            all.intern(d);
+                        }
+                        return Err(r.err(
+                            ModelErrorKind::NonlinearOutput(term.to_text(&all)),
+                            expr_entry,
+                            expr_item.span(),
+                        ));
+                    }
+                }
+            }
+            outputs.push(Output {
+                name: name.to_string(),
+                input,
+                weights,
+                rigid,
+                expr: expr_text,
+            });
+        }
+    }
+    Ok(outputs)
+}
+
+/// The crossovers, naming outputs among `output_names`.
+pub(crate) fn read_crossovers(r: &Reader, top: &Table, output_names: &[String]) -> Result<Vec<Crossover>, ModelError> {
+    let mut crossovers = Vec::new();
+    if let Some(item) = top.get("crossover") {
+        for (c, table) in r.tables(item, "crossover")?.into_iter().enumerate() {
+            let entry = format!("crossover {}", c + 1);
+            r.check_keys(table, CROSSOVER_KEYS, &format!("{entry}: "))?;
+            let outs_item = table
+                .get("outputs")
+                .ok_or_else(|| r.err(ModelErrorKind::MissingKey("outputs"), &entry, item.span()))?;
+            let outs = r.string_list(outs_item, &format!("{entry} outputs"))?;
+            if outs.len() != 2 {
+                return Err(r.err(ModelErrorKind::CrossoverArity(outs.len()), entry, outs_item.span()));
+            }
+            let mut idx = [0usize; 2];
+            for (k, (name, span)) in outs.into_iter().enumerate() {
+                idx[k] = output_names.iter().position(|x| *x == name).ok_or_else(|| {
+                    r.err(
+                        ModelErrorKind::UnknownReference {
+                            what: "output",
+                            suggestion: closest(&name, output_names),
+                            name,
+                        },
+                        format!("{entry} outputs"),
+                        span,
+                    )
+                })?;
+            }
+            crossovers.push(Crossover { outputs: idx });
+        }
+    }
+    Ok(crossovers)
+}
