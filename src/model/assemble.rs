@@ -12,7 +12,7 @@ use super::fraction::{Frac, lcm};
 use super::model::Input;
 use super::read::Reader;
 use crate::matrix::Matrix;
-use crate::poly::{MPoly, Symbols};
+use crate::poly::{MPoly, Monomial, Symbols};
 
 /// The ways of giving a matrix, in the order of [`Sums::given`].
 const MATRIX_KEYS: [&str; 3] = ["stiffness", "structural", "aerodynamic"];
@@ -218,7 +218,7 @@ pub(crate) fn clear_rows(
     let [explicit, structural, aerodynamic] = sums.sums.map(cleared);
     let has_explicit = explicit.is_some();
     let zero = || Matrix::zeros(n, n);
-    let lift = aerodynamic.as_ref().map(|a| a.scale(&MPoly::var(0).neg()));
+    let lift = aerodynamic.as_ref().map(|a| a.map(times_minus_variable));
     let stiffness = [structural.as_ref(), lift.as_ref()]
         .into_iter()
         .flatten()
@@ -237,6 +237,24 @@ pub(crate) fn clear_rows(
         parts,
         inputs,
         notes,
+    }
+}
+
+/// −q̄·p: a one-term entry (the common case) by shifting its monomial, with
+/// none of the rational products of a general multiplication.
+fn times_minus_variable(p: &MPoly) -> MPoly {
+    let mut terms = p.terms();
+    match (terms.next(), terms.next()) {
+        (None, _) => MPoly::zero(),
+        (Some((m, c)), None) => {
+            let mut exps = m.exps().to_vec();
+            match exps.first_mut() {
+                Some(e) => *e += 1,
+                None => exps.push(1),
+            }
+            MPoly::term(-c.clone(), Monomial::new(exps))
+        }
+        _ => p.mul(&MPoly::var(0).neg()),
     }
 }
 
