@@ -108,6 +108,25 @@ fn an_unknown_name_or_a_zero_divisor_is_the_loaders_error() {
 }
 
 #[test]
+fn a_model_with_nothing_to_vary_says_so_as_set_does() {
+    let src = "dofs = [\"x\"]\nstiffness = [[\"2 - qbar\"]]";
+    let e = load(src, &[]).with_parameters(&[("k", int(1))]).unwrap_err();
+    let reparsed = parse_model(
+        src,
+        &LoadOptions {
+            overrides: vec![("k".into(), int(1))],
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(e, reparsed);
+    assert_eq!(
+        e.to_string(),
+        "--set k: `k` is neither a parameter nor a free symbol of the model"
+    );
+}
+
+#[test]
 fn a_model_built_in_code_substitutes_its_free_symbols() {
     let (q, k) = (MPoly::var(0), MPoly::var(1));
     let entry = MPoly::constant(int(2)).sub(&k.mul(&q));

@@ -76,11 +76,14 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
     let mut model = load(&top, src, options)?;
     model.continuous = continuous;
     model.assumed_modes = assumed_modes;
-    model.origin = Origin(Some(Arc::new(Source {
-        src: src.into(),
-        top,
-        options: options.clone(),
-    })));
+    // Only a model with something to vary keeps its document.
+    if !model.parameters.is_empty() || !model.free_symbols().is_empty() {
+        model.origin = Origin(Some(Arc::new(Source {
+            src: src.into(),
+            top,
+            options: options.clone(),
+        })));
+    }
     Ok(model)
 }
 
@@ -90,8 +93,8 @@ impl Model {
     /// file is read again from its parsed document with these bindings
     /// added to those it was read with (the TOML text is not parsed again,
     /// and the result equals re-reading the file with the same `--set`s).
-    /// A model built in code has no parameters; its free symbols are
-    /// substituted exactly.
+    /// A model built in code (or read without parameters or free symbols)
+    /// has no document to re-read; its free symbols are substituted exactly.
     ///
     /// ```
     /// use aeropoly::{domain::int, model::{LoadOptions, parse_model}};
