@@ -1,9 +1,8 @@
 //! The JSON Schema of the model file, for TOML editors (taplo / Even Better
 //! TOML read `#:schema` at the top of a file) and other tools.
 //!
-//! The allowed keys of every section are the loader's own key tables (the
-//! lists its unknown-key check uses: `file.rs`, `continuous.rs`, `flap.rs`,
-//! `reference.rs`), so the schema accepts exactly the keys the loader does.
+//! The allowed keys of every section are the loader's own key tables (those
+//! its unknown-key check uses), so the schema accepts exactly those keys.
 //! This file adds what the schema needs beyond names: each key's type, whether
 //! it is required and one line on its meaning. A test checks that every key of
 //! every table is described here and nothing else is, so adding a key to the
