@@ -1,9 +1,8 @@
 //! The JSON Schema of the model file, for TOML editors (taplo / Even Better
 //! TOML read `#:schema` at the top of a file) and other tools.
 //!
-//! The allowed keys of every section are the loader's own key tables (the
-//! lists its unknown-key check uses: `file.rs`, `continuous.rs`, `flap.rs`,
-//! `reference.rs`), so the schema accepts exactly the keys the loader does.
+//! The allowed keys of every section are the loader's own key tables (those
+//! its unknown-key check uses), so the schema accepts exactly those keys.
 //! This file adds what the schema needs beyond names: each key's type, whether
 //! it is required and one line on its meaning. A test checks that every key of
 //! every table is described here and nothing else is, so adding a key to the
@@ -13,12 +12,13 @@
 
 use serde_json::{Map, Value, json};
 
+use super::assemble::ELEMENT_KEYS;
 use super::assumed_modes::ASSUMED_MODES_KEYS;
 use super::continuous::CONTINUOUS_KEYS;
-use super::file::{
-    CROSSOVER_KEYS, ELEMENT_KEYS, EXPECTED_KEYS, EXPECTED_OUTPUT_KEYS, INPUT_KEYS, OUTPUT_KEYS, TOP_KEYS,
-};
+use super::expected::{EXPECTED_KEYS, EXPECTED_OUTPUT_KEYS};
+use super::file::TOP_KEYS;
 use super::flap::FLAP_KEYS;
+use super::io::{CROSSOVER_KEYS, INPUT_KEYS, OUTPUT_KEYS};
 use super::reference::REFERENCE_KEYS;
 
 /// The `$id` of the schema: where the repository publishes it.
