@@ -3,6 +3,7 @@
 
 pub mod derivation;
 pub mod factor;
+pub mod format;
 pub mod json;
 pub mod latex;
 pub mod markdown;

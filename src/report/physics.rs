@@ -180,7 +180,7 @@ pub fn text(model: &Model, a: &Analysis) -> String {
         };
     }
     if let Some((_, w2)) = &p.omega2_at_zero {
-        let list: Vec<String> = w2.iter().map(super::text::root_text).collect();
+        let list: Vec<String> = w2.iter().map(super::format::root_text).collect();
         let _ = writeln!(
             s,
             "  squared natural frequencies at q̄ = 0: {} (ω(q̄): `aeropoly frequencies`)",

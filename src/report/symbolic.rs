@@ -5,8 +5,8 @@ use std::fmt::Write;
 
 use serde_json::{Map, Value, json};
 
-use super::text::{fmt_f, root_text};
-use super::{coefficient_strings, json_float as float, param, root_json};
+use super::format::{fmt_f, root_text};
+use super::{coefficient_strings, json_float as float, root_json};
 use crate::analysis::{Analysis, CertifiedRoot, ClosedForm, Merged, to_param};
 use crate::model::Model;
 use crate::poly::Symbols;
@@ -191,7 +191,7 @@ pub fn json(model: &Model, a: &Analysis) -> (Value, Value) {
                                                 c.multiplicity = m.multiplicity;
                                                 let mut j = root_json(&c);
                                                 j["polynomial"] =
-                                                    json!(coefficient_strings(&param(&m.polynomial), &psyms));
+                                                    json!(coefficient_strings(&to_param(&m.polynomial), &psyms));
                                                 j
                                             })
                                             .collect(),

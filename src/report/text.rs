@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use super::format::{fmt_f, root_text};
 use super::primitive;
 use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
 use crate::domain::format_rational;
@@ -47,53 +48,6 @@ fn value(r: &CertifiedRoot) -> String {
     match &r.exact {
         Some(x) if !x.is_integer() => format!("{} (= {})", fmt_f(r.value), format_rational(x)),
         _ => fmt_f(r.value),
-    }
-}
-
-/// A float as shown in reports: 10 significant digits, trailing zeros cut.
-pub fn fmt_f(x: f64) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    if !x.is_finite() {
-        return x.to_string();
-    }
-    let mag = x.abs().log10().floor() as i32;
-    if (-4..10).contains(&mag) {
-        let decimals = (9 - mag).max(0) as usize;
-        let s = format!("{x:.decimals$}");
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        };
-        if s == "-0" { "0".into() } else { s }
-    } else {
-        format!("{x:.9e}")
-    }
-}
-
-/// A root as the text report lists it: the value, its exact form when
-/// rational (else the width of its certified rational bracket), and its
-/// multiplicity when above one — `0.1562903753 (±7e-19)` (half the width of
-/// the certified bracket), `0.875 (= 7/8, double)`.
-pub fn root_text(r: &CertifiedRoot) -> String {
-    let mut notes = Vec::new();
-    match &r.exact {
-        Some(x) if !x.is_integer() => notes.push(format!("= {}", format_rational(x))),
-        Some(_) => {}
-        None => notes.push(format!("±{:.0e}", crate::numeric::q_to_f64(&(&r.hi - &r.lo)) / 2.0)),
-    }
-    match r.multiplicity {
-        1 => {}
-        2 => notes.push("double".into()),
-        3 => notes.push("triple".into()),
-        m => notes.push(format!("multiplicity {m}")),
-    }
-    if notes.is_empty() {
-        fmt_f(r.value)
-    } else {
-        format!("{} ({})", fmt_f(r.value), notes.join(", "))
     }
 }
 

@@ -1,0 +1,120 @@
+//! The derivation a careful engineer would write down, as format-neutral
+//! blocks (headings, paragraphs with inline maths, displayed equations,
+//! tables) that [`super::markdown`] and [`super::latex`] render. All maths
+//! is LaTeX (amsmath), which both Markdown viewers (`$…$`, `$$…$$`) and
+//! pdflatex read; only the surrounding structure differs between formats.
+//!
+//! [`build`] puts the sections in the order of the derivation, one builder
+//! each: the model (K_S, K_A or K(q̄)) and the aeroelastic stiffness matrix
+//! (`model`), the determinant (cofactor expansion for n ≤ 3, collected,
+//! primitive, factored over ℚ: `determinant`), the certified roots with
+//! class and the stability index per interval, divergence and its mode
+//! (`roots`), the responses over Δ, each output's effectiveness and
+//! reversal, crossovers (`outputs`), and the check against printed results
+//! and the warnings (`checks`). Numbers and maths are written by
+//! [`super::format`].
+
+mod blocks;
+mod checks;
+mod determinant;
+mod model;
+mod outputs;
+mod roots;
+
+pub use blocks::{Block, Derivation, Inline};
+
+use crate::analysis::Analysis;
+use crate::model::Model;
+use crate::report::format::{WRAP, wrap_line};
+
+/// Builds the derivation of an analysis.
+pub fn build(model: &Model, a: &Analysis) -> Derivation {
+    let cx = blocks::Context::new(model, a);
+    let mut sections = vec![
+        model::model(&cx),
+        model::stiffness(&cx),
+        determinant::characteristic(&cx),
+    ];
+    if let Some(r) = &a.roots {
+        sections.push(roots::roots(&cx, r));
+        sections.push(roots::divergence(&cx, r));
+    }
+    sections.extend([
+        outputs::responses(&cx),
+        outputs::outputs(&cx),
+        outputs::crossovers(&cx),
+        checks::checks(&cx),
+        checks::warnings(&cx),
+    ]);
+    let mut b = sections.concat();
+    for block in &mut b {
+        if let Block::Display(lines) = block {
+            *lines = lines.iter().flat_map(|l| wrap_line(l, WRAP)).collect();
+        }
+    }
+    Derivation {
+        title: model.title.clone(),
+        blocks: b,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::{AnalysisOptions, analyze};
+    use crate::builtin::example;
+    use crate::model::parse_model;
+
+    fn derivation(name: &str) -> Derivation {
+        let model = parse_model(example(name).unwrap().source, &Default::default()).unwrap();
+        build(&model, &analyze(&model, &AnalysisOptions::default()))
+    }
+
+    fn displays(d: &Derivation) -> Vec<String> {
+        d.blocks
+            .iter()
+            .filter_map(|b| match b {
+                Block::Display(l) => Some(l.join("\n")),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn two_segment_expansion_and_factors() {
+        let d = derivation("two_segment");
+        let all = displays(&d).join("\n");
+        assert!(
+            all.contains("\\Delta &= \\left(-\\bar{q} + 5\\right)\\,\\left(-\\bar{q} + 2\\right) - \\left(-2\\right)\\,\\left(-2\\right)"),
+            "{all}"
+        );
+        assert!(all.contains("&= \\bar{q}^{2} - 7 \\bar{q} + 6"), "{all}");
+        assert!(
+            all.contains("&= \\left(\\bar{q} - 1\\right)\\left(\\bar{q} - 6\\right)"),
+            "{all}"
+        );
+        // Divergence mode, exact, with its strain energy 5/8 (largest component +1).
+        assert!(
+            all.contains("x_D &= \\begin{pmatrix} \\frac{1}{2} \\\\ 1 \\end{pmatrix}"),
+            "{all}"
+        );
+    }
+
+    #[test]
+    fn effectiveness_as_printed_in_the_book() {
+        // L_flex/L_rigid = (9q̄² − 27q̄ + 4)/(4Δ).
+        let d = derivation("two_segment_aileron");
+        let all = displays(&d).join("\n");
+        assert!(
+            all.contains("\\frac{9 \\bar{q}^{2} - 27 \\bar{q} + 4}{4\\,\\Delta}"),
+            "{all}"
+        );
+    }
+
+    #[test]
+    fn three_by_three_shows_cofactors() {
+        let d = derivation("three_segment");
+        let all = displays(&d).join("\n");
+        assert!(all.contains("\\begin{vmatrix}"), "{all}");
+    }
+}

@@ -1,0 +1,139 @@
+//! The derivation's "Roots and stability" and "Divergence" sections: the
+//! certified real roots with class and index change, complex roots, the
+//! stability index per interval, and the divergence pressure with its mode.
+
+use super::blocks::{Block, Context, m, t};
+use crate::analysis::RootAnalysis;
+use crate::numeric::q_to_f64;
+use crate::report::format::{eq_root, fmt_f, latex_q, sci_latex, vector_latex};
+
+/// The real roots of Δ as a table, the complex roots, and the stability
+/// index of each interval between roots.
+pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
+    let v = &cx.v;
+    let mut b = vec![Block::Heading(1, "Roots and stability".into())];
+    if r.real.is_empty() {
+        b.push(Block::Para(vec![m("\\Delta"), t(" has no real root.")]));
+    } else {
+        b.push(Block::Para(vec![
+            t("Real roots of "),
+            m("\\Delta"),
+            t(", each certified by an exact rational bracket; the class says what happens to stability as "),
+            m(v.clone()),
+            t(" increases through the root:"),
+        ]));
+        let rows = r
+            .real
+            .iter()
+            .map(|c| {
+                let width = q_to_f64(&(&c.root.hi - &c.root.lo));
+                vec![
+                    vec![m(eq_root(v, &c.root))],
+                    vec![t(c.root.multiplicity.to_string())],
+                    vec![t(c.class.name())],
+                    vec![m(format!("{} \\to {}", c.index_below, c.index_above))],
+                    vec![if c.root.exact.is_some() {
+                        t("exact")
+                    } else {
+                        m(format!("\\text{{width }} {}", sci_latex(width)))
+                    }],
+                ]
+            })
+            .collect();
+        b.push(Block::Table(
+            vec![
+                vec![t("root")],
+                vec![t("multiplicity")],
+                vec![t("class")],
+                vec![t("index below → above")],
+                vec![t("bracket")],
+            ],
+            rows,
+        ));
+    }
+    if !r.complex.is_empty() {
+        let zs: Vec<String> = r
+            .complex
+            .iter()
+            .map(|z| format!("{} \\pm {}\\,i", fmt_f(z.re), fmt_f(z.im)))
+            .collect();
+        b.push(Block::Para(vec![
+            t("Complex roots (one per conjugate pair): "),
+            m(zs.join(",\\quad ")),
+            t("."),
+        ]));
+    }
+    b.push(Block::Para(vec![
+        t("The stability index is the number of negative real eigenvalues of "),
+        m(format!("K(0)^{{-1}}K({v})")),
+        t(" (the inertia of "),
+        m(format!("K({v})")),
+        t(" where K is an energy gradient; 0 = stable). It is counted exactly, not read from the sign of "),
+        m("\\Delta"),
+        t(format!(" ({}).", r.index_method.describe())),
+    ]));
+    let rows = r
+        .intervals
+        .iter()
+        .map(|iv| {
+            let from = iv.from.map_or("-\\infty".to_string(), fmt_f);
+            let to = iv.to.map_or("+\\infty".to_string(), fmt_f);
+            vec![
+                vec![m(format!("{from} < {v} < {to}"))],
+                vec![m(latex_q(&iv.sample))],
+                vec![t(iv.index.to_string())],
+                vec![t(match (iv.undecidable, iv.index) {
+                    (true, _) => "undecidable by statics",
+                    (false, 0) => "stable",
+                    (false, _) => "unstable",
+                })],
+            ]
+        })
+        .collect();
+    b.push(Block::Table(
+        vec![vec![t("interval")], vec![t("sample")], vec![t("index")], vec![t("")]],
+        rows,
+    ));
+    b
+}
+
+/// The divergence pressure (the lowest stability entry at q̄ ≥ 0) with its
+/// mode shape and modal strain energy, or why there is none.
+pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
+    let v = &cx.v;
+    let mut b = vec![Block::Heading(1, "Divergence".into())];
+    match r.divergence() {
+        Ok(c) => {
+            b.push(Block::Para(vec![
+                t("The lowest stability entry at non-negative pressure is the divergence pressure "),
+                m(eq_root(&format!("{v}_D"), &c.root)),
+                t("."),
+            ]));
+            if let Some(mode) = &c.mode {
+                let comps: Vec<String> = match &mode.exact {
+                    Some(e) => e.iter().map(latex_q).collect(),
+                    None => mode.shape.iter().map(|x| fmt_f(*x)).collect(),
+                };
+                let mut line = format!(
+                    "x_D &{} {}",
+                    if mode.exact.is_some() { "=" } else { "\\approx" },
+                    vector_latex(&comps)
+                );
+                if let Some((e, exact)) = &c.strain_energy {
+                    line.push_str(&format!(
+                        ",\\qquad \\tfrac12\\,x_D^{{T}} K_S\\,x_D = {}",
+                        exact.as_ref().map_or(fmt_f(*e), latex_q)
+                    ));
+                }
+                b.push(Block::Para(vec![
+                    t("Mode shape (null vector of "),
+                    m(format!("K({v}_D)")),
+                    t(format!("; components {}):", cx.model.dofs.join(", "))),
+                ]));
+                b.push(Block::Display(vec![line]));
+            }
+        }
+        Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe()))])),
+    }
+    b
+}

@@ -1,0 +1,163 @@
+//! Numbers as every report writes them: floats to ten significant digits,
+//! exact rationals in LaTeX, certified roots (value, exact form or bracket,
+//! multiplicity) in text and LaTeX, and small widths in scientific LaTeX.
+
+use num_traits::Signed;
+
+use crate::analysis::CertifiedRoot;
+use crate::domain::{Q, format_rational};
+use crate::numeric::q_to_f64;
+
+/// A float as shown in reports: 10 significant digits, trailing zeros cut.
+///
+/// ```
+/// use aeropoly::report::format::fmt_f;
+/// assert_eq!(fmt_f(0.38196601125010515), "0.3819660113");
+/// assert_eq!(fmt_f(2.0), "2");
+/// assert_eq!(fmt_f(1.5e-7), "1.500000000e-7");
+/// ```
+pub fn fmt_f(x: f64) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return x.to_string();
+    }
+    let mag = x.abs().log10().floor() as i32;
+    if (-4..10).contains(&mag) {
+        let decimals = (9 - mag).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
+        if s == "-0" { "0".into() } else { s }
+    } else {
+        format!("{x:.9e}")
+    }
+}
+
+/// The word for a root's multiplicity, as the reports say it (nothing for a
+/// simple root): `double`, `triple`, `multiplicity 4`.
+pub fn multiplicity_word(m: usize) -> Option<String> {
+    match m {
+        1 => None,
+        2 => Some("double".into()),
+        3 => Some("triple".into()),
+        m => Some(format!("multiplicity {m}")),
+    }
+}
+
+/// A root as the text report lists it: the value, its exact form when
+/// rational (else the width of its certified rational bracket), and its
+/// multiplicity when above one — `0.1562903753 (±7e-19)` (half the width of
+/// the certified bracket), `0.875 (= 7/8, double)`.
+pub fn root_text(r: &CertifiedRoot) -> String {
+    let mut notes = Vec::new();
+    match &r.exact {
+        Some(x) if !x.is_integer() => notes.push(format!("= {}", format_rational(x))),
+        Some(_) => {}
+        None => notes.push(format!("±{:.0e}", q_to_f64(&(&r.hi - &r.lo)) / 2.0)),
+    }
+    notes.extend(multiplicity_word(r.multiplicity));
+    if notes.is_empty() {
+        fmt_f(r.value)
+    } else {
+        format!("{} ({})", fmt_f(r.value), notes.join(", "))
+    }
+}
+
+/// An exact rational in LaTeX: `-\frac{1}{2}`, `6`.
+///
+/// ```
+/// use aeropoly::{domain::rat, report::format::latex_q};
+/// assert_eq!(latex_q(&rat(-1, 2)), "-\\frac{1}{2}");
+/// assert_eq!(latex_q(&rat(6, 1)), "6");
+/// ```
+pub fn latex_q(q: &Q) -> String {
+    let sign = if q.is_negative() { "-" } else { "" };
+    let a = q.abs();
+    if a.is_integer() {
+        format!("{sign}{}", a.numer())
+    } else {
+        format!("{sign}\\frac{{{}}}{{{}}}", a.numer(), a.denom())
+    }
+}
+
+/// A certified root in LaTeX: the exact value when rational, else ten digits.
+pub fn latex_root(r: &CertifiedRoot) -> String {
+    match &r.exact {
+        Some(x) if x.is_integer() => latex_q(x),
+        Some(x) => format!("{} \\approx {}", latex_q(x), fmt_f(r.value)),
+        None => format!("\\approx {}", fmt_f(r.value)),
+    }
+}
+
+/// `lhs = root`, or `lhs ≈ root` when the root is irrational.
+pub fn eq_root(lhs: &str, r: &CertifiedRoot) -> String {
+    match &r.exact {
+        Some(_) => format!("{lhs} = {}", latex_root(r)),
+        None => format!("{lhs} {}", latex_root(r)),
+    }
+}
+
+/// A positive width in scientific LaTeX to two digits: `4.4\times 10^{-20}`,
+/// `10^{-3}`; zero (or anything not positive and finite) is `0`.
+pub fn sci_latex(x: f64) -> String {
+    if x <= 0.0 || !x.is_finite() {
+        return "0".into();
+    }
+    let e = x.log10().floor() as i32;
+    let mant = x / 10f64.powi(e);
+    if mant.abs() < 1.05 && mant.abs() > 0.95 {
+        format!("10^{{{e}}}")
+    } else {
+        format!("{mant:.1}\\times 10^{{{e}}}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{int, rat};
+
+    fn root(value: f64, lo: Q, hi: Q, exact: Option<Q>, multiplicity: usize) -> CertifiedRoot {
+        CertifiedRoot {
+            value,
+            lo,
+            hi,
+            exact,
+            multiplicity,
+        }
+    }
+
+    #[test]
+    fn floats_to_ten_digits() {
+        assert_eq!(fmt_f(0.0), "0");
+        assert_eq!(fmt_f(-1e-30), "-1.000000000e-30");
+        assert_eq!(fmt_f(1.0 / 3.0), "0.3333333333");
+        assert_eq!(fmt_f(-2.5), "-2.5");
+        assert_eq!(fmt_f(12345678901.0), "1.234567890e10");
+    }
+
+    #[test]
+    fn roots_in_text_and_latex() {
+        let seven_eighths = root(0.875, rat(7, 8), rat(7, 8), Some(rat(7, 8)), 2);
+        assert_eq!(root_text(&seven_eighths), "0.875 (= 7/8, double)");
+        assert_eq!(latex_root(&seven_eighths), "\\frac{7}{8} \\approx 0.875");
+        let irrational = root(2f64.sqrt(), rat(1414, 1000), rat(1415, 1000), None, 1);
+        assert_eq!(root_text(&irrational), "1.414213562 (±5e-4)");
+        assert_eq!(eq_root("x", &irrational), "x \\approx 1.414213562");
+        let one = root(1.0, int(1), int(1), Some(int(1)), 4);
+        assert_eq!(root_text(&one), "1 (multiplicity 4)");
+        assert_eq!(eq_root("x", &one), "x = 1");
+    }
+
+    #[test]
+    fn widths_in_scientific_latex() {
+        assert_eq!(sci_latex(4.4e-20), "4.4\\times 10^{-20}");
+        assert_eq!(sci_latex(1e-3), "10^{-3}");
+        assert_eq!(sci_latex(0.0), "0");
+    }
+}
