@@ -92,8 +92,15 @@ fn markdown_of_the_default_model() {
         s.contains("| $-\\infty < \\bar{q} < 0.3819660113$ | $-1$ | 0 | stable |"),
         "{s}"
     );
-    assert!(s.contains("$\\bar{q}_R \\approx 0.1562903753$"), "{s}");
-    assert!(s.contains("$\\bar{q}_D \\approx 0.3819660113$"), "{s}");
+    // Each root with the bracket that proves it: (3 − √5)/2 = 0.38196601125…
+    assert!(
+        s.contains("$\\bar{q}_R \\approx 0.1562903753 \\in \\left[0.1562903752, 0.1562903753\\right]$"),
+        "{s}"
+    );
+    assert!(
+        s.contains("$\\bar{q}_D \\approx 0.3819660113 \\in \\left[0.3819660112, 0.3819660113\\right]$"),
+        "{s}"
+    );
 }
 
 #[test]

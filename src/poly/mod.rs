@@ -18,6 +18,6 @@ mod sqrt;
 
 pub use dense::UPoly;
 pub use gcd::{content_and_primitive, gcd, normalize, reduce_fraction};
-pub use print::{Symbols, latex_symbol};
+pub use print::{Symbols, latex_rational, latex_symbol};
 pub use sparse::{MPoly, Monomial};
 pub use sqrt::{rational_sqrt, sqrt};

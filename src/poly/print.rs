@@ -70,11 +70,19 @@ fn power(name: &str, e: u32, style: Style) -> String {
     }
 }
 
-fn latex_rational(q: &Q) -> String {
+/// A rational in LaTeX, the sign in front: `-\frac{1}{2}`, `6`.
+///
+/// ```
+/// use aeropoly::{domain::rat, poly::latex_rational};
+/// assert_eq!(latex_rational(&rat(-1, 2)), "-\\frac{1}{2}");
+/// assert_eq!(latex_rational(&rat(6, 1)), "6");
+/// ```
+pub fn latex_rational(q: &Q) -> String {
+    let sign = if q.is_negative() { "-" } else { "" };
     if q.denom().is_one() {
         q.numer().to_string()
     } else {
-        format!("\\frac{{{}}}{{{}}}", q.numer(), q.denom())
+        format!("{sign}\\frac{{{}}}{{{}}}", q.numer().abs(), q.denom())
     }
 }
 

@@ -7,8 +7,8 @@ use num_traits::One;
 use super::blocks::{Block, Context, m, t};
 use crate::algo::factor_over_q;
 use crate::matrix::{Matrix, determinant};
-use crate::poly::{MPoly, Symbols};
-use crate::report::format::{WRAP, factored_latex, latex_q, paren};
+use crate::poly::{MPoly, Symbols, latex_rational};
+use crate::report::format::{WRAP, factored_latex, paren};
 use crate::report::primitive;
 
 /// Δ expanded (by cofactors when small), collected, primitive and factored,
@@ -34,7 +34,7 @@ pub(super) fn characteristic(cx: &Context) -> Vec<Block> {
         let c = if (-content.clone()).is_one() {
             "-".to_string()
         } else {
-            format!("{}\\,", latex_q(&content))
+            format!("{}\\,", latex_rational(&content))
         };
         lines.push(format!("&= {c}{}", paren(&prim_tex)));
     }

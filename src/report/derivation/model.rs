@@ -2,8 +2,8 @@
 //! symbols, K_S and K_A) and the aeroelastic stiffness matrix K(q̄).
 
 use super::blocks::{Block, Context, MAX_PRINTED, m, t};
-use crate::poly::latex_symbol;
-use crate::report::format::{latex_q, matrix_latex};
+use crate::poly::{latex_rational, latex_symbol};
+use crate::report::format::matrix_latex;
 
 /// "The model": description, dofs and variable, bound parameters, free
 /// symbols, and K_S, K_A when the model gives them.
@@ -28,7 +28,7 @@ pub(super) fn model(cx: &Context) -> Vec<Block> {
         let ps: Vec<String> = model
             .parameters
             .iter()
-            .map(|(k, q)| format!("{} = {}", latex_symbol(k), latex_q(q)))
+            .map(|(k, q)| format!("{} = {}", latex_symbol(k), latex_rational(q)))
             .collect();
         b.push(Block::Para(vec![
             t("Parameters (bound exactly): "),

@@ -7,7 +7,7 @@ use num_traits::One;
 use super::blocks::{Block, Context, Inline, MAX_PRINTED, m, t};
 use crate::analysis::{CertifiedRoot, ParamPoly};
 use crate::domain::Q;
-use crate::report::format::{WRAP, eq_root, latex_root, over_delta, paren};
+use crate::report::format::{WRAP, latex_certified, over_delta, paren};
 
 /// One section per input: each dof's response over Δ (for large models a
 /// note that the JSON report has them, since they would fill pages).
@@ -79,7 +79,7 @@ pub(super) fn outputs(cx: &Context) -> Vec<Block> {
             b.push(Block::Para(match &o.reversal {
                 Some(r) => vec![
                     t("Reversal (lowest positive root of N): "),
-                    m(eq_root(&format!("{v}_R"), r)),
+                    m(latex_certified(Some(&format!("{v}_R")), r, rs)),
                     t("."),
                 ],
                 None => vec![t("No reversal: N has no positive root.")],
@@ -110,8 +110,9 @@ pub(super) fn crossovers(cx: &Context) -> Vec<Block> {
     b
 }
 
-/// A list of roots as separate inline maths joined by text commas, so a
-/// long list can break between roots; ends with a full stop.
+/// All the real roots of a polynomial as separate inline maths (each with
+/// its bracket and multiplicity) joined by text commas, so a long list can
+/// break between roots; ends with a full stop.
 fn roots_inline(rs: &[CertifiedRoot]) -> Vec<Inline> {
     if rs.is_empty() {
         return vec![t("none.")];
@@ -121,7 +122,7 @@ fn roots_inline(rs: &[CertifiedRoot]) -> Vec<Inline> {
         if i > 0 {
             out.push(t(", "));
         }
-        out.push(m(latex_root(r)));
+        out.push(m(latex_certified(None, r, rs)));
     }
     out.push(t("."));
     out

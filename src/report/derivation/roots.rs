@@ -3,9 +3,10 @@
 //! stability index per interval, and the divergence pressure with its mode.
 
 use super::blocks::{Block, Context, m, t};
-use crate::analysis::RootAnalysis;
+use crate::analysis::{CertifiedRoot, RootAnalysis};
 use crate::numeric::q_to_f64;
-use crate::report::format::{eq_root, fmt_f, latex_q, sci_latex, vector_latex};
+use crate::poly::latex_rational;
+use crate::report::format::{eq_root, fmt_f, latex_bracket, latex_certified, sci_latex, vector_latex};
 
 /// The real roots of Δ as a table, the complex roots, and the stability
 /// index of each interval between roots.
@@ -18,25 +19,30 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         b.push(Block::Para(vec![
             t("Real roots of "),
             m("\\Delta"),
-            t(", each certified by an exact rational bracket; the class says what happens to stability as "),
+            t(", each certified by an exact rational bracket (rounded outward here to short decimals that still hold \
+               this root and no other, so the square-free part of "),
+            m("\\Delta"),
+            t(" has opposite signs at their ends; --format json gives the exact ends); the class says what happens to \
+               stability as "),
             m(v.clone()),
             t(" increases through the root:"),
         ]));
+        let all = real_roots(r);
         let rows = r
             .real
             .iter()
             .map(|c| {
                 let width = q_to_f64(&(&c.root.hi - &c.root.lo));
+                let bracket = latex_bracket(&c.root, &all);
                 vec![
                     vec![m(eq_root(v, &c.root))],
                     vec![t(c.root.multiplicity.to_string())],
                     vec![t(c.class.name())],
                     vec![m(format!("{} \\to {}", c.index_below, c.index_above))],
-                    vec![if c.root.exact.is_some() {
-                        t("exact")
-                    } else {
-                        m(format!("\\text{{width }} {}", sci_latex(width)))
-                    }],
+                    match bracket {
+                        None => vec![t("exact")],
+                        Some(b) => vec![m(b), t(", width "), m(sci_latex(width))],
+                    },
                 ]
             })
             .collect();
@@ -80,7 +86,7 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
             let to = iv.to.map_or("+\\infty".to_string(), fmt_f);
             vec![
                 vec![m(format!("{from} < {v} < {to}"))],
-                vec![m(latex_q(&iv.sample))],
+                vec![m(latex_rational(&iv.sample))],
                 vec![t(iv.index.to_string())],
                 vec![t(match (iv.undecidable, iv.index) {
                     (true, _) => "undecidable by statics",
@@ -106,12 +112,12 @@ pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         Ok(c) => {
             b.push(Block::Para(vec![
                 t("The lowest stability entry at non-negative pressure is the divergence pressure "),
-                m(eq_root(&format!("{v}_D"), &c.root)),
+                m(latex_certified(Some(&format!("{v}_D")), &c.root, &real_roots(r))),
                 t("."),
             ]));
             if let Some(mode) = &c.mode {
                 let comps: Vec<String> = match &mode.exact {
-                    Some(e) => e.iter().map(latex_q).collect(),
+                    Some(e) => e.iter().map(latex_rational).collect(),
                     None => mode.shape.iter().map(|x| fmt_f(*x)).collect(),
                 };
                 let mut line = format!(
@@ -122,7 +128,7 @@ pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
                 if let Some((e, exact)) = &c.strain_energy {
                     line.push_str(&format!(
                         ",\\qquad \\tfrac12\\,x_D^{{T}} K_S\\,x_D = {}",
-                        exact.as_ref().map_or(fmt_f(*e), latex_q)
+                        exact.as_ref().map_or(fmt_f(*e), latex_rational)
                     ));
                 }
                 b.push(Block::Para(vec![
@@ -136,4 +142,9 @@ pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe()))])),
     }
     b
+}
+
+/// The certified real roots of Δ, every one (the context of each bracket).
+fn real_roots(r: &RootAnalysis) -> Vec<CertifiedRoot> {
+    r.real.iter().map(|c| c.root.clone()).collect()
 }

@@ -5,11 +5,10 @@
 
 use num_traits::{One, Zero};
 
-use super::number::latex_q;
 use crate::algo::Factored;
 use crate::analysis::ParamPoly;
 use crate::matrix::Matrix;
-use crate::poly::{MPoly, Symbols};
+use crate::poly::{MPoly, Symbols, latex_rational};
 
 /// A factor in parentheses when it is a sum or starts with a sign
 /// (`3 K` and `\\frac{1}{2} \\bar{q}` stay bare).
@@ -57,7 +56,7 @@ pub fn factored_latex(f: &Factored, var: &str) -> String {
     } else if (-f.content.clone()).is_one() {
         "-".into()
     } else {
-        format!("{} ", latex_q(&f.content))
+        format!("{} ", latex_rational(&f.content))
     };
     for (g, mult) in &f.factors {
         let body = g.to_latex(var);

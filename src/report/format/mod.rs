@@ -1,14 +1,18 @@
-//! How every report writes numbers and maths, in one place: floats,
-//! rationals and certified roots ([`fmt_f`],
-//! [`root_text`], [`latex_q`], [`latex_root`]) and LaTeX maths (matrices,
-//! factor products, fractions over Δ, line breaking). The text, JSON,
-//! Markdown and LaTeX renderers call these instead of formatting their own.
+//! How every report writes numbers and maths, in one place: floats and
+//! certified roots ([`fmt_f`], [`root_text`], [`latex_root`]), the brackets
+//! that prove roots, shortened for reading ([`reading_bracket`],
+//! [`latex_certified`]), and LaTeX maths (matrices, factor products,
+//! fractions over Δ, line breaking). The text, JSON, Markdown and LaTeX
+//! renderers call these instead of formatting their own.
 //!
-//! Polynomials print in [`crate::poly`] (`to_text` re-parses, `to_latex`);
-//! this module builds on them.
+//! Polynomials and rationals print in [`crate::poly`] (`to_text` re-parses,
+//! `to_latex`, [`latex_rational`](crate::poly::latex_rational)); this module
+//! builds on them.
 
+mod bracket;
 mod math;
 mod number;
 
+pub use bracket::{latex_bracket, latex_certified, latex_decimal, reading_bracket};
 pub use math::{WRAP, factored_latex, matrix_latex, over_delta, paren, vector_latex, wrap_line};
-pub use number::{eq_root, fmt_f, latex_q, latex_root, multiplicity_word, root_text, sci_latex};
+pub use number::{eq_root, fmt_f, latex_root, multiplicity_word, root_text, sci_latex};

@@ -2,11 +2,10 @@
 //! exact rationals in LaTeX, certified roots (value, exact form or bracket,
 //! multiplicity) in text and LaTeX, and small widths in scientific LaTeX.
 
-use num_traits::Signed;
-
 use crate::analysis::CertifiedRoot;
-use crate::domain::{Q, format_rational};
+use crate::domain::format_rational;
 use crate::numeric::q_to_f64;
+use crate::poly::latex_rational;
 
 /// A float as shown in reports: 10 significant digits, trailing zeros cut.
 ///
@@ -68,28 +67,11 @@ pub fn root_text(r: &CertifiedRoot) -> String {
     }
 }
 
-/// An exact rational in LaTeX: `-\frac{1}{2}`, `6`.
-///
-/// ```
-/// use aeropoly::{domain::rat, report::format::latex_q};
-/// assert_eq!(latex_q(&rat(-1, 2)), "-\\frac{1}{2}");
-/// assert_eq!(latex_q(&rat(6, 1)), "6");
-/// ```
-pub fn latex_q(q: &Q) -> String {
-    let sign = if q.is_negative() { "-" } else { "" };
-    let a = q.abs();
-    if a.is_integer() {
-        format!("{sign}{}", a.numer())
-    } else {
-        format!("{sign}\\frac{{{}}}{{{}}}", a.numer(), a.denom())
-    }
-}
-
 /// A certified root in LaTeX: the exact value when rational, else ten digits.
 pub fn latex_root(r: &CertifiedRoot) -> String {
     match &r.exact {
-        Some(x) if x.is_integer() => latex_q(x),
-        Some(x) => format!("{} \\approx {}", latex_q(x), fmt_f(r.value)),
+        Some(x) if x.is_integer() => latex_rational(x),
+        Some(x) => format!("{} \\approx {}", latex_rational(x), fmt_f(r.value)),
         None => format!("\\approx {}", fmt_f(r.value)),
     }
 }
@@ -120,7 +102,7 @@ pub fn sci_latex(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::domain::{int, rat};
+    use crate::domain::{Q, int, rat};
 
     fn root(value: f64, lo: Q, hi: Q, exact: Option<Q>, multiplicity: usize) -> CertifiedRoot {
         CertifiedRoot {
