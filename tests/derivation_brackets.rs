@@ -98,7 +98,10 @@ fn check_roots(doc: &str, what: &str, p: &UPoly<Q>, roots: &[CertifiedRoot], pri
                 3 => "triple".to_string(),
                 m => format!("multiplicity {m}"),
             };
-            assert!(doc.contains(&word) || doc.contains(&format!("| {} |", r.multiplicity)), "{what}: multiplicity of {r:?}");
+            assert!(
+                doc.contains(&word) || doc.contains(&format!("| {} |", r.multiplicity)),
+                "{what}: multiplicity of {r:?}"
+            );
         }
         if let Some(x) = &r.exact {
             assert!(doc.contains(&latex_rational(x)), "{what}: exact root {x} not printed");
@@ -108,7 +111,11 @@ fn check_roots(doc: &str, what: &str, p: &UPoly<Q>, roots: &[CertifiedRoot], pri
             .iter()
             .find(|(_, a, b)| *a <= r.lo && r.hi <= *b)
             .unwrap_or_else(|| panic!("{what}: no printed bracket holds the root {r:?}"));
-        assert!((value - r.value).abs() <= 1e-9 * r.value.abs().max(1.0), "{what}: {value} vs {}", r.value);
+        assert!(
+            (value - r.value).abs() <= 1e-9 * r.value.abs().max(1.0),
+            "{what}: {value} vs {}",
+            r.value
+        );
         assert_eq!(sign(&sf, a) * sign(&sf, b), -1, "{what}: signs at [{a}, {b}]");
         for o in roots.iter().filter(|o| *o != r) {
             let beside = match &o.exact {
@@ -152,9 +159,16 @@ fn listed(a: &Analysis) -> (Vec<(String, UPoly<Q>, Vec<CertifiedRoot>)>, usize) 
 fn check_model(name: &str, model: &Model) -> usize {
     let a = analyze(model, &AnalysisOptions::default());
     let (lists, count) = listed(&a);
-    for (format, doc) in [("markdown", markdown::report(model, &a)), ("latex", latex::report(model, &a, false))] {
+    for (format, doc) in [
+        ("markdown", markdown::report(model, &a)),
+        ("latex", latex::report(model, &a, false)),
+    ] {
         let printed = printed_brackets(&doc);
-        assert_eq!(printed.len(), count, "{name} ({format}): one printed bracket per listed irrational root");
+        assert_eq!(
+            printed.len(),
+            count,
+            "{name} ({format}): one printed bracket per listed irrational root"
+        );
         for (what, p, roots) in &lists {
             check_roots(&doc, &format!("{name} ({format}), {what}"), p, roots, &printed);
         }

@@ -89,6 +89,44 @@ fn greek(c: char) -> Option<&'static str> {
     TABLE.iter().find(|(g, _)| *g == c).map(|(_, n)| *n)
 }
 
+/// About how many characters wide maths prints: a command is one symbol,
+/// and delimiters sizing, font and spacing commands, braces, scripts' marks
+/// and spaces print nothing of their own.
+fn printed_width(math: &str) -> usize {
+    const SILENT: &[&str] = &[
+        "left",
+        "right",
+        "text",
+        "mathrm",
+        "frac",
+        "tfrac",
+        "bar",
+        "operatorname",
+        "quad",
+        "qquad",
+    ];
+    let mut width = 0;
+    let mut chars = math.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' => {
+                let mut name = String::new();
+                while let Some(d) = chars.next_if(char::is_ascii_alphabetic) {
+                    name.push(d);
+                }
+                if name.is_empty() {
+                    chars.next(); // `\,`, `\;`, `\\`: spacing or a line break
+                } else if !SILENT.contains(&name.as_str()) {
+                    width += 1;
+                }
+            }
+            '{' | '}' | '^' | '_' | '&' | ' ' => {}
+            _ => width += 1,
+        }
+    }
+    width
+}
+
 fn inline(parts: &[Inline]) -> String {
     parts
         .iter()
@@ -107,8 +145,10 @@ pub fn render(d: &Derivation, fragment: bool) -> String {
             "\\documentclass[11pt]{article}\n\\usepackage[utf8]{inputenc}\n\\usepackage{amsmath}\n\\usepackage[margin=2cm]{geometry}\n\\setcounter{MaxMatrixCols}{20}\n\
              \\allowdisplaybreaks\n\\setlength{\\parindent}{0pt}\n\\setlength{\\parskip}{0.8ex}\n",
         );
+        // Ragged right: a list of roots with their brackets has few break points and,
+        // justified, would run into the margin.
         o.push_str(&format!(
-            "\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\n",
+            "\\title{{{}}}\n\\date{{}}\n\\begin{{document}}\n\\maketitle\n\\raggedright\n\n",
             escape(&d.title)
         ));
     } else {
@@ -139,7 +179,8 @@ pub fn render(d: &Derivation, fragment: bool) -> String {
                 let plain = |c: &[Inline]| -> usize {
                     c.iter()
                         .map(|p| match p {
-                            Inline::Text(s) | Inline::Math(s) => s.chars().count(),
+                            Inline::Text(s) => s.chars().count(),
+                            Inline::Math(s) => printed_width(s),
                         })
                         .sum()
                 };
@@ -186,6 +227,12 @@ pub fn report(model: &Model, a: &Analysis, fragment: bool) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn maths_width_counts_printed_symbols() {
+        assert_eq!(printed_width("\\bar{q} \\approx 0.5"), 5);
+        assert_eq!(printed_width("\\left[1.5, 2\\right]\\;(\\text{double})"), 7 + 8);
+    }
 
     #[test]
     fn escapes_text() {

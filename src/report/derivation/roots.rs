@@ -25,7 +25,7 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
             t(" has opposite signs at their ends; --format json gives the exact ends); the class says what happens to \
                stability as "),
             m(v.clone()),
-            t(" increases through the root:"),
+            t(" increases through the root, and the index how it changes there (below → above):"),
         ]));
         let all = real_roots(r);
         let rows = r
@@ -49,9 +49,9 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         b.push(Block::Table(
             vec![
                 vec![t("root")],
-                vec![t("multiplicity")],
+                vec![t("mult.")],
                 vec![t("class")],
-                vec![t("index below → above")],
+                vec![t("index")],
                 vec![t("bracket")],
             ],
             rows,

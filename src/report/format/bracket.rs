@@ -175,14 +175,20 @@ mod tests {
         assert_eq!(latex_decimal(&int(12)), "12");
         assert_eq!(latex_decimal(&rat(1, 3)), "\\frac{1}{3}");
         let tiny = pow10(-200) + Q::one();
-        assert_eq!(latex_decimal(&tiny), format!("\\frac{{{}}}{{{}}}", tiny.numer(), tiny.denom()));
+        assert_eq!(
+            latex_decimal(&tiny),
+            format!("\\frac{{{}}}{{{}}}", tiny.numer(), tiny.denom())
+        );
     }
 
     #[test]
     fn brackets_widen_to_ten_digits_around_the_root() {
         let (r, _) = sqrt2_and_neighbour();
         let (lo, hi) = reading_bracket(&r, std::slice::from_ref(&r));
-        assert_eq!((lo.clone(), hi.clone()), (rat(1414213562, 1_000_000_000), rat(1414213563, 1_000_000_000)));
+        assert_eq!(
+            (lo.clone(), hi.clone()),
+            (rat(1414213562, 1_000_000_000), rat(1414213563, 1_000_000_000))
+        );
         assert!(lo <= r.lo && r.hi <= hi);
         assert_eq!(
             latex_certified(Some("x"), &r, &[r.clone()]),
@@ -215,7 +221,10 @@ mod tests {
     #[test]
     fn multiplicity_and_exact_roots() {
         let mut double = root(-0.5, rat(-3, 5), rat(-2, 5), 2);
-        assert_eq!(latex_certified(None, &double, &[]), "\\approx -0.5 \\in \\left[-0.6, -0.4\\right]\\;(\\text{double})");
+        assert_eq!(
+            latex_certified(None, &double, &[]),
+            "\\approx -0.5 \\in \\left[-0.6, -0.4\\right]\\;(\\text{double})"
+        );
         double.exact = Some(rat(-1, 2));
         assert_eq!(latex_bracket(&double, &[]), None);
         assert_eq!(
