@@ -127,9 +127,12 @@ fn check_roots(doc: &str, what: &str, p: &UPoly<Q>, roots: &[CertifiedRoot], pri
     }
 }
 
+/// A polynomial the derivation lists the real roots of: what it is, itself, its roots.
+type RootList = (String, UPoly<Q>, Vec<CertifiedRoot>);
+
 /// The roots the derivation lists, by polynomial, and the number of
 /// irrational ones among its listed roots (divergence and reversals too).
-fn listed(a: &Analysis) -> (Vec<(String, UPoly<Q>, Vec<CertifiedRoot>)>, usize) {
+fn listed(a: &Analysis) -> (Vec<RootList>, usize) {
     let irrational = |rs: &[CertifiedRoot]| rs.iter().filter(|r| r.exact.is_none()).count();
     let mut lists = Vec::new();
     let mut count = 0;

@@ -191,7 +191,7 @@ mod tests {
         );
         assert!(lo <= r.lo && r.hi <= hi);
         assert_eq!(
-            latex_certified(Some("x"), &r, &[r.clone()]),
+            latex_certified(Some("x"), &r, std::slice::from_ref(&r)),
             "x \\approx 1.414213562 \\in \\left[1.414213562, 1.414213563\\right]"
         );
     }
