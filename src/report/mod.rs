@@ -2,6 +2,7 @@
 //! Reports build strings; only the CLI writes them anywhere.
 
 pub mod derivation;
+pub mod format;
 pub mod json;
 pub mod latex;
 pub mod markdown;
