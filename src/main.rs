@@ -65,8 +65,9 @@ enum Command {
     Completions(cli::generate::CompletionsArgs),
     /// Print the man page (roff): `aeropoly man > aeropoly.1`.
     Man,
-    /// Print the JSON Schema of the model file format (for TOML editors; docs/model.schema.json).
-    Schema,
+    /// Print the JSON Schema of the model file format (for TOML editors; docs/model.schema.json),
+    /// or with `--report [SUBCOMMAND]` of a JSON report (docs/report.schema.json for `analyze`).
+    Schema(cli::generate::SchemaArgs),
 }
 
 /// The report and the exit status of a successful run (3: models differ).
@@ -92,7 +93,7 @@ fn run(cli: Cli) -> Result<(String, u8), InputError> {
         Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Completions(args)) => cli::generate::completions(Cli::command(), args),
         Some(Command::Man) => cli::generate::man(Cli::command()),
-        Some(Command::Schema) => cli::generate::schema(),
+        Some(Command::Schema(args)) => cli::generate::schema(args),
         Some(Command::Examples) => {
             let width = EXAMPLES.iter().map(|e| e.name.len()).max().unwrap_or(0);
             Ok(EXAMPLES

@@ -111,14 +111,6 @@ fn report_of(args: AnalyzeArgs) -> Result<String, InputError> {
         Format::Text => report::text::report(&model, &analysis) + &report::physics::text(&model, &analysis),
         Format::Markdown => report::markdown::report(&model, &analysis),
         Format::Latex => report::latex::report(&model, &analysis, args.fragment),
-        Format::Json => {
-            let mut value = report::json::report(&model, &analysis);
-            if let (Some(obj), Some(p)) = (value.as_object_mut(), report::physics::json(&model, &analysis)) {
-                obj.insert("physics".into(), p);
-            }
-            let mut s = serde_json::to_string_pretty(&value).expect("a JSON value always serialises");
-            s.push('\n');
-            s
-        }
+        Format::Json => report::json::to_string(&model, &analysis),
     })
 }

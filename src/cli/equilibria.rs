@@ -1,17 +1,19 @@
 //! `aeropoly equilibria`: equilibria of the cubic one-dof law
 //! P̄ = (1 − q̄)θ + (κ + σq̄)θ³ with their stability, the bifurcation, the
-//! tangent-stiffness zeros and fold loads with the stability of each branch,
-//! and (`--plot FILE`) the equilibrium curves P̄(θ) as SVG.
+//! tangent-stiffness zeros and fold loads with the stability of each branch
+//! (the report is `aeropoly::report::physics::equilibria`), and
+//! (`--plot FILE`) the equilibrium curves P̄(θ) as SVG.
 
 use std::fmt::Write;
 
-use serde_json::json;
-
 use super::InputError;
-use super::model_args::{PhysFormat, json_string, num};
+use super::guard::Timeout;
+use super::model_args::PhysFormat;
 use aeropoly::domain::{Q, format_rational, int, parse_rational};
 use aeropoly::numeric::q_to_f64;
-use aeropoly::physics::nonlinear::{CubicLaw, Folds, Stability, equilibria, folds, load_at, post_buckled_branch};
+use aeropoly::physics::nonlinear::{CubicLaw, Stability, folds, load_at};
+use aeropoly::report::json::pretty;
+use aeropoly::report::physics::equilibria::EquilibriaReport;
 use aeropoly::plot::svg::{Chart, Markers, Series, Shape, Stroke};
 
 /// Arguments of `equilibria`.
@@ -41,32 +43,23 @@ pub struct EquilibriaArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = PhysFormat::Text)]
     format: PhysFormat,
-}
-
-fn name(s: Stability) -> &'static str {
-    match s {
-        Stability::Stable => "stable",
-        Stability::Unstable => "unstable",
-        Stability::Neutral => "neutral",
-    }
+    /// Time limit.
+    #[command(flatten)]
+    timeout: Timeout,
 }
 
 /// Runs `equilibria`.
 pub fn run(args: EquilibriaArgs) -> Result<String, InputError> {
+    let timeout = args.timeout.clone();
+    timeout.run(move || equilibria_report(args))
+}
+
+fn equilibria_report(args: EquilibriaArgs) -> Result<String, InputError> {
     let law = CubicLaw {
         kappa: args.kappa.clone(),
         sigma: args.sigma.clone(),
     };
-    let poly = law.polynomial(&args.qbar, &args.load);
-    if poly.degree().is_none_or(|d| d == 0) {
-        return Err(InputError(
-            "the law degenerates to a constant at this q̄: no isolated equilibria".into(),
-        ));
-    }
-    let eq = equilibria(&law, &args.qbar, &args.load);
-    let qf = q_to_f64(&args.qbar);
-    let branch = post_buckled_branch(&law, qf);
-    let fold = folds(&law, &args.qbar);
+    let report = EquilibriaReport::new(&law, &args.qbar, &args.load)?;
     if let Some(path) = &args.plot {
         if !(args.theta_max.is_finite() && args.theta_max > 0.0 && args.theta_max <= 100.0) {
             return Err(InputError("--theta-max must be in (0, 100]".into()));
@@ -85,111 +78,16 @@ pub fn run(args: EquilibriaArgs) -> Result<String, InputError> {
         let svg = chart(&law, &values, args.theta_max).to_svg();
         std::fs::write(path, svg).map_err(|e| InputError(format!("{}: cannot write the plot: {e}", path.display())))?;
     }
-    let bracket = |r: &aeropoly::algo::RealRoot| [format_rational(&r.lo), format_rational(&r.hi)];
-    let mid = |r: &aeropoly::algo::RealRoot| q_to_f64(&r.midpoint());
     Ok(match args.format {
-        PhysFormat::Json => json_string(&json!({
-            "law": format!("({})*theta + ({})*theta^3 = P", format_rational(&(int(1) - &args.qbar)), format_rational(&(&args.kappa + &args.sigma * &args.qbar))),
-            "equilibria": eq.iter().map(|e| json!({
-                "theta": num(e.value),
-                "lo": format_rational(&e.theta.lo), "hi": format_rational(&e.theta.hi),
-                "dP_dtheta": num(e.tangent_stiffness),
-                "stability": name(e.stability),
-            })).collect::<Vec<_>>(),
-            "bifurcation_qbar": 1,
-            "unloaded_branch": branch.map(num),
-            "tangent_stiffness": fold.tangent.to_text("theta"),
-            "tangent_zeros": fold.tangent_zeros.iter().map(|r| json!({"theta": num(mid(r)), "bracket": bracket(r)})).collect::<Vec<_>>(),
-            "fold_polynomial": fold.fold_polynomial.to_text("P"),
-            "fold_loads": fold.fold_loads.iter().map(|r| json!({"load": num(mid(r)), "bracket": bracket(r)})).collect::<Vec<_>>(),
-            "branches": fold.branches.iter().map(|b| json!({
-                "theta_from": b.from.as_ref().map(|r| num(mid(r))),
-                "theta_to": b.to.as_ref().map(|r| num(mid(r))),
-                "stability": name(b.stability),
-            })).collect::<Vec<_>>(),
-        })),
+        PhysFormat::Json => pretty(&report),
         PhysFormat::Text => {
-            let mut s = format!(
-                "P̄ = (1 − q̄)θ + (κ + σq̄)θ³ with κ = {}, σ = {}; q̄ = {}, P̄ = {}\n",
-                format_rational(&args.kappa),
-                format_rational(&args.sigma),
-                format_rational(&args.qbar),
-                format_rational(&args.load)
-            );
-            let _ = writeln!(s, "f(θ) = {} = 0\n", poly.to_text("theta"));
-            let _ = writeln!(s, "{:>14}  {:>14}  stability (sign of dP̄/dθ, certified)", "θ", "dP̄/dθ");
-            for e in &eq {
-                let _ = writeln!(
-                    s,
-                    "{:>14.8}  {:>14.6}  {}",
-                    e.value,
-                    e.tangent_stiffness,
-                    name(e.stability)
-                );
-            }
-            let _ = writeln!(
-                s,
-                "\nBifurcation at q̄ = 1 (pitchfork of the unloaded law): θ = 0 is stable below, unstable above{}.",
-                match branch {
-                    Some(t) => format!("; here the unloaded branches are θ = ±{t:.6}"),
-                    None => String::new(),
-                }
-            );
-            fold_text(&mut s, &fold);
+            let mut s = report.text(&law, &args.qbar, &args.load);
             if let Some(p) = &args.plot {
                 let _ = writeln!(s, "\nEquilibrium curves P̄(θ) written to {}", p.display());
             }
             s
         }
     })
-}
-
-fn fold_text(s: &mut String, fold: &Folds) {
-    let mid = |r: &aeropoly::algo::RealRoot| q_to_f64(&r.midpoint());
-    let _ = writeln!(s, "\nTangent stiffness dP̄/dθ = {}", fold.tangent.to_text("theta"));
-    if fold.tangent_zeros.is_empty() {
-        let _ = writeln!(s, "  never zero: one equilibrium for every load, no folds");
-    }
-    for r in &fold.tangent_zeros {
-        let _ = writeln!(
-            s,
-            "  zero at θ = {:.10}  (certified in [{}, {}])",
-            mid(r),
-            format_rational(&r.lo),
-            format_rational(&r.hi)
-        );
-    }
-    if !fold.fold_loads.is_empty() {
-        let _ = writeln!(
-            s,
-            "Fold loads (two equilibria merge and vanish): roots of {} = 0",
-            fold.fold_polynomial.to_text("P")
-        );
-        for r in &fold.fold_loads {
-            let _ = writeln!(
-                s,
-                "  P̄ = {:.10}  (certified in [{}, {}])",
-                mid(r),
-                format_rational(&r.lo),
-                format_rational(&r.hi)
-            );
-        }
-    }
-    let _ = writeln!(s, "Branches of P̄(θ):");
-    for b in &fold.branches {
-        let end = |r: &Option<aeropoly::algo::RealRoot>, inf: &str| {
-            r.as_ref()
-                .map(|r| format!("{:.6}", mid(r)))
-                .unwrap_or_else(|| inf.to_string())
-        };
-        let _ = writeln!(
-            s,
-            "  θ in ({}, {}): {}",
-            end(&b.from, "−∞"),
-            end(&b.to, "+∞"),
-            name(b.stability)
-        );
-    }
 }
 
 /// The equilibrium curves P̄(θ) for each q̄: stable pieces solid, unstable

@@ -1,7 +1,8 @@
 //! `aeropoly completions SHELL`, `aeropoly man` and `aeropoly schema`: files
 //! generated from the definitions themselves, so they cannot drift — the
 //! shell completions and the man page from the clap command, the model-file
-//! JSON Schema from the loader's key tables (`aeropoly::model::schema`).
+//! JSON Schema from the loader's key tables (`aeropoly::model::schema`), the
+//! report schemas from the report types (`aeropoly::report::schema`).
 
 use std::io::Write;
 
@@ -49,10 +50,28 @@ pub fn man(mut cmd: Command) -> Result<String, InputError> {
     String::from_utf8(out).map_err(|e| InputError(format!("man page is not UTF-8: {e}")))
 }
 
-/// The model-file JSON Schema, pretty-printed with a final newline.
-pub fn schema() -> Result<String, InputError> {
-    let mut s =
-        serde_json::to_string_pretty(&aeropoly::model::schema::model_schema()).expect("a JSON value always serialises");
-    s.push('\n');
-    Ok(s)
+/// Arguments of `schema`.
+#[derive(clap::Args)]
+pub struct SchemaArgs {
+    /// Print the JSON Schema of a subcommand's JSON report instead of the model
+    /// file's: `analyze` (docs/report.schema.json), `matchpoint`, `continuous`,
+    /// `frequencies`, `assumed-modes`, `equilibria`, `flap`, `flap-design`,
+    /// `atmosphere` or `sweep`.
+    #[arg(long, value_name = "SUBCOMMAND", num_args = 0..=1, default_missing_value = "analyze")]
+    pub report: Option<String>,
+}
+
+/// The model-file JSON Schema, or with `--report` a report's, pretty-printed
+/// with a final newline.
+pub fn schema(args: SchemaArgs) -> Result<String, InputError> {
+    let value = match &args.report {
+        None => aeropoly::model::schema::model_schema(),
+        Some(name) => aeropoly::report::schema::report_schema(name).ok_or_else(|| {
+            InputError(format!(
+                "--report {name}: no such report; the reports are {}",
+                aeropoly::report::schema::REPORTS.join(", ")
+            ))
+        })?,
+    };
+    Ok(aeropoly::report::json::pretty(&value))
 }

@@ -1,5 +1,5 @@
-//! Limits a user can set on any long computation: `--timeout SECONDS`, and
-//! `--max-dofs N`. The library is a pure function with no I/O, so the work
+//! Limits a user can set on any long computation: `--timeout SECONDS` (every
+//! subcommand that can run long), and `--max-dofs N` (those that read a model). The library is a pure function with no I/O, so the work
 //! runs on a worker thread while this thread waits with a deadline; when it
 //! passes, the process ends with a clear message (exit 2) and the worker is
 //! abandoned with it. Ctrl-C is handled in `main` (exit 130).
@@ -22,6 +22,28 @@ pub struct Limits {
     /// Accept models with up to this many dofs (default 2000).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
     pub max_dofs: Option<u64>,
+}
+
+/// `--timeout SECONDS` alone, for the subcommands that read no model.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct Timeout {
+    /// Stop with an error (exit 2) if the work takes longer than this many seconds.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub timeout: Option<f64>,
+}
+
+impl Timeout {
+    /// Runs `work` on a worker thread, waiting at most `--timeout` seconds.
+    pub fn run<T: Send + 'static>(
+        &self,
+        work: impl FnOnce() -> Result<T, InputError> + Send + 'static,
+    ) -> Result<T, InputError> {
+        Limits {
+            timeout: self.timeout,
+            max_dofs: None,
+        }
+        .run(work)
+    }
 }
 
 /// Parses `--timeout SECONDS` (a positive finite number).

@@ -1,12 +1,15 @@
-//! The model-selecting arguments shared by the physics subcommands.
+//! The model-selecting arguments shared by the physics subcommands, with
+//! their time and size limits.
 
 use std::path::PathBuf;
 
+use super::guard::Limits;
 use super::{InputError, load_source, parse_binding};
 use aeropoly::domain::Q;
-use aeropoly::model::{LoadOptions, Model};
+use aeropoly::model::Model;
+use aeropoly::report::physics::ReportError;
 
-/// A model file or built-in example, with `--set` bindings.
+/// A model file or built-in example, with `--set` bindings and limits.
 #[derive(clap::Args)]
 pub struct ModelArgs {
     /// The model file (TOML).
@@ -18,15 +21,15 @@ pub struct ModelArgs {
     /// Bind a parameter or free symbol to an exact value (decimal or fraction).
     #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_binding)]
     pub set: Vec<(String, Q)>,
+    /// Time and size limits.
+    #[command(flatten)]
+    pub limits: Limits,
 }
 
 impl ModelArgs {
     /// Reads and parses the model.
     pub fn load(&self) -> Result<Model, InputError> {
-        let options = LoadOptions {
-            overrides: self.set.clone(),
-            ..Default::default()
-        };
+        let options = self.limits.load_options(self.set.clone());
         load_source(self.file.as_deref(), self.example.as_deref(), &options)
     }
 }
@@ -40,18 +43,8 @@ pub enum PhysFormat {
     Json,
 }
 
-/// Pretty JSON with a final newline.
-pub fn json_string(v: &serde_json::Value) -> String {
-    let mut s = serde_json::to_string_pretty(v).expect("a JSON value always serialises");
-    s.push('\n');
-    s
-}
-
-/// Finite floats as JSON numbers, others as null.
-pub fn num(x: f64) -> serde_json::Value {
-    if x.is_finite() {
-        serde_json::json!(x)
-    } else {
-        serde_json::Value::Null
+impl From<ReportError> for InputError {
+    fn from(e: ReportError) -> Self {
+        InputError(e.to_string())
     }
 }

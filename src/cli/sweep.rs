@@ -1,18 +1,19 @@
 //! `aeropoly sweep` and `aeropoly map`: the roots, divergence and reversal
 //! of a model over a range of one free parameter, or the divergence over a
-//! grid of two, computed in parallel.
+//! grid of two, computed in parallel (the sweep's report is
+//! `aeropoly::report::physics::sweep`).
 
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::ValueEnum;
-use serde_json::{Value, json};
 
 use super::{InputError, load_source, parse_binding};
-use aeropoly::analysis::sweep::{SweepPoint, Sweeper, linspace};
+use aeropoly::analysis::sweep::{Sweeper, linspace};
 use aeropoly::domain::{Q, parse_rational};
 use aeropoly::model::Model;
+use aeropoly::report::physics::sweep::SweepReport;
 
 /// Parses `NAME=FROM..TO` with exact decimal or fraction ends.
 pub fn parse_range(s: &str) -> Result<(String, Q, Q), String> {
@@ -159,17 +160,6 @@ fn opt(x: Option<f64>) -> String {
     x.map(|v| v.to_string()).unwrap_or_default()
 }
 
-fn opt_json(x: Option<f64>) -> Value {
-    x.and_then(serde_json::Number::from_f64)
-        .map_or(Value::Null, Value::Number)
-}
-
-fn join_roots(p: &SweepPoint) -> (String, String) {
-    let v: Vec<String> = p.roots.iter().map(|(r, _)| r.to_string()).collect();
-    let c: Vec<&str> = p.roots.iter().map(|(_, c)| c.name()).collect();
-    (v.join(" "), c.join(" "))
-}
-
 /// Runs `sweep`, returning the table.
 pub fn run(args: SweepArgs) -> Result<String, InputError> {
     let limits = args.limits.clone();
@@ -192,124 +182,12 @@ fn sweep(args: SweepArgs) -> Result<String, InputError> {
     let results = sweeper.run(&points);
     let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
     let angle = args.angle_of.as_deref() == Some(name.as_str());
-    let outs = sweeper.output_names();
-    let fallbacks = results.iter().filter(|p| p.exact).count();
-    let mut o = String::new();
-    match args.format {
-        SweepFormat::Csv => {
-            let mut header = vec![name.clone()];
-            if angle {
-                header.push("angle_deg".into());
-            }
-            header.extend(["divergence", "real_roots", "classes", "complex_pairs"].map(String::from));
-            header.extend(outs.iter().map(|n| format!("reversal_{n}")));
-            header.push("path".into());
-            let _ = writeln!(o, "{}", header.join(","));
-            for p in &results {
-                let (roots, classes) = join_roots(p);
-                let mut row = vec![p.values[0].to_string()];
-                if angle {
-                    row.push(p.values[0].atan().to_degrees().to_string());
-                }
-                row.extend([opt(p.divergence), roots, classes, p.complex_pairs.to_string()]);
-                row.extend(p.reversals.iter().map(|r| opt(*r)));
-                row.push(if p.exact { "exact" } else { "fast" }.into());
-                let _ = writeln!(o, "{}", row.join(","));
-            }
-        }
-        SweepFormat::Json => {
-            let pts: Vec<Value> = results
-                .iter()
-                .map(|p| {
-                    let mut m = serde_json::Map::new();
-                    m.insert("value".into(), opt_json(Some(p.values[0])));
-                    if angle {
-                        m.insert("angle_deg".into(), opt_json(Some(p.values[0].atan().to_degrees())));
-                    }
-                    m.insert(
-                        "roots".into(),
-                        Value::Array(
-                            p.roots
-                                .iter()
-                                .map(|(r, c)| json!({"value": opt_json(Some(*r)), "class": c.name()}))
-                                .collect(),
-                        ),
-                    );
-                    m.insert("complex_pairs".into(), json!(p.complex_pairs));
-                    m.insert("divergence".into(), opt_json(p.divergence));
-                    m.insert(
-                        "reversal".into(),
-                        Value::Object(
-                            outs.iter()
-                                .zip(&p.reversals)
-                                .map(|(n, r)| (n.clone(), opt_json(*r)))
-                                .collect(),
-                        ),
-                    );
-                    m.insert("path".into(), json!(if p.exact { "exact" } else { "fast" }));
-                    Value::Object(m)
-                })
-                .collect();
-            let v = json!({
-                "parameter": name,
-                "from": aeropoly::domain::format_rational(from),
-                "to": aeropoly::domain::format_rational(to),
-                "steps": args.steps,
-                "exact_points": fallbacks,
-                "elapsed_ms": elapsed_ms,
-                "points": pts,
-            });
-            o = serde_json::to_string_pretty(&v).expect("a JSON value always serialises");
-            o.push('\n');
-        }
-        SweepFormat::Text => {
-            let _ = writeln!(o, "{} — sweep of {name} over {} values", model.title, args.steps);
-            let _ = write!(o, "{:>14} ", name);
-            if angle {
-                let _ = write!(o, "{:>12} ", "angle°");
-            }
-            let _ = write!(o, "{:>14}  ", format!("{}_D", model.variable));
-            for n in outs {
-                let _ = write!(o, "{:>14}  ", format!("rev {n}"));
-            }
-            let _ = writeln!(o, "roots (class)");
-            for p in &results {
-                let _ = write!(o, "{:>14.8} ", p.values[0]);
-                if angle {
-                    let _ = write!(o, "{:>12.6} ", p.values[0].atan().to_degrees());
-                }
-                let d = p.divergence.map_or("none".to_string(), |v| format!("{v:.10}"));
-                let _ = write!(o, "{d:>14}  ");
-                for r in &p.reversals {
-                    let _ = write!(o, "{:>14}  ", r.map_or("none".to_string(), |v| format!("{v:.10}")));
-                }
-                let roots: Vec<String> = p.roots.iter().map(|(r, c)| format!("{r:.8} ({})", c.name())).collect();
-                let complex = if p.complex_pairs > 0 {
-                    format!(" + {} complex pair(s)", p.complex_pairs)
-                } else {
-                    String::new()
-                };
-                let _ = writeln!(
-                    o,
-                    "{}{complex}{}",
-                    if roots.is_empty() {
-                        "none".to_string()
-                    } else {
-                        roots.join(", ")
-                    },
-                    if p.exact { "  [exact]" } else { "" }
-                );
-            }
-            let _ = writeln!(
-                o,
-                "{} points ({} on the exact path) in {:.1} ms",
-                results.len(),
-                fallbacks,
-                elapsed_ms
-            );
-        }
-    }
-    Ok(o)
+    let report = SweepReport::new(name, (from, to), &results, sweeper.output_names(), angle, elapsed_ms);
+    Ok(match args.format {
+        SweepFormat::Csv => report.csv(),
+        SweepFormat::Json => aeropoly::report::json::pretty(&report),
+        SweepFormat::Text => report.text(&model.title, &model.variable),
+    })
 }
 
 /// Runs `map`, returning CSV `x,y,divergence,path`.

@@ -1,21 +1,30 @@
-//! Reports: the analysis written for people (text) and for programs (JSON).
-//! Reports build strings; only the CLI writes them anywhere.
+//! Reports: the analysis written for people (text, Markdown, LaTeX) and for
+//! programs (JSON). The JSON is the serialisation of typed report structs
+//! ([`AnalysisReport`] for `analyze`, one per physics subcommand in
+//! [`physics`]), whose JSON Schema is generated from the same types
+//! ([`schema`]). Reports build values and strings; only the CLI writes them.
 
+pub mod build;
 pub mod derivation;
 pub mod factor;
 pub mod json;
 pub mod latex;
 pub mod markdown;
 pub mod physics;
+pub mod root;
+pub mod schema;
 pub mod symbolic;
 pub mod text;
+pub mod types;
+
+pub use root::RootReport;
+pub use types::AnalysisReport;
 
 use num_traits::Zero;
-use serde_json::{Value, json};
 
-use crate::analysis::{CertifiedRoot, ParamPoly};
+use crate::analysis::ParamPoly;
 use crate::domain::{Q, format_rational};
-use crate::poly::{MPoly, Symbols, UPoly};
+use crate::poly::Symbols;
 
 /// Each coefficient of a polynomial in q̄ as an exact string, ascending:
 /// `"-7"`, `"9/10"`, or with free symbols `"10*t - 3"`.
@@ -37,36 +46,4 @@ pub fn primitive(p: &ParamPoly) -> (Q, ParamPoly) {
         return (Q::zero(), ParamPoly::zero());
     }
     crate::analysis::unit_and_primitive(p)
-}
-
-/// Plain text of a polynomial in the variable.
-pub fn poly_text(p: &ParamPoly, var: &str, symbols: &Symbols) -> String {
-    p.to_text(var, symbols)
-}
-
-/// A polynomial with rational coefficients as a [`ParamPoly`].
-pub fn param(p: &UPoly<Q>) -> ParamPoly {
-    p.map(|c| MPoly::constant(c.clone()))
-}
-
-/// A float as a JSON number (`null` when not finite).
-pub fn json_float(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
-
-/// Every real root in the JSON report has this shape: `value` (rounded from
-/// the bracket), `bracket` `[lo, hi]` (exact rationals, lo = hi when exact),
-/// `exact` (the rational root or null) and `multiplicity`.
-pub fn root_json(r: &CertifiedRoot) -> Value {
-    json!({
-        "value": json_float(r.value),
-        "bracket": [format_rational(&r.lo), format_rational(&r.hi)],
-        "exact": r.exact.as_ref().map(format_rational),
-        "multiplicity": r.multiplicity,
-    })
-}
-
-/// A list of roots in the JSON shape of [`root_json`].
-pub fn roots_json(rs: &[CertifiedRoot]) -> Value {
-    Value::Array(rs.iter().map(root_json).collect())
 }

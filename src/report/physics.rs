@@ -1,13 +1,27 @@
-//! The "physical results" section of the report, for models with
+//! The "physical results" section of the `analyze` report, for models with
 //! `[reference]`, `[continuous]` or a mass matrix: roots as dynamic pressures,
 //! speeds and match points, the continuous wing's exact value next to its
-//! chain's, and the natural frequencies at q̄ = 0.
+//! chain's, and the natural frequencies at q̄ = 0. The submodules hold the
+//! typed reports of the physics subcommands, one each, with their text.
+
+pub mod assumed_modes;
+pub mod atmosphere;
+pub mod continuous;
+pub mod equilibria;
+pub mod flap;
+pub mod flap_design;
+pub mod frequencies;
+pub mod matchpoint;
+pub mod sweep;
 
 use std::fmt::Write;
 
-use serde_json::{Value, json};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
 
-use crate::analysis::{Analysis, CertifiedRoot};
+use super::root::{RootReport, finite};
+use crate::analysis::{Analysis, CertifiedRoot, to_param};
 use crate::domain::{Q, int};
 use crate::model::Model;
 use crate::numeric::q_to_f64;
@@ -16,6 +30,30 @@ use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
 use crate::physics::rayleigh_ritz::exact_qbar;
 use crate::poly::UPoly;
+
+/// Why a physics report cannot be built from these inputs (the CLI exits 2
+/// with this message).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// The model lacks the section or matrix the report needs.
+    #[error("the model has no {0}")]
+    MissingSection(&'static str),
+    /// Free symbols must be bound first.
+    #[error("bind the free symbols first (--set): {}", .0.join(", "))]
+    FreeSymbols(Vec<String>),
+    /// An argument is out of its range or inconsistent.
+    #[error("{0}")]
+    Argument(String),
+    /// The model or the inputs do not give what the report needs.
+    #[error("{0}")]
+    Unsupported(String),
+}
+
+/// A float that a text table prints (NaN for a missing value, as before).
+pub(crate) fn shown(x: Option<f64>) -> f64 {
+    x.unwrap_or(f64::NAN)
+}
 
 /// The divergence and reversal roots: (what, q̄), named as every
 /// subcommand names them (`divergence`, ``reversal of `lift` ``).
@@ -31,24 +69,106 @@ pub fn critical(a: &Analysis) -> Vec<(String, f64)> {
         .collect()
 }
 
-/// One root in physical units, in the JSON shape shared by `analyze` and
-/// `matchpoint`: `what`, `qbar`, `q`, `eas`, `speed_incompressible`,
-/// `mach_incompressible` (null without an altitude) and `match_point`
-/// (`mach`, `speed`, `q`, `beyond_prandtl_glauert`).
-pub fn dimensional_json(what: &str, d: &DimensionalRoot) -> Value {
-    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
-    json!({
-        "what": what,
-        "qbar": f(d.qbar),
-        "q": f(d.q),
-        "eas": f(d.eas),
-        "speed_incompressible": d.at_altitude.map(|(v, _)| f(v)),
-        "mach_incompressible": d.at_altitude.map(|(_, m)| f(m)),
-        "match_point": d.match_point.map(|m| json!({
-            "mach": f(m.mach), "speed": f(m.speed), "q": f(m.pressure),
-            "beyond_prandtl_glauert": m.beyond_prandtl_glauert,
-        })),
-    })
+/// One root in physical units, the shape shared by `analyze` (`physics.roots`)
+/// and `matchpoint`: the speed and Mach number at the model's altitude
+/// without compressibility, and the Prandtl–Glauert match point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DimensionalReport {
+    /// `divergence` or ``reversal of `NAME` ``.
+    pub what: String,
+    /// The root q̄.
+    pub qbar: Option<f64>,
+    /// The dynamic pressure q = q̄ · qbar_to_q.
+    pub q: Option<f64>,
+    /// The equivalent airspeed.
+    pub eas: Option<f64>,
+    /// The true airspeed at the altitude, incompressible (null without an altitude).
+    pub speed_incompressible: Option<f64>,
+    /// The Mach number at that speed (null without an altitude).
+    pub mach_incompressible: Option<f64>,
+    /// Where q_crit(M) = ½ρa²M² with the Prandtl–Glauert correction.
+    pub match_point: Option<MatchPointReport>,
+}
+
+/// The compressible match point of one root.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MatchPointReport {
+    /// The Mach number.
+    pub mach: Option<f64>,
+    /// The true airspeed.
+    pub speed: Option<f64>,
+    /// The dynamic pressure.
+    pub q: Option<f64>,
+    /// Above M 0.8, where the correction is not trustworthy.
+    pub beyond_prandtl_glauert: bool,
+}
+
+impl DimensionalReport {
+    /// The report of one root in physical units.
+    pub fn new(what: &str, d: &DimensionalRoot) -> Self {
+        DimensionalReport {
+            what: what.to_string(),
+            qbar: finite(d.qbar),
+            q: finite(d.q),
+            eas: finite(d.eas),
+            speed_incompressible: d.at_altitude.and_then(|(v, _)| finite(v)),
+            mach_incompressible: d.at_altitude.and_then(|(_, m)| finite(m)),
+            match_point: d.match_point.map(|m| MatchPointReport {
+                mach: finite(m.mach),
+                speed: finite(m.speed),
+                q: finite(m.pressure),
+                beyond_prandtl_glauert: m.beyond_prandtl_glauert,
+            }),
+        }
+    }
+}
+
+/// The physical results of `analyze` (its `physics` key).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicsReport {
+    /// Divergence and reversal in physical units (with `[reference]`).
+    pub roots: Vec<DimensionalReport>,
+    /// The pressure unit, `psf` or `Pa` (with `[reference]`).
+    pub units: Option<String>,
+    /// A `[continuous]` wing: this chain against the continuous wing.
+    pub continuous: Option<ContinuousSection>,
+    /// An `[assumed_modes]` model: the estimate against the continuous wing.
+    pub assumed_modes: Option<AssumedModesSection>,
+    /// The roots of `omega2_polynomial`, each counted by its multiplicity.
+    pub omega2_at_zero: Option<Vec<RootReport>>,
+    /// det(K(0) − ω²M) in ω², ascending.
+    pub omega2_polynomial: Option<Vec<String>>,
+}
+
+/// A `[continuous]` wing's chain divergence against the continuous wing's.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ContinuousSection {
+    /// Segments of the chain.
+    pub elements: usize,
+    /// The chain's q̄_D.
+    pub chain_qbar: Option<f64>,
+    /// The continuous wing's q̄_D.
+    pub continuous_qbar: Option<f64>,
+    /// The continuous wing's divergence dynamic pressure, with `qbar_to_q`.
+    pub q_divergence: Option<f64>,
+    /// The chain's divergence dynamic pressure, with `qbar_to_q`.
+    pub chain_q_divergence: Option<f64>,
+}
+
+/// An `[assumed_modes]` estimate against the continuous wing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AssumedModesSection {
+    /// Number of assumed shapes.
+    pub shapes: usize,
+    /// The Rayleigh–Ritz q̄_D (an upper bound).
+    pub estimate_qbar: Option<f64>,
+    /// The exact continuous q̄_D, for a uniform wing.
+    pub continuous_qbar: Option<f64>,
 }
 
 struct Physical {
@@ -190,21 +310,35 @@ pub fn text(model: &Model, a: &Analysis) -> String {
     s
 }
 
+impl PhysicsReport {
+    /// The section of `model`'s report, `None` for a model without physical data.
+    pub fn new(model: &Model, a: &Analysis) -> Option<Self> {
+        let p = compute(model, a)?;
+        Some(PhysicsReport {
+            roots: p.dimensional.iter().map(|(w, d)| DimensionalReport::new(w, d)).collect(),
+            units: model.reference.as_ref().map(|r| r.units.pressure().to_string()),
+            continuous: p.continuous.map(|(n, chain, exact, to_q)| ContinuousSection {
+                elements: n,
+                chain_qbar: finite(chain),
+                continuous_qbar: finite(exact),
+                q_divergence: to_q.and_then(|k| finite(k * exact)),
+                chain_q_divergence: to_q.and_then(|k| finite(k * chain)),
+            }),
+            assumed_modes: p.assumed_modes.map(|(n, estimate, exact)| AssumedModesSection {
+                shapes: n,
+                estimate_qbar: finite(estimate),
+                continuous_qbar: exact.and_then(finite),
+            }),
+            omega2_at_zero: p.omega2_at_zero.as_ref().map(|(_, rs)| RootReport::list(rs)),
+            omega2_polynomial: p
+                .omega2_at_zero
+                .as_ref()
+                .map(|(f, _)| super::coefficient_strings(&to_param(f), &Default::default())),
+        })
+    }
+}
+
 /// The JSON section, `None` for a model without physical data.
 pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
-    let p = compute(model, a)?;
-    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
-    Some(json!({
-        "roots": p.dimensional.iter().map(|(w, d)| dimensional_json(w, d)).collect::<Vec<_>>(),
-        "units": model.reference.as_ref().map(|r| r.units.pressure()),
-        "continuous": p.continuous.map(|(n, chain, exact, to_q)| json!({
-            "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact),
-            "q_divergence": to_q.map(|k| f(k * exact)), "chain_q_divergence": to_q.map(|k| f(k * chain)),
-        })),
-        "assumed_modes": p.assumed_modes.map(|(n, estimate, exact)| json!({
-            "shapes": n, "estimate_qbar": f(estimate), "continuous_qbar": exact.map(f),
-        })),
-        "omega2_at_zero": p.omega2_at_zero.as_ref().map(|(_, rs)| super::roots_json(rs)),
-        "omega2_polynomial": p.omega2_at_zero.as_ref().map(|(f, _)| super::coefficient_strings(&super::param(f), &Default::default())),
-    }))
+    PhysicsReport::new(model, a).map(|p| serde_json::to_value(p).expect("a report always serialises"))
 }

@@ -1,12 +1,9 @@
-//! The closed-form and critical-value sections of the reports, from
+//! The closed-form and critical-value sections of the text report, from
 //! [`SymbolicAnalysis`](crate::analysis::SymbolicAnalysis).
 
 use std::fmt::Write;
 
-use serde_json::{Map, Value, json};
-
 use super::text::{fmt_f, root_text};
-use super::{coefficient_strings, json_float as float, param, root_json};
 use crate::analysis::{Analysis, CertifiedRoot, ClosedForm, Merged, to_param};
 use crate::model::Model;
 use crate::poly::Symbols;
@@ -132,84 +129,4 @@ pub fn text(model: &Model, a: &Analysis) -> String {
         o.push('\n');
     }
     o
-}
-
-fn closed_form_json(cf: &ClosedForm, var: &str, syms: &Symbols) -> Value {
-    json!({
-        "factored": cf.factorization.to_text(var, syms),
-        "factored_latex": cf.factorization.to_latex(var, syms),
-        "roots": cf.roots_text(var, syms),
-        "roots_latex": cf.roots_latex(var, syms),
-        "complete": cf.complete,
-    })
-}
-
-/// The JSON keys `closed_form` and `critical`.
-pub fn json(model: &Model, a: &Analysis) -> (Value, Value) {
-    let syms = &model.symbols;
-    let var = model.variable.as_str();
-    let s = &a.symbolic;
-    let mut outputs = Map::new();
-    for (name, cf) in &s.outputs {
-        outputs.insert(name.clone(), closed_form_json(cf, var, syms));
-    }
-    let closed = json!({
-        "characteristic": s.characteristic.as_ref().map(|cf| closed_form_json(cf, var, syms)),
-        "outputs": outputs,
-    });
-    let psyms = Symbols::default();
-    let critical = s
-        .critical
-        .iter()
-        .map(|c| {
-            let pp = to_param(&c.polynomial);
-            let mut m = Map::new();
-            m.insert("parameter".into(), json!(c.parameter));
-            m.insert("kind".into(), json!(c.kind.name()));
-            m.insert("polynomial".into(), json!(coefficient_strings(&pp, &psyms)));
-            m.insert("text".into(), json!(pp.to_text(&c.parameter, &psyms)));
-            m.insert(
-                "factored".into(),
-                c.closed_form
-                    .as_ref()
-                    .map_or(Value::Null, |cf| json!(cf.factorization.to_text(&c.parameter, &psyms))),
-            );
-            m.insert(
-                "roots".into(),
-                Value::Array(
-                    c.values
-                        .iter()
-                        .map(|v| {
-                            let mut r = root_json(&v.root);
-                            let (merged, note) = match &v.merged {
-                                None => (Value::Null, Value::Null),
-                                Some(Merged::Roots(rs)) => (
-                                    Value::Array(
-                                        rs.iter()
-                                            .map(|m| {
-                                                let mut c = CertifiedRoot::from_real(&m.root);
-                                                c.multiplicity = m.multiplicity;
-                                                let mut j = root_json(&c);
-                                                j["polynomial"] =
-                                                    json!(coefficient_strings(&param(&m.polynomial), &psyms));
-                                                j
-                                            })
-                                            .collect(),
-                                    ),
-                                    Value::Null,
-                                ),
-                                Some(Merged::Uncertified(why)) => (Value::Null, json!(why)),
-                            };
-                            r["merged"] = merged;
-                            r["merged_note"] = note;
-                            r["angle_deg"] = v.angle_deg.map_or(Value::Null, float);
-                            r
-                        })
-                        .collect(),
-                ),
-            );
-            Value::Object(m)
-        })
-        .collect();
-    (closed, Value::Array(critical))
 }

@@ -1,0 +1,288 @@
+//! Builds the typed [`AnalysisReport`] from a model and its analysis: the
+//! one place that turns an [`Analysis`] into report values, which the JSON
+//! serialises and the text report reads.
+
+use indexmap::IndexMap;
+
+use super::physics::PhysicsReport;
+use super::root::{RootReport, finite};
+use super::types::*;
+use super::{coefficient_strings, primitive};
+use crate::analysis::{
+    Analysis, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass, to_param,
+};
+use crate::domain::format_rational;
+use crate::model::Model;
+use crate::poly::Symbols;
+
+impl From<RootClass> for RootClassName {
+    fn from(c: RootClass) -> Self {
+        match c {
+            RootClass::Entry => RootClassName::Entry,
+            RootClass::Exit => RootClassName::Exit,
+            RootClass::Transition => RootClassName::Transition,
+            RootClass::Touch => RootClassName::Touch,
+        }
+    }
+}
+
+impl From<CriticalKind> for CriticalKindName {
+    fn from(k: CriticalKind) -> Self {
+        match k {
+            CriticalKind::Merge => CriticalKindName::Merge,
+            CriticalKind::Leading => CriticalKindName::Leading,
+            CriticalKind::Constant => CriticalKindName::Constant,
+        }
+    }
+}
+
+impl RootClassName {
+    /// The lower-case name used in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            RootClassName::Entry => "entry",
+            RootClassName::Exit => "exit",
+            RootClassName::Transition => "transition",
+            RootClassName::Touch => "touch",
+        }
+    }
+}
+
+fn floats(xs: &[f64]) -> Vec<Option<f64>> {
+    xs.iter().map(|&x| finite(x)).collect()
+}
+
+fn characteristic_root(c: &CharacteristicRoot) -> CharacteristicRootReport {
+    let root = RootReport::new(&c.root);
+    CharacteristicRootReport {
+        value: root.value,
+        bracket: root.bracket,
+        exact: root.exact,
+        multiplicity: root.multiplicity,
+        class: c.class.into(),
+        index_below: c.index_below,
+        index_above: c.index_above,
+        mode: c.mode.as_ref().map(|m| floats(&m.shape)),
+        mode_residual: c.mode.as_ref().and_then(|m| m.residual).and_then(finite),
+        mode_exact: c
+            .mode
+            .as_ref()
+            .and_then(|m| m.exact.as_ref())
+            .map(|ex| ex.iter().map(format_rational).collect()),
+        strain_energy: c.strain_energy.as_ref().and_then(|(e, _)| finite(*e)),
+        strain_energy_exact: c
+            .strain_energy
+            .as_ref()
+            .and_then(|(_, x)| x.as_ref())
+            .map(format_rational),
+    }
+}
+
+fn divergence(c: &CharacteristicRoot) -> DivergenceReport {
+    let root = RootReport::new(&c.root);
+    DivergenceReport {
+        value: root.value,
+        qbar: root.value,
+        bracket: root.bracket,
+        exact: root.exact,
+        multiplicity: root.multiplicity,
+        mode: c.mode.as_ref().map(|m| floats(&m.shape)),
+        mode_residual: c.mode.as_ref().and_then(|m| m.residual).and_then(finite),
+        strain_energy: c.strain_energy.as_ref().and_then(|(e, _)| finite(*e)),
+    }
+}
+
+fn closed_form(cf: &ClosedForm, var: &str, syms: &Symbols) -> ClosedFormReport {
+    ClosedFormReport {
+        factored: cf.factorization.to_text(var, syms),
+        factored_latex: cf.factorization.to_latex(var, syms),
+        roots: cf.roots_text(var, syms),
+        roots_latex: cf.roots_latex(var, syms),
+        complete: cf.complete,
+    }
+}
+
+fn critical(c: &Critical) -> CriticalReport {
+    let psyms = Symbols::default();
+    let pp = to_param(&c.polynomial);
+    CriticalReport {
+        parameter: c.parameter.clone(),
+        kind: c.kind.into(),
+        polynomial: coefficient_strings(&pp, &psyms),
+        text: pp.to_text(&c.parameter, &psyms),
+        factored: c
+            .closed_form
+            .as_ref()
+            .map(|cf| cf.factorization.to_text(&c.parameter, &psyms)),
+        roots: c
+            .values
+            .iter()
+            .map(|v| {
+                let root = RootReport::new(&v.root);
+                let (merged, merged_note) = match &v.merged {
+                    None => (None, None),
+                    Some(Merged::Roots(rs)) => (
+                        Some(
+                            rs.iter()
+                                .map(|m| {
+                                    let r = RootReport::of_real(&m.root, m.multiplicity);
+                                    MergedRootReport {
+                                        value: r.value,
+                                        bracket: r.bracket,
+                                        exact: r.exact,
+                                        multiplicity: r.multiplicity,
+                                        polynomial: coefficient_strings(&to_param(&m.polynomial), &psyms),
+                                    }
+                                })
+                                .collect(),
+                        ),
+                        None,
+                    ),
+                    Some(Merged::Uncertified(why)) => (None, Some(why.to_string())),
+                };
+                CriticalRootReport {
+                    value: root.value,
+                    bracket: root.bracket,
+                    exact: root.exact,
+                    multiplicity: root.multiplicity,
+                    merged,
+                    merged_note,
+                    angle_deg: v.angle_deg.and_then(finite),
+                }
+            })
+            .collect(),
+    }
+}
+
+impl AnalysisReport {
+    /// The report of `a`, the analysis of `model`.
+    pub fn new(model: &Model, a: &Analysis) -> Self {
+        let syms = &model.symbols;
+        let var = model.variable.as_str();
+        let (content, prim) = primitive(&a.characteristic);
+        let roots = a.roots.as_ref();
+        let divergence_note = match roots {
+            Some(r) => r.divergence().err().map(|why| why.describe().to_string()),
+            None if a.characteristic.is_zero() => Some(NoDivergence::Singular.describe().to_string()),
+            None => Some("roots are not computed while symbols are free".to_string()),
+        };
+        let t = &a.timings;
+        AnalysisReport {
+            title: model.title.clone(),
+            variable: model.variable.clone(),
+            dofs: model.dofs.clone(),
+            free: model.free_symbols().to_vec(),
+            parameters: model
+                .parameters
+                .iter()
+                .map(|(k, v)| (k.clone(), format_rational(v)))
+                .collect(),
+            characteristic: Characteristic {
+                coefficients: coefficient_strings(&a.characteristic, syms),
+                primitive: coefficient_strings(&prim, syms),
+                content: format_rational(&content),
+                degree: a.characteristic.degree(),
+                text: a.characteristic.to_text(var, syms),
+                latex: a.characteristic.to_latex(var, syms),
+            },
+            responses: a
+                .responses
+                .iter()
+                .map(|(input, nums)| {
+                    let per_dof: IndexMap<String, Vec<String>> = model
+                        .dofs
+                        .iter()
+                        .zip(nums)
+                        .map(|(d, p)| (d.clone(), coefficient_strings(p, syms)))
+                        .collect();
+                    (input.clone(), per_dof)
+                })
+                .collect(),
+            outputs: a
+                .outputs
+                .iter()
+                .map(|o| {
+                    let report = OutputReport {
+                        input: o.input.clone(),
+                        numerator: coefficient_strings(&o.numerator, syms),
+                        rigid: coefficient_strings(&o.rigid, syms),
+                        text: o.numerator.to_text(var, syms),
+                        real_roots: o.real_roots.as_deref().map(RootReport::list),
+                        reversal: o.reversal.as_ref().map(RootReport::new),
+                    };
+                    (o.name.clone(), report)
+                })
+                .collect(),
+            crossovers: a
+                .crossovers
+                .iter()
+                .map(|c| CrossoverReport {
+                    outputs: c.outputs.clone(),
+                    coefficients: coefficient_strings(&c.poly, syms),
+                    text: c.poly.to_text(var, syms),
+                    real_roots: c.real_roots.as_deref().map(RootReport::list),
+                })
+                .collect(),
+            real_roots: roots.map(|r| r.real.iter().map(characteristic_root).collect()),
+            complex_roots: roots.map(|r| {
+                r.complex
+                    .iter()
+                    .map(|z| ComplexRootReport {
+                        re: finite(z.re),
+                        im: finite(z.im),
+                        multiplicity: z.multiplicity,
+                        residual: finite(z.residual),
+                    })
+                    .collect()
+            }),
+            stability: roots.map(|r| StabilityReport {
+                method: r.index_method.describe().to_string(),
+                intervals: r
+                    .intervals
+                    .iter()
+                    .map(|iv| IntervalReport {
+                        from: iv.from.and_then(finite),
+                        to: iv.to.and_then(finite),
+                        sample: format_rational(&iv.sample),
+                        index: iv.index,
+                        undecidable: iv.undecidable,
+                    })
+                    .collect(),
+            }),
+            divergence: roots.and_then(|r| r.divergence().ok()).map(divergence),
+            divergence_note,
+            checks: a
+                .checks
+                .iter()
+                .map(|c| CheckReport {
+                    what: c.what.clone(),
+                    printed: c.printed.clone(),
+                    computed: c.computed.clone(),
+                    agrees: !c.status.is_disagreement(),
+                    verdict: c.status.describe(),
+                })
+                .collect(),
+            closed_form: ClosedFormsReport {
+                characteristic: a.symbolic.characteristic.as_ref().map(|cf| closed_form(cf, var, syms)),
+                outputs: a
+                    .symbolic
+                    .outputs
+                    .iter()
+                    .map(|(name, cf)| (name.clone(), closed_form(cf, var, syms)))
+                    .collect(),
+            },
+            critical: a.symbolic.critical.iter().map(critical).collect(),
+            warnings: a.warnings.iter().map(|w| w.to_string()).collect(),
+            timings_ms: TimingsReport {
+                parse: t.parse,
+                determinant: t.determinant,
+                roots: t.roots,
+                isolation: t.isolation,
+                classification: t.classification,
+                modes: t.modes,
+                total: t.total,
+            },
+            physics: PhysicsReport::new(model, a),
+        }
+    }
+}

@@ -1,0 +1,256 @@
+//! The `equilibria` report: equilibria of the cubic one-dof law
+//! P̄ = (1 − q̄)θ + (κ + σq̄)θ³ with their stability, the bifurcation, the
+//! tangent-stiffness zeros and fold loads with the stability of each branch;
+//! with its text (the SVG of the curves is the CLI's `--plot`).
+
+use std::fmt::Write;
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+use super::super::root::{bracket, finite};
+use super::{ReportError, shown};
+use crate::algo::RealRoot;
+use crate::domain::{Q, format_rational, int};
+use crate::numeric::q_to_f64;
+use crate::physics::nonlinear::{CubicLaw, Stability, equilibria, folds, post_buckled_branch};
+
+/// The JSON report of `aeropoly equilibria`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EquilibriaReport {
+    /// The law at this q̄: `(a)*theta + (b)*theta^3 = P`.
+    pub law: String,
+    /// The equilibria at this q̄ and load.
+    pub equilibria: Vec<EquilibriumReport>,
+    /// The pitchfork of the unloaded law (always q̄ = 1).
+    pub bifurcation_qbar: u32,
+    /// θ of the unloaded post-buckled branches ±θ, when they exist.
+    pub unloaded_branch: Option<f64>,
+    /// dP̄/dθ as a polynomial in θ.
+    pub tangent_stiffness: String,
+    /// The zeros of dP̄/dθ.
+    pub tangent_zeros: Vec<TangentZeroReport>,
+    /// The polynomial in P whose roots are the fold loads.
+    pub fold_polynomial: String,
+    /// Loads where two equilibria merge and vanish.
+    pub fold_loads: Vec<FoldLoadReport>,
+    /// The branches of P̄(θ) between tangent zeros, with their stability.
+    pub branches: Vec<BranchReport>,
+}
+
+/// The stability of an equilibrium or branch.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum StabilityName {
+    /// dP̄/dθ > 0.
+    Stable,
+    /// dP̄/dθ < 0.
+    Unstable,
+    /// dP̄/dθ = 0.
+    Neutral,
+}
+
+impl StabilityName {
+    /// The name in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            StabilityName::Stable => "stable",
+            StabilityName::Unstable => "unstable",
+            StabilityName::Neutral => "neutral",
+        }
+    }
+}
+
+impl From<Stability> for StabilityName {
+    fn from(s: Stability) -> Self {
+        match s {
+            Stability::Stable => StabilityName::Stable,
+            Stability::Unstable => StabilityName::Unstable,
+            Stability::Neutral => StabilityName::Neutral,
+        }
+    }
+}
+
+/// One equilibrium θ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EquilibriumReport {
+    /// θ, from its bracket.
+    pub theta: Option<f64>,
+    /// Exact lower end of θ's bracket.
+    pub lo: String,
+    /// Exact upper end.
+    pub hi: String,
+    /// The tangent stiffness there.
+    #[serde(rename = "dP_dtheta")]
+    pub dp_dtheta: Option<f64>,
+    /// Its stability (certified sign of dP̄/dθ).
+    pub stability: StabilityName,
+}
+
+/// A zero of the tangent stiffness.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TangentZeroReport {
+    /// θ, the bracket's midpoint.
+    pub theta: Option<f64>,
+    /// Exact bracket.
+    pub bracket: [String; 2],
+}
+
+/// A fold load.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct FoldLoadReport {
+    /// P̄, the bracket's midpoint.
+    pub load: Option<f64>,
+    /// Exact bracket.
+    pub bracket: [String; 2],
+}
+
+/// A branch of P̄(θ) between tangent zeros.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct BranchReport {
+    /// Lower end (null = −∞).
+    pub theta_from: Option<f64>,
+    /// Upper end (null = +∞).
+    pub theta_to: Option<f64>,
+    /// Its stability.
+    pub stability: StabilityName,
+}
+
+fn mid(r: &RealRoot) -> Option<f64> {
+    finite(q_to_f64(&r.midpoint()))
+}
+
+impl EquilibriaReport {
+    /// The equilibria of `law` at `qbar` under `load`.
+    pub fn new(law: &CubicLaw, qbar: &Q, load: &Q) -> Result<Self, ReportError> {
+        let poly = law.polynomial(qbar, load);
+        if poly.degree().is_none_or(|d| d == 0) {
+            return Err(ReportError::Unsupported(
+                "the law degenerates to a constant at this q̄: no isolated equilibria".into(),
+            ));
+        }
+        let fold = folds(law, qbar);
+        Ok(EquilibriaReport {
+            law: format!(
+                "({})*theta + ({})*theta^3 = P",
+                format_rational(&(int(1) - qbar)),
+                format_rational(&(&law.kappa + &law.sigma * qbar))
+            ),
+            equilibria: equilibria(law, qbar, load)
+                .iter()
+                .map(|e| EquilibriumReport {
+                    theta: finite(e.value),
+                    lo: format_rational(&e.theta.lo),
+                    hi: format_rational(&e.theta.hi),
+                    dp_dtheta: finite(e.tangent_stiffness),
+                    stability: e.stability.into(),
+                })
+                .collect(),
+            bifurcation_qbar: 1,
+            unloaded_branch: post_buckled_branch(law, q_to_f64(qbar)).and_then(finite),
+            tangent_stiffness: fold.tangent.to_text("theta"),
+            tangent_zeros: fold
+                .tangent_zeros
+                .iter()
+                .map(|r| TangentZeroReport {
+                    theta: mid(r),
+                    bracket: bracket(&r.lo, &r.hi),
+                })
+                .collect(),
+            fold_polynomial: fold.fold_polynomial.to_text("P"),
+            fold_loads: fold
+                .fold_loads
+                .iter()
+                .map(|r| FoldLoadReport {
+                    load: mid(r),
+                    bracket: bracket(&r.lo, &r.hi),
+                })
+                .collect(),
+            branches: fold
+                .branches
+                .iter()
+                .map(|b| BranchReport {
+                    theta_from: b.from.as_ref().and_then(mid),
+                    theta_to: b.to.as_ref().and_then(mid),
+                    stability: b.stability.into(),
+                })
+                .collect(),
+        })
+    }
+
+    /// The text report for `law` at `qbar` under `load`.
+    pub fn text(&self, law: &CubicLaw, qbar: &Q, load: &Q) -> String {
+        let mut s = format!(
+            "P̄ = (1 − q̄)θ + (κ + σq̄)θ³ with κ = {}, σ = {}; q̄ = {}, P̄ = {}\n",
+            format_rational(&law.kappa),
+            format_rational(&law.sigma),
+            format_rational(qbar),
+            format_rational(load)
+        );
+        let _ = writeln!(s, "f(θ) = {} = 0\n", law.polynomial(qbar, load).to_text("theta"));
+        let _ = writeln!(s, "{:>14}  {:>14}  stability (sign of dP̄/dθ, certified)", "θ", "dP̄/dθ");
+        for e in &self.equilibria {
+            let _ = writeln!(
+                s,
+                "{:>14.8}  {:>14.6}  {}",
+                shown(e.theta),
+                shown(e.dp_dtheta),
+                e.stability.name()
+            );
+        }
+        let _ = writeln!(
+            s,
+            "\nBifurcation at q̄ = 1 (pitchfork of the unloaded law): θ = 0 is stable below, unstable above{}.",
+            match self.unloaded_branch {
+                Some(t) => format!("; here the unloaded branches are θ = ±{t:.6}"),
+                None => String::new(),
+            }
+        );
+        let _ = writeln!(s, "\nTangent stiffness dP̄/dθ = {}", self.tangent_stiffness);
+        if self.tangent_zeros.is_empty() {
+            let _ = writeln!(s, "  never zero: one equilibrium for every load, no folds");
+        }
+        for r in &self.tangent_zeros {
+            let _ = writeln!(
+                s,
+                "  zero at θ = {:.10}  (certified in [{}, {}])",
+                shown(r.theta),
+                r.bracket[0],
+                r.bracket[1]
+            );
+        }
+        if !self.fold_loads.is_empty() {
+            let _ = writeln!(
+                s,
+                "Fold loads (two equilibria merge and vanish): roots of {} = 0",
+                self.fold_polynomial
+            );
+            for r in &self.fold_loads {
+                let _ = writeln!(
+                    s,
+                    "  P̄ = {:.10}  (certified in [{}, {}])",
+                    shown(r.load),
+                    r.bracket[0],
+                    r.bracket[1]
+                );
+            }
+        }
+        let _ = writeln!(s, "Branches of P̄(θ):");
+        for b in &self.branches {
+            let end = |x: Option<f64>, inf: &str| x.map(|t| format!("{t:.6}")).unwrap_or_else(|| inf.to_string());
+            let _ = writeln!(
+                s,
+                "  θ in ({}, {}): {}",
+                end(b.theta_from, "−∞"),
+                end(b.theta_to, "+∞"),
+                b.stability.name()
+            );
+        }
+        s
+    }
+}

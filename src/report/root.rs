@@ -1,0 +1,60 @@
+//! The one JSON shape of a real root, wherever a report lists one: the value
+//! rounded from the bracket, the exact rational bracket that proves it, the
+//! exact value when rational, and the multiplicity.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+use crate::algo::RealRoot;
+use crate::analysis::CertifiedRoot;
+use crate::domain::{Q, format_rational};
+
+/// A float as the reports hold it: `None` (JSON `null`) when not finite.
+pub fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// An exact bracket `[lo, hi]` as strings (`lo = hi` when the root is exact).
+pub fn bracket(lo: &Q, hi: &Q) -> [String; 2] {
+    [format_rational(lo), format_rational(hi)]
+}
+
+/// A certified real root: `value` (rounded from the bracket), `bracket`
+/// `[lo, hi]` (exact rationals, lo ≤ root ≤ hi), `exact` (the rational root
+/// or null) and `multiplicity`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RootReport {
+    /// The root, correctly rounded from its bracket.
+    pub value: Option<f64>,
+    /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
+    pub bracket: [String; 2],
+    /// The root when it is rational.
+    pub exact: Option<String>,
+    /// Multiplicity as a root of its polynomial.
+    pub multiplicity: usize,
+}
+
+impl RootReport {
+    /// The report of a certified root.
+    pub fn new(r: &CertifiedRoot) -> Self {
+        RootReport {
+            value: finite(r.value),
+            bracket: bracket(&r.lo, &r.hi),
+            exact: r.exact.as_ref().map(format_rational),
+            multiplicity: r.multiplicity,
+        }
+    }
+
+    /// The report of an isolated root with this multiplicity.
+    pub fn of_real(r: &RealRoot, multiplicity: usize) -> Self {
+        let mut c = CertifiedRoot::from_real(r);
+        c.multiplicity = multiplicity;
+        Self::new(&c)
+    }
+
+    /// The reports of a list of roots.
+    pub fn list(rs: &[CertifiedRoot]) -> Vec<Self> {
+        rs.iter().map(Self::new).collect()
+    }
+}

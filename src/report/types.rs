@@ -1,0 +1,357 @@
+//! The typed `analyze` report: one struct tree that the JSON report
+//! serialises, the JSON Schema is generated from (`schemars`), and programs
+//! read back (`Deserialize`). Exact quantities are strings (`"9/10"`,
+//! `"10*t - 3"`), coefficient lists ascend in powers of the variable, floats
+//! are numbers (`null` when not finite) and every root carries its exact
+//! bracket ([`RootReport`]). [`AnalysisReport::new`](crate::report::build)
+//! builds it from a model and its analysis.
+
+use indexmap::IndexMap;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+use super::physics::PhysicsReport;
+use super::root::RootReport;
+
+/// The JSON report of `aeropoly analyze`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+#[schemars(title = "aeropoly analyze --format json")]
+pub struct AnalysisReport {
+    /// The model's title.
+    pub title: String,
+    /// The name of the variable q̄ (default `qbar`).
+    pub variable: String,
+    /// The dofs, in matrix order.
+    pub dofs: Vec<String>,
+    /// Free symbols still symbolic.
+    pub free: Vec<String>,
+    /// Bound parameters and their exact values (after `--set`).
+    pub parameters: IndexMap<String, String>,
+    /// Δ(q̄) = det K(q̄).
+    pub characteristic: Characteristic,
+    /// Per input, per dof: the numerator of the response θ = numerator/Δ.
+    pub responses: IndexMap<String, IndexMap<String, Vec<String>>>,
+    /// Per output name: its numerator, rigid value and roots.
+    pub outputs: IndexMap<String, OutputReport>,
+    /// Crossovers of two outputs (N₁ − N₂).
+    pub crossovers: Vec<CrossoverReport>,
+    /// Each real root of Δ, ascending; null while a symbol is free.
+    pub real_roots: Option<Vec<CharacteristicRootReport>>,
+    /// One per conjugate pair; null while a symbol is free.
+    pub complex_roots: Option<Vec<ComplexRootReport>>,
+    /// The stability index per interval; null while a symbol is free.
+    pub stability: Option<StabilityReport>,
+    /// The divergence root, or null (then `divergence_note` says why).
+    pub divergence: Option<DivergenceReport>,
+    /// Why there is no divergence.
+    pub divergence_note: Option<String>,
+    /// Comparisons with the printed results of `[expected]`.
+    pub checks: Vec<CheckReport>,
+    /// Closed forms of Δ and the output numerators.
+    pub closed_form: ClosedFormsReport,
+    /// Critical values of one free parameter.
+    pub critical: Vec<CriticalReport>,
+    /// Things to know (singular K_S, free symbols, disagreements …).
+    pub warnings: Vec<String>,
+    /// Wall-clock times in milliseconds.
+    pub timings_ms: TimingsReport,
+    /// Physical results, for models with `[reference]`, `[continuous]`,
+    /// `[assumed_modes]` or a mass matrix.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub physics: Option<PhysicsReport>,
+}
+
+/// The characteristic polynomial.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Characteristic {
+    /// Δ's coefficients as given by the model, ascending.
+    pub coefficients: Vec<String>,
+    /// The primitive part P: coprime integers, positive lead.
+    pub primitive: Vec<String>,
+    /// The content c with Δ = c·P.
+    pub content: String,
+    /// The degree; null when Δ ≡ 0.
+    pub degree: Option<usize>,
+    /// Δ printed as text.
+    pub text: String,
+    /// Δ printed as LaTeX.
+    pub latex: String,
+}
+
+/// One output y = N/Δ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OutputReport {
+    /// The load case.
+    pub input: String,
+    /// The numerator N, ascending.
+    pub numerator: Vec<String>,
+    /// The rigid value (the output with every dof zero), ascending.
+    pub rigid: Vec<String>,
+    /// N printed.
+    pub text: String,
+    /// Real roots of N; null while a symbol is free.
+    pub real_roots: Option<Vec<RootReport>>,
+    /// The lowest positive root of N.
+    pub reversal: Option<RootReport>,
+}
+
+/// A crossover of two outputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CrossoverReport {
+    /// The two output names.
+    pub outputs: [String; 2],
+    /// N₁ − N₂, ascending.
+    pub coefficients: Vec<String>,
+    /// N₁ − N₂ printed.
+    pub text: String,
+    /// Its real roots; null while a symbol is free.
+    pub real_roots: Option<Vec<RootReport>>,
+}
+
+/// The class of a root of Δ (see docs/theory.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum RootClassName {
+    /// Stable below, unstable above.
+    Entry,
+    /// Unstable below, stable above.
+    Exit,
+    /// Unstable on both sides, with a different index.
+    Transition,
+    /// The same index on both sides.
+    Touch,
+}
+
+/// A real root of Δ with its class, stability indices and mode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CharacteristicRootReport {
+    /// The root, correctly rounded from its bracket.
+    pub value: Option<f64>,
+    /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
+    pub bracket: [String; 2],
+    /// The root when it is rational.
+    pub exact: Option<String>,
+    /// Multiplicity as a root of Δ.
+    pub multiplicity: usize,
+    /// Entry, exit, transition or touch.
+    pub class: RootClassName,
+    /// The stability index just below the root.
+    pub index_below: usize,
+    /// The stability index just above the root.
+    pub index_above: usize,
+    /// Null vector of K at the root (normalised per `--normalize`), when computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode: Option<Vec<Option<f64>>>,
+    /// For a floating mode v: exact upper bound on ‖K(r̃) v‖∞ / (‖K(r̃)‖∞ ‖v‖∞).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode_residual: Option<f64>,
+    /// The mode, exact, when the root is rational.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode_exact: Option<Vec<String>>,
+    /// ½ vᵀK_S v for the mode, when K_S is known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strain_energy: Option<f64>,
+    /// The same, exact.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strain_energy_exact: Option<String>,
+}
+
+/// The divergence root: a root plus `qbar` (= `value`, whatever the variable
+/// is called), its mode and strain energy.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DivergenceReport {
+    /// The root, correctly rounded from its bracket.
+    pub value: Option<f64>,
+    /// The same as `value`.
+    pub qbar: Option<f64>,
+    /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
+    pub bracket: [String; 2],
+    /// The root when it is rational.
+    pub exact: Option<String>,
+    /// Multiplicity as a root of Δ.
+    pub multiplicity: usize,
+    /// The divergence mode, when computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode: Option<Vec<Option<f64>>>,
+    /// The mode's residual bound, for a floating mode.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mode_residual: Option<f64>,
+    /// ½ vᵀK_S v for the mode, when K_S is known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub strain_energy: Option<f64>,
+}
+
+/// A complex root, one per conjugate pair.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ComplexRootReport {
+    /// Real part.
+    pub re: Option<f64>,
+    /// Imaginary part (> 0).
+    pub im: Option<f64>,
+    /// Multiplicity.
+    pub multiplicity: usize,
+    /// |Δ| at the approximation.
+    pub residual: Option<f64>,
+}
+
+/// The stability index over the real line.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StabilityReport {
+    /// How the index was counted.
+    pub method: String,
+    /// The intervals between consecutive roots.
+    pub intervals: Vec<IntervalReport>,
+}
+
+/// One interval between roots of Δ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct IntervalReport {
+    /// Lower end (null = −∞).
+    pub from: Option<f64>,
+    /// Upper end (null = +∞).
+    pub to: Option<f64>,
+    /// The exact point where the index was counted.
+    pub sample: String,
+    /// The stability index (0 = stable).
+    pub index: usize,
+    /// A complex pair of eigenvalues with negative real part: statics cannot decide.
+    pub undecidable: bool,
+}
+
+/// A comparison with a printed result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CheckReport {
+    /// What was compared.
+    pub what: String,
+    /// The printed value.
+    pub printed: String,
+    /// The computed value.
+    pub computed: String,
+    /// False on a disagreement.
+    pub agrees: bool,
+    /// The verdict in words.
+    pub verdict: String,
+}
+
+/// The closed forms of Δ and of each output's numerator.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ClosedFormsReport {
+    /// Δ's closed form, when there is one.
+    pub characteristic: Option<ClosedFormReport>,
+    /// Per output name.
+    pub outputs: IndexMap<String, ClosedFormReport>,
+}
+
+/// A factorisation and the closed-form roots of its factors of degree ≤ 2.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ClosedFormReport {
+    /// The factorisation as text.
+    pub factored: String,
+    /// The factorisation as LaTeX.
+    pub factored_latex: String,
+    /// The closed-form roots as text.
+    pub roots: Vec<String>,
+    /// The closed-form roots as LaTeX.
+    pub roots_latex: Vec<String>,
+    /// Every factor has degree ≤ 2.
+    pub complete: bool,
+}
+
+/// The kind of a critical polynomial of one parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum CriticalKindName {
+    /// Δ has a multiple root (the discriminant).
+    Merge,
+    /// The degree in the variable drops (the leading coefficient).
+    Leading,
+    /// A root sits at the origin (the constant coefficient).
+    Constant,
+}
+
+/// A polynomial in one free parameter p whose roots are critical values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CriticalReport {
+    /// The parameter p.
+    pub parameter: String,
+    /// What happens at its roots.
+    pub kind: CriticalKindName,
+    /// The polynomial in p, ascending.
+    pub polynomial: Vec<String>,
+    /// The polynomial printed.
+    pub text: String,
+    /// Its factorisation, when known.
+    pub factored: Option<String>,
+    /// Its real roots.
+    pub roots: Vec<CriticalRootReport>,
+}
+
+/// A critical value of the parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CriticalRootReport {
+    /// The root, correctly rounded from its bracket.
+    pub value: Option<f64>,
+    /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
+    pub bracket: [String; 2],
+    /// The root when it is rational.
+    pub exact: Option<String>,
+    /// Multiplicity as a root of `polynomial`.
+    pub multiplicity: usize,
+    /// `merge` only: the real multiple roots of Δ at this value (`[]` when
+    /// they are not real); null when not certified.
+    pub merged: Option<Vec<MergedRootReport>>,
+    /// Why a merged root is not certified.
+    pub merged_note: Option<String>,
+    /// atan(p) in degrees with `--angle-of`.
+    pub angle_deg: Option<f64>,
+}
+
+/// A multiple root of Δ at a critical parameter value.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MergedRootReport {
+    /// The root, correctly rounded from its bracket.
+    pub value: Option<f64>,
+    /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
+    pub bracket: [String; 2],
+    /// The root when it is rational.
+    pub exact: Option<String>,
+    /// Multiplicity as a root of Δ at the value.
+    pub multiplicity: usize,
+    /// The rational polynomial in the variable whose root the bracket isolates.
+    pub polynomial: Vec<String>,
+}
+
+/// Wall-clock times in milliseconds (`roots` includes the three stages after it).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TimingsReport {
+    /// Reading the model.
+    pub parse: f64,
+    /// Determinant and responses.
+    pub determinant: f64,
+    /// Everything about roots.
+    pub roots: f64,
+    /// Certified isolation.
+    pub isolation: f64,
+    /// Stability indices and classes.
+    pub classification: f64,
+    /// Mode shapes.
+    pub modes: f64,
+    /// Everything.
+    pub total: f64,
+}
