@@ -27,8 +27,20 @@ pub const REPORTS: [&str; 10] = [
     "sweep",
 ];
 
+/// The schema of `T`, with `$schema`, `title` and `description` first for readers.
 fn schema_of<T: JsonSchema>() -> Value {
-    SchemaGenerator::default().into_root_schema_for::<T>().to_value()
+    let mut value = SchemaGenerator::default().into_root_schema_for::<T>().to_value();
+    if let Some(obj) = value.as_object_mut() {
+        let mut ordered = serde_json::Map::new();
+        for key in ["$schema", "title", "description"] {
+            if let Some(v) = obj.shift_remove(key) {
+                ordered.insert(key.into(), v);
+            }
+        }
+        ordered.append(obj);
+        *obj = ordered;
+    }
+    value
 }
 
 /// The JSON Schema (2020-12) of the JSON report of the subcommand `name`

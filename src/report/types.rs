@@ -13,7 +13,10 @@ use serde::{Deserialize, Serialize};
 use super::physics::PhysicsReport;
 use super::root::RootReport;
 
-/// The JSON report of `aeropoly analyze`.
+/// The JSON report of one model (`aeropoly analyze --format json`). Exact
+/// quantities are strings ("9/10", "10*t - 3"); coefficient lists ascend in
+/// powers of the variable; floats are plain numbers (null when not finite);
+/// every root carries its exact rational bracket.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 #[schemars(title = "aeropoly analyze --format json")]

@@ -56,3 +56,42 @@ pub fn report_runs() -> Vec<Vec<&'static str>> {
     runs.push(vec!["--example", "staggered_equilibrium", "--set", "t=0.3"]);
     runs
 }
+
+/// The physics subcommand runs whose JSON reports the report tests check:
+/// (the report's name for `aeropoly schema --report`, the full argument list).
+pub fn physics_runs() -> Vec<(&'static str, Vec<&'static str>)> {
+    let mut runs = Vec::new();
+    for e in aeropoly::builtin::EXAMPLES {
+        let src = e.source;
+        let mut with = |name: &'static str, needs: bool| {
+            if needs {
+                runs.push((name, vec![name, "--example", e.name, "--format", "json"]));
+            }
+        };
+        with("matchpoint", src.contains("[reference]"));
+        with("continuous", src.contains("[continuous]"));
+        with("frequencies", src.contains("mass"));
+        with("assumed-modes", src.contains("[assumed_modes]"));
+    }
+    let fixed: [(&'static str, &[&'static str]); 10] = [
+        ("continuous", &["continuous", "--example", "continuous_two_springs", "--equal-springs", "1,2,1/2", "--format", "json"]),
+        ("flap", &["flap", "0.2", "--e-over-c", "0.1", "--format", "json"]),
+        ("flap", &["flap", "1", "--format", "json"]),
+        ("flap-design", &["flap-design", "--centre-of-pressure", "0.35", "--format", "json"]),
+        ("flap-design", &["flap-design", "--reversal-ratio", "1/2", "--e-over-c", "1/10", "--format", "json"]),
+        ("atmosphere", &["atmosphere", "--units", "us", "0", "35000", "--format", "json"]),
+        ("atmosphere", &["atmosphere", "--format", "json"]),
+        ("equilibria", &["equilibria", "--qbar", "1.5", "--load", "0.01", "--format", "json"]),
+        ("equilibria", &["equilibria", "--qbar", "1/2", "--kappa=-1", "--format", "json"]),
+        (
+            "sweep",
+            &["sweep", "--example", "staggered_equilibrium", "--param", "t=-1..1", "--steps", "5", "--angle-of", "t", "--format", "json"],
+        ),
+    ];
+    runs.extend(fixed.into_iter().map(|(n, a)| (n, a.to_vec())));
+    runs.push((
+        "sweep",
+        vec!["sweep", "--example", "twist_feedback", "--param", "k=-2..1", "--steps", "7", "--format", "json"],
+    ));
+    runs
+}

@@ -3,7 +3,9 @@
 //! draft-07 with `definitions`): `$ref` to a local definition, `type` (one or
 //! a list), `enum`, `pattern` (only the name pattern), `properties`,
 //! `additionalProperties`, `required`, `items`, `minItems`, `maxItems`,
-//! `minimum`, `propertyNames`, `anyOf`. It panics on any other keyword, so it
+//! `minimum`, `propertyNames`, `anyOf`, `oneOf`, `const`, and `format` (an
+//! annotation: the schemas use it for `double`, `uint` and the like, which
+//! `type` already checks). It panics on any other keyword, so it
 //! cannot pass a schema it does not understand. The Python suite runs the
 //! same schemas through the `jsonschema` package.
 
@@ -56,6 +58,9 @@ pub fn validate(v: &Value, s: &Value, root: &Value, path: &str, errors: &mut Vec
             "minimum",
             "propertyNames",
             "anyOf",
+            "oneOf",
+            "const",
+            "format",
             "definitions",
         ];
         assert!(
@@ -99,6 +104,24 @@ pub fn validate(v: &Value, s: &Value, root: &Value, path: &str, errors: &mut Vec
         && x < m
     {
         errors.push(format!("{path}: {x} < {m}"));
+    }
+    if let Some(c) = s.get("const")
+        && c != v
+    {
+        errors.push(format!("{path}: {v} is not {c}"));
+    }
+    if let Some(alts) = s.get("oneOf").and_then(Value::as_array) {
+        let fits = alts
+            .iter()
+            .filter(|alt| {
+                let mut e = Vec::new();
+                validate(v, alt, root, path, &mut e);
+                e.is_empty()
+            })
+            .count();
+        if fits != 1 {
+            errors.push(format!("{path}: matches {fits} of oneOf, not exactly one"));
+        }
     }
     if let Some(alts) = s.get("anyOf").and_then(Value::as_array) {
         let fits = alts.iter().any(|alt| {
