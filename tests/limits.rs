@@ -181,3 +181,61 @@ fn plot_ranges_come_from_the_roots_that_matter() {
     assert!(lo < -2.0 && hi > 1.0);
     assert_eq!(default_range(&[]), (0.0, 8.0));
 }
+
+#[test]
+fn physics_subcommands_refuse_hostile_numbers() {
+    let cases: [(&[&str], &str); 20] = [
+        (&["frequencies", "--example", "typical_section_dynamics", "--steps", "100000"], "--steps"),
+        (&["frequencies", "--example", "typical_section_dynamics", "--qbar-max=-1"], "--qbar-max"),
+        (&["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "nan"], "--altitudes NaN"),
+        (&["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "1e300"], "--altitudes"),
+        (&["continuous", "--example", "continuous_clamped", "--elements", "0"], "--elements 0"),
+        (&["continuous", "--example", "continuous_clamped", "--elements", "100000000000"], "--elements"),
+        (&["continuous", "--example", "continuous_clamped", "--bits", "100000"], "--bits"),
+        (&["continuous", "--example", "continuous_clamped", "--equal-springs", "1e-9"], "--equal-springs"),
+        (&["equilibria", "--qbar", "1.5", "--theta-max", "nan", "--plot", "unused.svg"], "--theta-max"),
+        (&["equilibria", "--qbar", "1", "--sigma", "0"], "degenerates"),
+        (&["flap", "nan"], "not in (0, 1]"),
+        (&["flap", "2"], "not in (0, 1]"),
+        (&["flap", "0.5", "--digits", "100"], "--digits"),
+        (&["flap", "0.5", "--e-over-c", "nan"], "--e-over-c"),
+        (&["flap-design", "--d-over-c", "1000"], "d/c = 1000"),
+        (&["flap-design", "--bits", "0", "--d-over-c", "1/10"], "--bits"),
+        (&["flap-design", "--reversal-ratio=-1", "--e-over-c", "1/10"], "--reversal-ratio"),
+        (&["atmosphere", "inf"], "altitude inf"),
+        (&["atmosphere", "--units", "us", "1e300"], "altitude 1"),
+        (&["schema", "--report", "nonsense"], "no such report"),
+    ];
+    for (args, mentions) in cases {
+        refused(args, mentions);
+    }
+}
+
+#[test]
+fn every_long_running_physics_subcommand_takes_a_timeout() {
+    let runs: [&[&str]; 9] = [
+        &["matchpoint", "--example", "three_segment_35000ft"],
+        &["continuous", "--example", "continuous_clamped", "--elements", "5,10"],
+        &["assumed-modes", "--example", "assumed_modes_polynomial"],
+        &["equilibria", "--qbar", "1.5", "--load", "0.01"],
+        &["flap", "0.2"],
+        &["flap-design", "--centre-of-pressure", "0.35"],
+        &["atmosphere", "0", "1000"],
+        &["frequencies", "--example", "typical_section_dynamics"],
+        &["sweep", "--example", "twist_feedback", "--param", "k=-2..1", "--steps", "3"],
+    ];
+    for run in runs {
+        let mut args = run.to_vec();
+        args.extend(["--timeout", "60"]);
+        let o = aeropoly(&args);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        // A timeout too long to represent is no limit, not a crash.
+        let mut long = run.to_vec();
+        long.extend(["--timeout", "1e300"]);
+        let o = aeropoly(&long);
+        assert!(o.status.success(), "{long:?}: {}", stderr(&o));
+        let mut zero = run.to_vec();
+        zero.extend(["--timeout", "0"]);
+        refused(&zero, "--timeout");
+    }
+}

@@ -79,8 +79,9 @@ impl Limits {
                 let _ = tx.send(work());
             })
             .map_err(|e| InputError(format!("cannot start the worker thread: {e}")))?;
-        match self.timeout {
-            Some(secs) => match rx.recv_timeout(Duration::from_secs_f64(secs)) {
+        // A timeout too long for a `Duration` is no limit at all.
+        match self.timeout.and_then(|secs| Some((secs, Duration::try_from_secs_f64(secs).ok()?))) {
+            Some((secs, limit)) => match rx.recv_timeout(limit) {
                 Ok(r) => r,
                 Err(mpsc::RecvTimeoutError::Timeout) => Err(InputError(format!(
                     "the computation did not finish within {secs} s (--timeout {secs}); stopped. \

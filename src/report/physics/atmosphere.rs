@@ -104,7 +104,7 @@ impl AtmosphereReport {
         let rows = alts
             .into_iter()
             .map(|h| {
-                let a = isa(if us { h * FT } else { h }).map_err(|e| ReportError::Argument(e.to_string()))?;
+                let a = isa(if us { h * FT } else { h }).map_err(|e| ReportError::Argument(format!("altitude {h}: {e}")))?;
                 Ok(if us {
                     AtmosphereRow::Us(UsRow {
                         altitude_ft: finite(h),

@@ -63,7 +63,7 @@ fn condition_at(r: &Reference, h: f64) -> Result<FlightCondition, ReportError> {
         Units::Us => h * FT,
         Units::Si => h,
     })
-    .map_err(|e| ReportError::Argument(e.to_string()))?;
+    .map_err(|e| ReportError::Argument(format!("--altitudes {h}: {e}")))?;
     Ok(match r.units {
         Units::Us => FlightCondition {
             altitude: h,
