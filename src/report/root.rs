@@ -58,3 +58,32 @@ impl RootReport {
         rs.iter().map(Self::new).collect()
     }
 }
+
+/// The certified root that a report's fields describe, read back from their
+/// exact strings (`None` if one does not parse): renderers that take a
+/// [`CertifiedRoot`] can then read the typed report.
+pub fn certified_from(
+    value: Option<f64>,
+    bracket: &[String; 2],
+    exact: Option<&str>,
+    multiplicity: usize,
+) -> Option<CertifiedRoot> {
+    let q = |s: &str| crate::domain::parse_rational(s).ok();
+    Some(CertifiedRoot {
+        value: value.unwrap_or(f64::NAN),
+        lo: q(&bracket[0])?,
+        hi: q(&bracket[1])?,
+        exact: match exact {
+            Some(x) => Some(q(x)?),
+            None => None,
+        },
+        multiplicity,
+    })
+}
+
+impl RootReport {
+    /// This root as a [`CertifiedRoot`] again.
+    pub fn certified(&self) -> Option<CertifiedRoot> {
+        certified_from(self.value, &self.bracket, self.exact.as_deref(), self.multiplicity)
+    }
+}

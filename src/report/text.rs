@@ -4,6 +4,8 @@
 use std::fmt::Write;
 
 use super::primitive;
+use super::root::{RootReport, certified_from};
+use super::types::{AnalysisReport, CharacteristicRootReport};
 use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
 use crate::domain::format_rational;
 use crate::matrix::Matrix;
@@ -109,41 +111,48 @@ fn vector(v: &[f64]) -> String {
     format!("({})", v.iter().map(|x| fmt_f(*x)).collect::<Vec<_>>().join(", "))
 }
 
-/// The residual bound of a floating mode shape (nothing for an exact one).
-fn residual_note(m: &crate::analysis::Mode) -> String {
-    m.residual.map(|r| format!(" (residual ≤ {r:.1e})")).unwrap_or_default()
-}
-
 fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
     format!("({}) / Δ", p.to_text(var, syms))
 }
 
-/// The text report of an analysis.
+/// The roots of a report list as [`CertifiedRoot`]s.
+fn certified(rs: &[RootReport]) -> Vec<CertifiedRoot> {
+    rs.iter().filter_map(RootReport::certified).collect()
+}
+
+fn root_of(c: &CharacteristicRootReport) -> Option<CertifiedRoot> {
+    certified_from(c.value, &c.bracket, c.exact.as_deref(), c.multiplicity)
+}
+
+fn floats(v: &[Option<f64>]) -> Vec<f64> {
+    v.iter().map(|x| x.unwrap_or(f64::NAN)).collect()
+}
+
+fn residual_text(r: Option<f64>) -> String {
+    r.map(|r| format!(" (residual ≤ {r:.1e})")).unwrap_or_default()
+}
+
+/// The text report of an analysis. Everything the JSON holds is read from
+/// the typed report ([`AnalysisReport`]), so the two cannot disagree; the
+/// matrices, responses, rigid values and closed forms come from the model
+/// and the analysis.
 pub fn report(model: &Model, a: &Analysis) -> String {
+    let r = AnalysisReport::new(model, a);
     let syms = &model.symbols;
-    let var = model.variable.as_str();
+    let var = r.variable.as_str();
     let mut o = String::new();
-    let _ = writeln!(o, "{}", model.title);
-    let _ = writeln!(o, "{}", "=".repeat(model.title.chars().count().max(3)));
+    let _ = writeln!(o, "{}", r.title);
+    let _ = writeln!(o, "{}", "=".repeat(r.title.chars().count().max(3)));
     if let Some(d) = &model.description {
         let _ = writeln!(o, "{}", d.trim());
     }
-    let _ = writeln!(
-        o,
-        "variable: {var}    dofs: {} ({} × {})",
-        model.dofs.join(", "),
-        model.size(),
-        model.size()
-    );
-    if !model.free_symbols().is_empty() {
-        let _ = writeln!(o, "free symbols: {}", model.free_symbols().join(", "));
+    let n = r.dofs.len();
+    let _ = writeln!(o, "variable: {var}    dofs: {} ({n} × {n})", r.dofs.join(", "));
+    if !r.free.is_empty() {
+        let _ = writeln!(o, "free symbols: {}", r.free.join(", "));
     }
-    if !model.parameters.is_empty() {
-        let ps: Vec<String> = model
-            .parameters
-            .iter()
-            .map(|(k, v)| format!("{k} = {}", format_rational(v)))
-            .collect();
+    if !r.parameters.is_empty() {
+        let ps: Vec<String> = r.parameters.iter().map(|(k, v)| format!("{k} = {v}")).collect();
         let _ = writeln!(o, "parameters: {}", ps.join(", "));
     }
     let _ = writeln!(o);
@@ -167,139 +176,26 @@ pub fn report(model: &Model, a: &Analysis) -> String {
     let _ = writeln!(o);
 
     let _ = writeln!(o, "Characteristic polynomial Δ({var}) = det K({var}):");
-    let _ = writeln!(o, "  Δ = {}", a.characteristic.to_text(var, syms));
-    let (content, prim) = primitive(&a.characteristic);
-    if a.characteristic.degree().is_some_and(|d| d > 0) && num_traits::Signed::abs(&content) != num_traits::One::one() {
-        let _ = writeln!(o, "    = {} · ({})", format_rational(&content), prim.to_text(var, syms));
+    let _ = writeln!(o, "  Δ = {}", r.characteristic.text);
+    let content = &r.characteristic.content;
+    if r.characteristic.degree.is_some_and(|d| d > 0) && content != "1" && content != "-1" {
+        let (_, prim) = primitive(&a.characteristic);
+        let _ = writeln!(o, "    = {content} · ({})", prim.to_text(var, syms));
     }
     let _ = writeln!(o);
     o.push_str(&super::symbolic::text(model, a));
-
-    if let Some(r) = &a.roots {
-        let _ = writeln!(o, "Real roots of Δ (certified by exact brackets):");
-        if r.real.is_empty() {
-            let _ = writeln!(o, "  none");
-        } else {
-            let _ = writeln!(
-                o,
-                "  {:<24} {:>4}  {:<10}  {:>5} → {:<5}  bracket",
-                var, "mult", "class", "index", ""
-            );
-            for c in &r.real {
-                let bracket = match &c.root.exact {
-                    Some(x) => format!("exact {}", format_rational(x)),
-                    None => format!("width {:.1e}", crate::numeric::q_to_f64(&(&c.root.hi - &c.root.lo))),
-                };
-                let _ = writeln!(
-                    o,
-                    "  {:<24} {:>4}  {:<10}  {:>5} → {:<5}  {}",
-                    value(&c.root),
-                    c.root.multiplicity,
-                    c.class.name(),
-                    c.index_below,
-                    c.index_above,
-                    bracket
-                );
-            }
-        }
-        if !r.complex.is_empty() {
-            let _ = writeln!(o, "Complex roots (one per conjugate pair):");
-            for z in &r.complex {
-                let _ = writeln!(
-                    o,
-                    "  {} ± {}i{}",
-                    fmt_f(z.re),
-                    fmt_f(z.im),
-                    if z.multiplicity > 1 {
-                        format!("  (multiplicity {})", z.multiplicity)
-                    } else {
-                        String::new()
-                    }
-                );
-            }
-        }
-        let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
-        for iv in &r.intervals {
-            let from = iv.from.map_or("-∞".to_string(), fmt_f);
-            let to = iv.to.map_or("+∞".to_string(), fmt_f);
-            let _ = writeln!(
-                o,
-                "  {from} < {var} < {to}: index {}{}",
-                iv.index,
-                match (iv.undecidable, iv.index) {
-                    (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",
-                    (false, 0) => " (stable)",
-                    (false, _) => " (unstable)",
-                }
-            );
-        }
-        let _ = writeln!(o, "  method: {}", r.index_method.describe());
-        let _ = writeln!(o);
-        match r.divergence() {
-            Ok(c) => {
-                let _ = writeln!(o, "Divergence: {var}_D = {}", value(&c.root));
-                if let Some(m) = &c.mode {
-                    let _ = writeln!(
-                        o,
-                        "  mode ({}) = {}{}",
-                        model.dofs.join(", "),
-                        vector(&m.shape),
-                        residual_note(m)
-                    );
-                }
-                if let Some((e, exact)) = &c.strain_energy {
-                    let _ = writeln!(
-                        o,
-                        "  modal strain energy ½vᵀK_S v = {}{}",
-                        fmt_f(*e),
-                        exact
-                            .as_ref()
-                            .filter(|x| !x.is_integer())
-                            .map(|x| format!(" (= {})", format_rational(x)))
-                            .unwrap_or_default()
-                    );
-                }
-            }
-            Err(why) => {
-                let _ = writeln!(o, "Divergence: none — {}", why.describe());
-            }
-        }
-        let other_modes: Vec<_> = r
-            .real
-            .iter()
-            .filter(|c| !r.divergence().is_ok_and(|d| std::ptr::eq(d, *c)) && c.mode.is_some())
-            .collect();
-        if !other_modes.is_empty() {
-            let _ = writeln!(o, "Other modes (null vectors of K at the roots):");
-            for c in other_modes {
-                let m = c.mode.as_ref().expect("filtered");
-                let energy = c
-                    .strain_energy
-                    .as_ref()
-                    .map(|(e, _)| format!(", strain energy {}", fmt_f(*e)))
-                    .unwrap_or_default();
-                let _ = writeln!(
-                    o,
-                    "  {var} = {}: {}{energy}{}",
-                    value(&c.root),
-                    vector(&m.shape),
-                    residual_note(m)
-                );
-            }
-        }
-        let _ = writeln!(o);
-    }
-
+    roots_section(&mut o, &r);
     for (input, nums) in &a.responses {
         let _ = writeln!(o, "Response per unit `{input}` (θ = adj K · rhs / Δ):");
-        for (d, p) in model.dofs.iter().zip(nums) {
+        for (d, p) in r.dofs.iter().zip(nums) {
             let _ = writeln!(o, "  {d} = {}", over_delta(p, var, syms));
         }
         let _ = writeln!(o);
     }
     for out in &a.outputs {
-        let _ = writeln!(o, "Output `{}` (input `{}`):", out.name, out.input);
-        let _ = writeln!(o, "  numerator N = {}", out.numerator.to_text(var, syms));
+        let typed = &r.outputs[out.name.as_str()];
+        let _ = writeln!(o, "Output `{}` (input `{}`):", out.name, typed.input);
+        let _ = writeln!(o, "  numerator N = {}", typed.text);
         let _ = writeln!(o, "  rigid value = {}", out.rigid.to_text(var, syms));
         if !out.rigid.is_zero() {
             let _ = writeln!(o, "  effectiveness y/y_rigid = N / (rigid · Δ)");
@@ -315,11 +211,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
                 let _ = writeln!(o, "    = {}", over_delta(&ratio, var, syms));
             }
         }
-        if let Some(rs) = &out.real_roots {
-            let _ = writeln!(o, "  real roots of N: {}", roots_list(rs));
-            match &out.reversal {
-                Some(r) => {
-                    let _ = writeln!(o, "  reversal: {var}_R = {}", root_text(r));
+        if let Some(rs) = &typed.real_roots {
+            let _ = writeln!(o, "  real roots of N: {}", roots_list(&certified(rs)));
+            match typed.reversal.as_ref().and_then(RootReport::certified) {
+                Some(rv) => {
+                    let _ = writeln!(o, "  reversal: {var}_R = {}", root_text(&rv));
                 }
                 None => {
                     let _ = writeln!(o, "  reversal: none (N has no positive root)");
@@ -328,45 +224,162 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         let _ = writeln!(o);
     }
-    for c in &a.crossovers {
+    for c in &r.crossovers {
         let _ = writeln!(
             o,
             "Crossover `{}` vs `{}`: N₁ − N₂ = {}",
-            c.outputs[0],
-            c.outputs[1],
-            c.poly.to_text(var, syms)
+            c.outputs[0], c.outputs[1], c.text
         );
         if let Some(rs) = &c.real_roots {
-            let _ = writeln!(o, "  real roots: {}", roots_list(rs));
+            let _ = writeln!(o, "  real roots: {}", roots_list(&certified(rs)));
         }
         let _ = writeln!(o);
     }
-    if !a.checks.is_empty() {
+    if !r.checks.is_empty() {
         let _ = writeln!(o, "Check against the printed reference results:");
-        for c in &a.checks {
+        for c in &r.checks {
             let _ = writeln!(
                 o,
                 "  {}: printed {} — computed {} — {}",
-                c.what,
-                c.printed,
-                c.computed,
-                c.status.describe()
+                c.what, c.printed, c.computed, c.verdict
             );
         }
         let _ = writeln!(o);
     }
-    if !a.warnings.is_empty() {
+    if !r.warnings.is_empty() {
         let _ = writeln!(o, "Warnings:");
-        for w in &a.warnings {
+        for w in &r.warnings {
             let _ = writeln!(o, "  warning: {w}");
         }
         let _ = writeln!(o);
     }
-    let t = &a.timings;
+    let t = &r.timings_ms;
     let _ = writeln!(
         o,
         "timings: parse {:.3} ms, determinant {:.3} ms, roots {:.3} ms, total {:.3} ms",
         t.parse, t.determinant, t.roots, t.total
     );
     o
+}
+
+/// Real and complex roots, stability, divergence and the other modes.
+fn roots_section(o: &mut String, r: &AnalysisReport) {
+    let var = r.variable.as_str();
+    let (Some(real), Some(stability)) = (&r.real_roots, &r.stability) else {
+        return;
+    };
+    let _ = writeln!(o, "Real roots of Δ (certified by exact brackets):");
+    if real.is_empty() {
+        let _ = writeln!(o, "  none");
+    } else {
+        let _ = writeln!(
+            o,
+            "  {:<24} {:>4}  {:<10}  {:>5} → {:<5}  bracket",
+            var, "mult", "class", "index", ""
+        );
+        for c in real {
+            let Some(root) = root_of(c) else { continue };
+            let bracket = match &c.exact {
+                Some(x) => format!("exact {x}"),
+                None => format!("width {:.1e}", crate::numeric::q_to_f64(&(&root.hi - &root.lo))),
+            };
+            let _ = writeln!(
+                o,
+                "  {:<24} {:>4}  {:<10}  {:>5} → {:<5}  {}",
+                value(&root),
+                c.multiplicity,
+                c.class.name(),
+                c.index_below,
+                c.index_above,
+                bracket
+            );
+        }
+    }
+    let complex = r.complex_roots.as_deref().unwrap_or_default();
+    if !complex.is_empty() {
+        let _ = writeln!(o, "Complex roots (one per conjugate pair):");
+        for z in complex {
+            let _ = writeln!(
+                o,
+                "  {} ± {}i{}",
+                fmt_f(z.re.unwrap_or(f64::NAN)),
+                fmt_f(z.im.unwrap_or(f64::NAN)),
+                if z.multiplicity > 1 {
+                    format!("  (multiplicity {})", z.multiplicity)
+                } else {
+                    String::new()
+                }
+            );
+        }
+    }
+    let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
+    for iv in &stability.intervals {
+        let from = iv.from.map_or("-∞".to_string(), fmt_f);
+        let to = iv.to.map_or("+∞".to_string(), fmt_f);
+        let _ = writeln!(
+            o,
+            "  {from} < {var} < {to}: index {}{}",
+            iv.index,
+            match (iv.undecidable, iv.index) {
+                (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",
+                (false, 0) => " (stable)",
+                (false, _) => " (unstable)",
+            }
+        );
+    }
+    let _ = writeln!(o, "  method: {}", stability.method);
+    let _ = writeln!(o);
+    // The divergence is the real root with its bracket.
+    let is_divergence = |c: &CharacteristicRootReport| r.divergence.as_ref().is_some_and(|d| d.bracket == c.bracket);
+    match (&r.divergence, real.iter().find(|c| is_divergence(c))) {
+        (Some(d), Some(c)) => {
+            if let Some(root) = root_of(c) {
+                let _ = writeln!(o, "Divergence: {var}_D = {}", value(&root));
+            }
+            if let Some(m) = &d.mode {
+                let _ = writeln!(
+                    o,
+                    "  mode ({}) = {}{}",
+                    r.dofs.join(", "),
+                    vector(&floats(m)),
+                    residual_text(d.mode_residual)
+                );
+            }
+            if let Some(e) = d.strain_energy {
+                let _ = writeln!(
+                    o,
+                    "  modal strain energy ½vᵀK_S v = {}{}",
+                    fmt_f(e),
+                    c.strain_energy_exact
+                        .as_ref()
+                        .filter(|x| x.contains('/'))
+                        .map(|x| format!(" (= {x})"))
+                        .unwrap_or_default()
+                );
+            }
+        }
+        _ => {
+            let why = r.divergence_note.as_deref().unwrap_or_default();
+            let _ = writeln!(o, "Divergence: none — {why}");
+        }
+    }
+    let other_modes: Vec<_> = real.iter().filter(|c| !is_divergence(c) && c.mode.is_some()).collect();
+    if !other_modes.is_empty() {
+        let _ = writeln!(o, "Other modes (null vectors of K at the roots):");
+        for c in other_modes {
+            let (Some(m), Some(root)) = (&c.mode, root_of(c)) else { continue };
+            let energy = c
+                .strain_energy
+                .map(|e| format!(", strain energy {}", fmt_f(e)))
+                .unwrap_or_default();
+            let _ = writeln!(
+                o,
+                "  {var} = {}: {}{energy}{}",
+                value(&root),
+                vector(&floats(m)),
+                residual_text(c.mode_residual)
+            );
+        }
+    }
+    let _ = writeln!(o);
 }
