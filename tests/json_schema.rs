@@ -56,7 +56,11 @@ fn the_schema_verb_prints_the_generated_schema() {
     assert_eq!(common::stdout(&o), include_str!("../docs/report.schema.json"));
     let bad = common::aeropoly(&["schema", "--report", "nonsense"]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(common::stderr(&bad).contains("the reports are analyze, matchpoint"), "{}", common::stderr(&bad));
+    assert!(
+        common::stderr(&bad).contains("the reports are analyze, matchpoint"),
+        "{}",
+        common::stderr(&bad)
+    );
 }
 
 #[test]

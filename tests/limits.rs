@@ -185,15 +185,74 @@ fn plot_ranges_come_from_the_roots_that_matter() {
 #[test]
 fn physics_subcommands_refuse_hostile_numbers() {
     let cases: [(&[&str], &str); 20] = [
-        (&["frequencies", "--example", "typical_section_dynamics", "--steps", "100000"], "--steps"),
-        (&["frequencies", "--example", "typical_section_dynamics", "--qbar-max=-1"], "--qbar-max"),
-        (&["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "nan"], "--altitudes NaN"),
-        (&["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "1e300"], "--altitudes"),
-        (&["continuous", "--example", "continuous_clamped", "--elements", "0"], "--elements 0"),
-        (&["continuous", "--example", "continuous_clamped", "--elements", "100000000000"], "--elements"),
-        (&["continuous", "--example", "continuous_clamped", "--bits", "100000"], "--bits"),
-        (&["continuous", "--example", "continuous_clamped", "--equal-springs", "1e-9"], "--equal-springs"),
-        (&["equilibria", "--qbar", "1.5", "--theta-max", "nan", "--plot", "unused.svg"], "--theta-max"),
+        (
+            &[
+                "frequencies",
+                "--example",
+                "typical_section_dynamics",
+                "--steps",
+                "100000",
+            ],
+            "--steps",
+        ),
+        (
+            &["frequencies", "--example", "typical_section_dynamics", "--qbar-max=-1"],
+            "--qbar-max",
+        ),
+        (
+            &["matchpoint", "--example", "three_segment_35000ft", "--altitudes", "nan"],
+            "--altitudes NaN",
+        ),
+        (
+            &[
+                "matchpoint",
+                "--example",
+                "three_segment_35000ft",
+                "--altitudes",
+                "1e300",
+            ],
+            "--altitudes",
+        ),
+        (
+            &["continuous", "--example", "continuous_clamped", "--elements", "0"],
+            "--elements 0",
+        ),
+        (
+            &[
+                "continuous",
+                "--example",
+                "continuous_clamped",
+                "--elements",
+                "100000000000",
+            ],
+            "--elements",
+        ),
+        (
+            &["continuous", "--example", "continuous_clamped", "--bits", "100000"],
+            "--bits",
+        ),
+        (
+            &[
+                "continuous",
+                "--example",
+                "continuous_clamped",
+                "--equal-springs",
+                "1e-9",
+            ],
+            "--equal-springs",
+        ),
+        (
+            &[
+                "equilibria",
+                "--qbar",
+                "1.5",
+                "--theta-max",
+                "nan",
+                "--plot",
+                "unused.svg",
+            ],
+            "--theta-max",
+        ),
         (&["equilibria", "--qbar", "1", "--sigma", "0"], "degenerates"),
         (&["flap", "nan"], "not in (0, 1]"),
         (&["flap", "2"], "not in (0, 1]"),
@@ -201,7 +260,10 @@ fn physics_subcommands_refuse_hostile_numbers() {
         (&["flap", "0.5", "--e-over-c", "nan"], "--e-over-c"),
         (&["flap-design", "--d-over-c", "1000"], "d/c = 1000"),
         (&["flap-design", "--bits", "0", "--d-over-c", "1/10"], "--bits"),
-        (&["flap-design", "--reversal-ratio=-1", "--e-over-c", "1/10"], "--reversal-ratio"),
+        (
+            &["flap-design", "--reversal-ratio=-1", "--e-over-c", "1/10"],
+            "--reversal-ratio",
+        ),
         (&["atmosphere", "inf"], "altitude inf"),
         (&["atmosphere", "--units", "us", "1e300"], "altitude 1"),
         (&["schema", "--report", "nonsense"], "no such report"),
@@ -222,7 +284,15 @@ fn every_long_running_physics_subcommand_takes_a_timeout() {
         &["flap-design", "--centre-of-pressure", "0.35"],
         &["atmosphere", "0", "1000"],
         &["frequencies", "--example", "typical_section_dynamics"],
-        &["sweep", "--example", "twist_feedback", "--param", "k=-2..1", "--steps", "3"],
+        &[
+            "sweep",
+            "--example",
+            "twist_feedback",
+            "--param",
+            "k=-2..1",
+            "--steps",
+            "3",
+        ],
     ];
     for run in runs {
         let mut args = run.to_vec();

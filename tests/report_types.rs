@@ -56,9 +56,18 @@ fn the_library_report_is_the_cli_report() {
     let a = aeropoly::analysis::analyze(&m, &Default::default());
     let typed = AnalysisReport::new(&m, &a);
     assert!(typed.physics.is_some(), "a [reference] model has a physics section");
-    assert_eq!(serde_json::to_value(&typed).expect("serialises"), aeropoly::report::json::report(&m, &a));
-    let mut cli: serde_json::Value =
-        serde_json::from_str(&cli(&["analyze", "--example", "three_segment_35000ft", "--format", "json"])).expect("JSON");
+    assert_eq!(
+        serde_json::to_value(&typed).expect("serialises"),
+        aeropoly::report::json::report(&m, &a)
+    );
+    let mut cli: serde_json::Value = serde_json::from_str(&cli(&[
+        "analyze",
+        "--example",
+        "three_segment_35000ft",
+        "--format",
+        "json",
+    ]))
+    .expect("JSON");
     let mut lib = serde_json::to_value(&typed).expect("serialises");
     // Timings are wall-clock; everything else agrees.
     cli["timings_ms"] = serde_json::Value::Null;
@@ -101,17 +110,16 @@ fn the_continuous_report_tells_the_wing_from_the_table() {
     };
     assert_eq!(w.root, "spring");
     assert_eq!(w.chain.len(), 5);
-    let table: ContinuousReport =
-        serde_json::from_str(&cli(&[
-            "continuous",
-            "--example",
-            "continuous_two_springs",
-            "--equal-springs",
-            "1,2",
-            "--format",
-            "json",
-        ]))
-        .expect("reads");
+    let table: ContinuousReport = serde_json::from_str(&cli(&[
+        "continuous",
+        "--example",
+        "continuous_two_springs",
+        "--equal-springs",
+        "1,2",
+        "--format",
+        "json",
+    ]))
+    .expect("reads");
     let ContinuousReport::EqualSprings(t) = table else {
         panic!("a table")
     };

@@ -12,9 +12,9 @@ use super::model_args::PhysFormat;
 use aeropoly::domain::{Q, format_rational, int, parse_rational};
 use aeropoly::numeric::q_to_f64;
 use aeropoly::physics::nonlinear::{CubicLaw, Stability, folds, load_at};
+use aeropoly::plot::svg::{Chart, Markers, Series, Shape, Stroke};
 use aeropoly::report::json::pretty;
 use aeropoly::report::physics::equilibria::EquilibriaReport;
-use aeropoly::plot::svg::{Chart, Markers, Series, Shape, Stroke};
 
 /// Arguments of `equilibria`.
 #[derive(clap::Args)]

@@ -80,7 +80,10 @@ impl Limits {
             })
             .map_err(|e| InputError(format!("cannot start the worker thread: {e}")))?;
         // A timeout too long for a `Duration` is no limit at all.
-        match self.timeout.and_then(|secs| Some((secs, Duration::try_from_secs_f64(secs).ok()?))) {
+        match self
+            .timeout
+            .and_then(|secs| Some((secs, Duration::try_from_secs_f64(secs).ok()?)))
+        {
             Some((secs, limit)) => match rx.recv_timeout(limit) {
                 Ok(r) => r,
                 Err(mpsc::RecvTimeoutError::Timeout) => Err(InputError(format!(

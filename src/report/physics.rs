@@ -16,11 +16,10 @@ pub mod sweep;
 
 use std::fmt::Write;
 
-use schemars::JsonSchema;
-use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 use super::root::{RootReport, finite};
+pub use super::types::{AssumedModesSection, ContinuousSection, DimensionalReport, MatchPointReport, PhysicsReport};
 use crate::analysis::{Analysis, CertifiedRoot, to_param};
 use crate::domain::{Q, int};
 use crate::model::Model;
@@ -69,42 +68,6 @@ pub fn critical(a: &Analysis) -> Vec<(String, f64)> {
         .collect()
 }
 
-/// One root in physical units, the shape shared by `analyze` (`physics.roots`)
-/// and `matchpoint`: the speed and Mach number at the model's altitude
-/// without compressibility, and the Prandtl–Glauert match point.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct DimensionalReport {
-    /// `divergence` or ``reversal of `NAME` ``.
-    pub what: String,
-    /// The root q̄.
-    pub qbar: Option<f64>,
-    /// The dynamic pressure q = q̄ · qbar_to_q.
-    pub q: Option<f64>,
-    /// The equivalent airspeed.
-    pub eas: Option<f64>,
-    /// The true airspeed at the altitude, incompressible (null without an altitude).
-    pub speed_incompressible: Option<f64>,
-    /// The Mach number at that speed (null without an altitude).
-    pub mach_incompressible: Option<f64>,
-    /// Where q_crit(M) = ½ρa²M² with the Prandtl–Glauert correction.
-    pub match_point: Option<MatchPointReport>,
-}
-
-/// The compressible match point of one root.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct MatchPointReport {
-    /// The Mach number.
-    pub mach: Option<f64>,
-    /// The true airspeed.
-    pub speed: Option<f64>,
-    /// The dynamic pressure.
-    pub q: Option<f64>,
-    /// Above M 0.8, where the correction is not trustworthy.
-    pub beyond_prandtl_glauert: bool,
-}
-
 impl DimensionalReport {
     /// The report of one root in physical units.
     pub fn new(what: &str, d: &DimensionalRoot) -> Self {
@@ -123,52 +86,6 @@ impl DimensionalReport {
             }),
         }
     }
-}
-
-/// The physical results of `analyze` (its `physics` key).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct PhysicsReport {
-    /// Divergence and reversal in physical units (with `[reference]`).
-    pub roots: Vec<DimensionalReport>,
-    /// The pressure unit, `psf` or `Pa` (with `[reference]`).
-    pub units: Option<String>,
-    /// A `[continuous]` wing: this chain against the continuous wing.
-    pub continuous: Option<ContinuousSection>,
-    /// An `[assumed_modes]` model: the estimate against the continuous wing.
-    pub assumed_modes: Option<AssumedModesSection>,
-    /// The roots of `omega2_polynomial`, each counted by its multiplicity.
-    pub omega2_at_zero: Option<Vec<RootReport>>,
-    /// det(K(0) − ω²M) in ω², ascending.
-    pub omega2_polynomial: Option<Vec<String>>,
-}
-
-/// A `[continuous]` wing's chain divergence against the continuous wing's.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct ContinuousSection {
-    /// Segments of the chain.
-    pub elements: usize,
-    /// The chain's q̄_D.
-    pub chain_qbar: Option<f64>,
-    /// The continuous wing's q̄_D.
-    pub continuous_qbar: Option<f64>,
-    /// The continuous wing's divergence dynamic pressure, with `qbar_to_q`.
-    pub q_divergence: Option<f64>,
-    /// The chain's divergence dynamic pressure, with `qbar_to_q`.
-    pub chain_q_divergence: Option<f64>,
-}
-
-/// An `[assumed_modes]` estimate against the continuous wing.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct AssumedModesSection {
-    /// Number of assumed shapes.
-    pub shapes: usize,
-    /// The Rayleigh–Ritz q̄_D (an upper bound).
-    pub estimate_qbar: Option<f64>,
-    /// The exact continuous q̄_D, for a uniform wing.
-    pub continuous_qbar: Option<f64>,
 }
 
 struct Physical {
@@ -315,7 +232,11 @@ impl PhysicsReport {
     pub fn new(model: &Model, a: &Analysis) -> Option<Self> {
         let p = compute(model, a)?;
         Some(PhysicsReport {
-            roots: p.dimensional.iter().map(|(w, d)| DimensionalReport::new(w, d)).collect(),
+            roots: p
+                .dimensional
+                .iter()
+                .map(|(w, d)| DimensionalReport::new(w, d))
+                .collect(),
             units: model.reference.as_ref().map(|r| r.units.pressure().to_string()),
             continuous: p.continuous.map(|(n, chain, exact, to_q)| ContinuousSection {
                 elements: n,

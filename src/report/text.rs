@@ -367,7 +367,9 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     if !other_modes.is_empty() {
         let _ = writeln!(o, "Other modes (null vectors of K at the roots):");
         for c in other_modes {
-            let (Some(m), Some(root)) = (&c.mode, root_of(c)) else { continue };
+            let (Some(m), Some(root)) = (&c.mode, root_of(c)) else {
+                continue;
+            };
             let energy = c
                 .strain_energy
                 .map(|e| format!(", strain energy {}", fmt_f(e)))

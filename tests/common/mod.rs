@@ -74,24 +74,80 @@ pub fn physics_runs() -> Vec<(&'static str, Vec<&'static str>)> {
         with("assumed-modes", src.contains("[assumed_modes]"));
     }
     let fixed: [(&'static str, &[&'static str]); 10] = [
-        ("continuous", &["continuous", "--example", "continuous_two_springs", "--equal-springs", "1,2,1/2", "--format", "json"]),
+        (
+            "continuous",
+            &[
+                "continuous",
+                "--example",
+                "continuous_two_springs",
+                "--equal-springs",
+                "1,2,1/2",
+                "--format",
+                "json",
+            ],
+        ),
         ("flap", &["flap", "0.2", "--e-over-c", "0.1", "--format", "json"]),
         ("flap", &["flap", "1", "--format", "json"]),
-        ("flap-design", &["flap-design", "--centre-of-pressure", "0.35", "--format", "json"]),
-        ("flap-design", &["flap-design", "--reversal-ratio", "1/2", "--e-over-c", "1/10", "--format", "json"]),
-        ("atmosphere", &["atmosphere", "--units", "us", "0", "35000", "--format", "json"]),
+        (
+            "flap-design",
+            &["flap-design", "--centre-of-pressure", "0.35", "--format", "json"],
+        ),
+        (
+            "flap-design",
+            &[
+                "flap-design",
+                "--reversal-ratio",
+                "1/2",
+                "--e-over-c",
+                "1/10",
+                "--format",
+                "json",
+            ],
+        ),
+        (
+            "atmosphere",
+            &["atmosphere", "--units", "us", "0", "35000", "--format", "json"],
+        ),
         ("atmosphere", &["atmosphere", "--format", "json"]),
-        ("equilibria", &["equilibria", "--qbar", "1.5", "--load", "0.01", "--format", "json"]),
-        ("equilibria", &["equilibria", "--qbar", "1/2", "--kappa=-1", "--format", "json"]),
+        (
+            "equilibria",
+            &["equilibria", "--qbar", "1.5", "--load", "0.01", "--format", "json"],
+        ),
+        (
+            "equilibria",
+            &["equilibria", "--qbar", "1/2", "--kappa=-1", "--format", "json"],
+        ),
         (
             "sweep",
-            &["sweep", "--example", "staggered_equilibrium", "--param", "t=-1..1", "--steps", "5", "--angle-of", "t", "--format", "json"],
+            &[
+                "sweep",
+                "--example",
+                "staggered_equilibrium",
+                "--param",
+                "t=-1..1",
+                "--steps",
+                "5",
+                "--angle-of",
+                "t",
+                "--format",
+                "json",
+            ],
         ),
     ];
     runs.extend(fixed.into_iter().map(|(n, a)| (n, a.to_vec())));
     runs.push((
         "sweep",
-        vec!["sweep", "--example", "twist_feedback", "--param", "k=-2..1", "--steps", "7", "--format", "json"],
+        vec![
+            "sweep",
+            "--example",
+            "twist_feedback",
+            "--param",
+            "k=-2..1",
+            "--steps",
+            "7",
+            "--format",
+            "json",
+        ],
     ));
     runs
 }

@@ -83,7 +83,9 @@ impl AssumedModesReport {
                     above_exact: r.lowest.as_ref().and_then(|x| above(&x.lo)),
                 })
                 .collect(),
-            exact_qbar: exact.as_ref().and_then(|(lo, hi)| finite(q_to_f64(&((lo + hi) / int(2))))),
+            exact_qbar: exact
+                .as_ref()
+                .and_then(|(lo, hi)| finite(q_to_f64(&((lo + hi) / int(2))))),
             exact_qbar_bracket: exact.as_ref().map(|(lo, hi)| bracket(lo, hi)),
         }
     }
@@ -95,7 +97,10 @@ impl AssumedModesReport {
             s,
             "Rayleigh–Ritz (assumed modes), u = x/L, q̄ = q c e c_lα L²/GJ; K_S = ∫ GJ fᵢ′fⱼ′ (+ springs), K_A = ∫ c e c_lα fᵢfⱼ, exact.\n"
         );
-        let _ = writeln!(s, "Shapes and boundary conditions (essential ones are required and met):");
+        let _ = writeln!(
+            s,
+            "Shapes and boundary conditions (essential ones are required and met):"
+        );
         let mark = |b: Option<bool>| match b {
             Some(true) => "met",
             Some(false) => "not met",

@@ -104,7 +104,8 @@ impl AtmosphereReport {
         let rows = alts
             .into_iter()
             .map(|h| {
-                let a = isa(if us { h * FT } else { h }).map_err(|e| ReportError::Argument(format!("altitude {h}: {e}")))?;
+                let a = isa(if us { h * FT } else { h })
+                    .map_err(|e| ReportError::Argument(format!("altitude {h}: {e}")))?;
                 Ok(if us {
                     AtmosphereRow::Us(UsRow {
                         altitude_ft: finite(h),

@@ -26,7 +26,7 @@ pub const DEFAULT_ELEMENTS: [usize; 5] = [25, 50, 100, 200, 400];
 #[serde(untagged)]
 pub enum ContinuousReport {
     /// A `[continuous]` model's wing.
-    Wing(WingReport),
+    Wing(Box<WingReport>),
     /// `--equal-springs`: a wing between two equal torsion springs.
     EqualSprings(EqualSpringsReport),
 }
@@ -130,7 +130,9 @@ impl EqualSpringsReport {
     /// λb and q̄_D = (λb)² per stiffness ratio kb/GJ (each in [1e-6, 1e6]).
     pub fn new(ratios: &[Q]) -> Result<Self, ReportError> {
         if ratios.len() > MAX_RATIOS {
-            return Err(ReportError::Argument(format!("--equal-springs: at most {MAX_RATIOS} values")));
+            return Err(ReportError::Argument(format!(
+                "--equal-springs: at most {MAX_RATIOS} values"
+            )));
         }
         let mut rows = Vec::new();
         for s in ratios {
@@ -191,7 +193,9 @@ impl WingReport {
             elements.to_vec()
         };
         if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_CHAIN) {
-            return Err(ReportError::Argument(format!("--elements {bad}: N must be from 1 to {MAX_CHAIN}")));
+            return Err(ReportError::Argument(format!(
+                "--elements {bad}: N must be from 1 to {MAX_CHAIN}"
+            )));
         }
         if sizes.len() > 64 {
             return Err(ReportError::Argument("--elements: at most 64 sizes".into()));
@@ -243,7 +247,10 @@ impl WingReport {
             extrapolated_qbar: best.and_then(finite),
             extrapolated_lambda_l: best.and_then(|b| finite(b.sqrt())),
             q_divergence: to_q.and_then(|k| finite(k * exact_qbar)),
-            chain_mode: chain_mode(spec.elements, &spec.root, &spec.tip).iter().map(point).collect(),
+            chain_mode: chain_mode(spec.elements, &spec.root, &spec.tip)
+                .iter()
+                .map(point)
+                .collect(),
             continuous_mode: analytic_mode(&spec.root, &spec.tip, 11).iter().map(point).collect(),
         })
     }
@@ -282,7 +289,9 @@ impl WingReport {
                 r.elements,
                 v,
                 shown(r.lambda_l),
-                r.richardson_qbar.map(|x| format!("{x:.12}")).unwrap_or_else(|| "-".into()),
+                r.richardson_qbar
+                    .map(|x| format!("{x:.12}"))
+                    .unwrap_or_else(|| "-".into()),
                 r.richardson_qbar.unwrap_or(v) - exact_qbar
             );
         }

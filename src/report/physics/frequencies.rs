@@ -101,11 +101,7 @@ impl FrequenciesReport {
     pub fn text(&self, title: &str) -> String {
         let mut s = format!("{title}\n");
         let _ = writeln!(s, "det(K(q̄) − ω²M) = {}   (omega2 = ω²)", self.frequency_polynomial);
-        let _ = writeln!(
-            s,
-            "ω_ref = {:.6} (lowest frequency at q̄ = 0)\n",
-            shown(self.omega_ref)
-        );
+        let _ = writeln!(s, "ω_ref = {:.6} (lowest frequency at q̄ = 0)\n", shown(self.omega_ref));
         let _ = writeln!(
             s,
             "{:>10}  {:<40}  ω/ω_ref (1 = lowest, 2, …; * below 0: ω² < 0)",
@@ -133,7 +129,12 @@ impl FrequenciesReport {
                 bar[pos.min(40)] = c;
             }
             let qbar = parse_rational(&r.qbar).map_or(f64::NAN, |q| q_to_f64(&q));
-            let _ = writeln!(s, "{qbar:>10.5}  {:<40}  |{}", w2.join(", "), bar.iter().collect::<String>());
+            let _ = writeln!(
+                s,
+                "{qbar:>10.5}  {:<40}  |{}",
+                w2.join(", "),
+                bar.iter().collect::<String>()
+            );
         }
         s
     }

@@ -8,8 +8,8 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::super::root::finite;
-use super::shown;
 use super::super::types::RootClassName;
+use super::shown;
 use crate::analysis::sweep::SweepPoint;
 use crate::domain::{Q, format_rational};
 
@@ -97,7 +97,11 @@ impl SweepReport {
                 .iter()
                 .map(|p| SweepPointReport {
                     value: finite(p.values[0]),
-                    angle_deg: if angle { finite(p.values[0].atan().to_degrees()) } else { None },
+                    angle_deg: if angle {
+                        finite(p.values[0].atan().to_degrees())
+                    } else {
+                        None
+                    },
                     roots: p
                         .roots
                         .iter()
@@ -120,7 +124,10 @@ impl SweepReport {
     }
 
     fn outputs(&self) -> Vec<&String> {
-        self.points.first().map(|p| p.reversal.keys().collect()).unwrap_or_default()
+        self.points
+            .first()
+            .map(|p| p.reversal.keys().collect())
+            .unwrap_or_default()
     }
 
     fn angle(&self) -> bool {
