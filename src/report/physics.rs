@@ -1,13 +1,26 @@
-//! The "physical results" section of the report, for models with
+//! The "physical results" section of the `analyze` report, for models with
 //! `[reference]`, `[continuous]` or a mass matrix: roots as dynamic pressures,
 //! speeds and match points, the continuous wing's exact value next to its
-//! chain's, and the natural frequencies at q̄ = 0.
+//! chain's, and the natural frequencies at q̄ = 0. The submodules hold the
+//! typed reports of the physics subcommands, one each, with their text.
+
+pub mod assumed_modes;
+pub mod atmosphere;
+pub mod continuous;
+pub mod equilibria;
+pub mod flap;
+pub mod flap_design;
+pub mod frequencies;
+pub mod matchpoint;
+pub mod sweep;
 
 use std::fmt::Write;
 
-use serde_json::{Value, json};
+use serde_json::Value;
 
-use crate::analysis::{Analysis, CertifiedRoot};
+use super::root::{RootReport, finite};
+pub use super::types::{AssumedModesSection, ContinuousSection, DimensionalReport, MatchPointReport, PhysicsReport};
+use crate::analysis::{Analysis, CertifiedRoot, to_param};
 use crate::domain::{Q, int};
 use crate::model::Model;
 use crate::numeric::q_to_f64;
@@ -16,6 +29,30 @@ use crate::physics::dimensional::{DimensionalRoot, dimensional, flight_condition
 use crate::physics::frequencies::{frequency_polynomial, squared_frequencies};
 use crate::physics::rayleigh_ritz::exact_qbar;
 use crate::poly::UPoly;
+
+/// Why a physics report cannot be built from these inputs (the CLI exits 2
+/// with this message).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ReportError {
+    /// The model lacks the section or matrix the report needs.
+    #[error("the model has no {0}")]
+    MissingSection(&'static str),
+    /// Free symbols must be bound first.
+    #[error("bind the free symbols first (--set): {}", .0.join(", "))]
+    FreeSymbols(Vec<String>),
+    /// An argument is out of its range or inconsistent.
+    #[error("{0}")]
+    Argument(String),
+    /// The model or the inputs do not give what the report needs.
+    #[error("{0}")]
+    Unsupported(String),
+}
+
+/// A float that a text table prints (NaN for a missing value, as before).
+pub(crate) fn shown(x: Option<f64>) -> f64 {
+    x.unwrap_or(f64::NAN)
+}
 
 /// The divergence and reversal roots: (what, q̄), named as every
 /// subcommand names them (`divergence`, ``reversal of `lift` ``).
@@ -31,24 +68,24 @@ pub fn critical(a: &Analysis) -> Vec<(String, f64)> {
         .collect()
 }
 
-/// One root in physical units, in the JSON shape shared by `analyze` and
-/// `matchpoint`: `what`, `qbar`, `q`, `eas`, `speed_incompressible`,
-/// `mach_incompressible` (null without an altitude) and `match_point`
-/// (`mach`, `speed`, `q`, `beyond_prandtl_glauert`).
-pub fn dimensional_json(what: &str, d: &DimensionalRoot) -> Value {
-    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
-    json!({
-        "what": what,
-        "qbar": f(d.qbar),
-        "q": f(d.q),
-        "eas": f(d.eas),
-        "speed_incompressible": d.at_altitude.map(|(v, _)| f(v)),
-        "mach_incompressible": d.at_altitude.map(|(_, m)| f(m)),
-        "match_point": d.match_point.map(|m| json!({
-            "mach": f(m.mach), "speed": f(m.speed), "q": f(m.pressure),
-            "beyond_prandtl_glauert": m.beyond_prandtl_glauert,
-        })),
-    })
+impl DimensionalReport {
+    /// The report of one root in physical units.
+    pub fn new(what: &str, d: &DimensionalRoot) -> Self {
+        DimensionalReport {
+            what: what.to_string(),
+            qbar: finite(d.qbar),
+            q: finite(d.q),
+            eas: finite(d.eas),
+            speed_incompressible: d.at_altitude.and_then(|(v, _)| finite(v)),
+            mach_incompressible: d.at_altitude.and_then(|(_, m)| finite(m)),
+            match_point: d.match_point.map(|m| MatchPointReport {
+                mach: finite(m.mach),
+                speed: finite(m.speed),
+                q: finite(m.pressure),
+                beyond_prandtl_glauert: m.beyond_prandtl_glauert,
+            }),
+        }
+    }
 }
 
 struct Physical {
@@ -190,21 +227,39 @@ pub fn text(model: &Model, a: &Analysis) -> String {
     s
 }
 
+impl PhysicsReport {
+    /// The section of `model`'s report, `None` for a model without physical data.
+    pub fn new(model: &Model, a: &Analysis) -> Option<Self> {
+        let p = compute(model, a)?;
+        Some(PhysicsReport {
+            roots: p
+                .dimensional
+                .iter()
+                .map(|(w, d)| DimensionalReport::new(w, d))
+                .collect(),
+            units: model.reference.as_ref().map(|r| r.units.pressure().to_string()),
+            continuous: p.continuous.map(|(n, chain, exact, to_q)| ContinuousSection {
+                elements: n,
+                chain_qbar: finite(chain),
+                continuous_qbar: finite(exact),
+                q_divergence: to_q.and_then(|k| finite(k * exact)),
+                chain_q_divergence: to_q.and_then(|k| finite(k * chain)),
+            }),
+            assumed_modes: p.assumed_modes.map(|(n, estimate, exact)| AssumedModesSection {
+                shapes: n,
+                estimate_qbar: finite(estimate),
+                continuous_qbar: exact.and_then(finite),
+            }),
+            omega2_at_zero: p.omega2_at_zero.as_ref().map(|(_, rs)| RootReport::list(rs)),
+            omega2_polynomial: p
+                .omega2_at_zero
+                .as_ref()
+                .map(|(f, _)| super::coefficient_strings(&to_param(f), &Default::default())),
+        })
+    }
+}
+
 /// The JSON section, `None` for a model without physical data.
 pub fn json(model: &Model, a: &Analysis) -> Option<Value> {
-    let p = compute(model, a)?;
-    let f = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
-    Some(json!({
-        "roots": p.dimensional.iter().map(|(w, d)| dimensional_json(w, d)).collect::<Vec<_>>(),
-        "units": model.reference.as_ref().map(|r| r.units.pressure()),
-        "continuous": p.continuous.map(|(n, chain, exact, to_q)| json!({
-            "elements": n, "chain_qbar": f(chain), "continuous_qbar": f(exact),
-            "q_divergence": to_q.map(|k| f(k * exact)), "chain_q_divergence": to_q.map(|k| f(k * chain)),
-        })),
-        "assumed_modes": p.assumed_modes.map(|(n, estimate, exact)| json!({
-            "shapes": n, "estimate_qbar": f(estimate), "continuous_qbar": exact.map(f),
-        })),
-        "omega2_at_zero": p.omega2_at_zero.as_ref().map(|(_, rs)| super::roots_json(rs)),
-        "omega2_polynomial": p.omega2_at_zero.as_ref().map(|(f, _)| super::coefficient_strings(&super::param(f), &Default::default())),
-    }))
+    PhysicsReport::new(model, a).map(|p| serde_json::to_value(p).expect("a report always serialises"))
 }
