@@ -16,7 +16,8 @@
 //!
 //! Practicalities: positive roots are isolated in `(0, 2^k)` with `k` from
 //! [`root_bound_log2`](super::root_bound_log2), negative ones as positive roots
-//! of `f(−x)`, the root 0 is read off the low coefficients. All arithmetic is
+//! of `f(−x)` (or, for an even `f`, mirrored from the positive ones), the
+//! root 0 is read off the low coefficients. All arithmetic is
 //! on integers: the homothety multiplies coefficient `i` by `2^{n−i}` (with
 //! the common power of two removed), the Taylor shift is the classical
 //! in-place `O(n²)` addition scheme, and the variation count of `T(f)` stops as
@@ -42,35 +43,11 @@ use num_traits::{One, Zero};
 use std::cmp::Ordering;
 
 use super::bounds::root_bound_log2_ints;
+pub use super::isolated::Isolated;
 use super::refine::{Stop, refine_ints, sign_at_ints};
 use super::squarefree::square_free_part;
 use crate::domain::Q;
 use crate::poly::UPoly;
-
-/// An isolated real root.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Isolated {
-    /// The root itself, found exactly.
-    Exact(Q),
-    /// An open interval `(lo, hi)`, `lo < hi`, holding exactly one root.
-    Open(Q, Q),
-}
-
-impl Isolated {
-    /// The lower end (the root itself if exact).
-    pub fn lo(&self) -> &Q {
-        match self {
-            Isolated::Exact(x) | Isolated::Open(x, _) => x,
-        }
-    }
-
-    /// The upper end (the root itself if exact).
-    pub fn hi(&self) -> &Q {
-        match self {
-            Isolated::Exact(x) | Isolated::Open(_, x) => x,
-        }
-    }
-}
 
 /// Isolates the distinct real roots of the integer polynomial with these
 /// ascending coefficients (its square-free part is taken first, so any input
@@ -111,16 +88,24 @@ fn isolate(coeffs: &[BigInt], split_pairs: bool) -> Vec<Isolated> {
         a.drain(..zeros);
     }
     if a.len() >= 2 {
-        let reflected: Vec<BigInt> = a
-            .iter()
-            .enumerate()
-            .map(|(i, c)| if i % 2 == 1 { -c } else { c.clone() })
-            .collect();
-        out.extend(positive_roots(&reflected, split_pairs).into_iter().map(|r| match r {
+        let positive = positive_roots(&a, split_pairs);
+        // a₀ ≠ 0 here, so f(−x) = ±f(x) only for an even f: its negative
+        // roots mirror the positive ones (Chebyshev, Legendre, Hermite…).
+        let negative = if a.iter().skip(1).step_by(2).all(Zero::is_zero) {
+            positive.clone()
+        } else {
+            let reflected: Vec<BigInt> = a
+                .iter()
+                .enumerate()
+                .map(|(i, c)| if i % 2 == 1 { -c } else { c.clone() })
+                .collect();
+            positive_roots(&reflected, split_pairs)
+        };
+        out.extend(negative.into_iter().map(|r| match r {
             Isolated::Exact(x) => Isolated::Exact(-x),
             Isolated::Open(l, h) => Isolated::Open(-h, -l),
         }));
-        out.extend(positive_roots(&a, split_pairs));
+        out.extend(positive);
     }
     // An exact midpoint root precedes the interval that starts at it.
     out.sort_by(|x, y| x.lo().cmp(y.lo()).then_with(|| x.hi().cmp(y.hi())));
@@ -134,10 +119,18 @@ struct Node {
     j: u64,
     /// The depth from which a close-pair split may be tried.
     retry: u64,
+    /// How many ancestors in a row had exactly two sign variations.
+    pair_run: u32,
 }
 
 /// The levels between two close-pair attempts on one chain of nodes.
 const PAIR_RETRY_LEVELS: u64 = 32;
+
+/// The levels a two-variation node must persist before a close-pair split is
+/// tried: most such nodes (a pair a few bisections apart, or roots just outside
+/// the interval) resolve in a level or two, far cheaper than the split's
+/// refinement of f′ (which, for a complex pair, escalates to 4096 bits).
+const PAIR_MIN_RUN: u32 = 6;
 
 /// A point `s` in `(lo, hi)` where `a` has the sign opposite to its (equal,
 /// non-zero) signs at `lo` and `hi`, found near a root of `a′` (see the
@@ -194,10 +187,19 @@ fn positive_roots(a: &[BigInt], split_pairs: bool) -> Vec<Isolated> {
         c: BigInt::zero(),
         j: 0,
         retry: 0,
+        pair_run: 0,
     }];
-    while let Some(Node { poly, c, j, mut retry }) = stack.pop() {
+    while let Some(Node {
+        poly,
+        c,
+        j,
+        mut retry,
+        pair_run,
+    }) = stack.pop()
+    {
         let v = variations_in_unit_interval(&poly);
-        if split_pairs && v == 2 && j >= retry {
+        let child_run = if v == 2 { pair_run + 1 } else { 0 };
+        if split_pairs && v == 2 && pair_run >= PAIR_MIN_RUN && j >= retry {
             let (lo, hi) = (to_x(&c, j), to_x(&(&c + 1u32), j));
             if let Some(s) = split_close_pair(a, &da, &lo, &hi) {
                 out.push(Isolated::Open(lo, s.clone()));
@@ -227,12 +229,14 @@ fn positive_roots(a: &[BigInt], split_pairs: bool) -> Vec<Isolated> {
                     c: &c2 + 1u32,
                     j: j + 1,
                     retry,
+                    pair_run: child_run,
                 });
                 stack.push(Node {
                     poly: left,
                     c: c2,
                     j: j + 1,
                     retry,
+                    pair_run: child_run,
                 });
             }
         }

@@ -5,6 +5,7 @@ pub mod bounds;
 pub mod descartes;
 pub mod factor;
 mod fixed_eval;
+mod isolated;
 pub mod rational_roots;
 pub mod real_roots;
 pub mod refine;
@@ -13,8 +14,9 @@ pub mod squarefree;
 pub mod sturm;
 
 pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
-pub use descartes::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection};
+pub use descartes::{isolate_real_roots, isolate_real_roots_by_bisection};
 pub use factor::{Factored, factor_over_q, square_free_mpoly};
+pub use isolated::Isolated;
 pub use rational_roots::simplest_rational_between;
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
 pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};

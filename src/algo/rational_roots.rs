@@ -9,12 +9,19 @@
 //! (the simplest rational of an interval, from the continued fraction
 //! expansions of the ends, i.e. the Stern–Brocot tree: Graham, Knuth &
 //! Patashnik, *Concrete Mathematics*, §4.5) serves sample points.
+//!
+//! **Modular filter** ([`may_have_rational_roots`]): a rational root `u/v`
+//! reduces to the root `u·v⁻¹` of `a mod p` for every prime `p ∤ aₙ` (then
+//! `p ∤ v`). So if `a mod p` has no root in 𝔽_p for one such prime, `a` has no
+//! rational root and the narrowing above, which costs more than refining to
+//! 60 bits when `aₙ` is large, is skipped for every bracket. A polynomial
+//! without linear factors has no root modulo about a third of the primes.
 
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use super::descartes::Isolated;
+use super::isolated::Isolated;
 use super::refine::{Stop, refine_ints, sign_at_ints};
 use crate::domain::Q;
 
@@ -41,30 +48,34 @@ pub fn simplest_rational_between(lo: &Q, hi: &Q) -> Q {
 }
 
 /// The simplest rational in `[lo, hi]`, `0 < lo ≤ hi`, by continued fractions.
+///
+/// On numerators and denominators directly: each step maps `a/b ≤ c/d` to the
+/// reciprocals of their fractional parts, which stay in lowest terms, so no
+/// gcd is needed until the end.
 fn simplest_positive(lo: &Q, hi: &Q) -> Q {
     // Partial quotients shared by the two ends, then the last one chosen.
     let mut terms: Vec<BigInt> = Vec::new();
-    let (mut lo, mut hi) = (lo.clone(), hi.clone());
+    let (mut a, mut b) = (lo.numer().clone(), lo.denom().clone());
+    let (mut c, mut d) = (hi.numer().clone(), hi.denom().clone());
     let last = loop {
-        let fl = lo.floor();
-        if fl == lo {
-            break lo.to_integer();
+        let (fl, rem) = a.div_mod_floor(&b);
+        if rem.is_zero() {
+            break fl;
         }
-        let next = fl.to_integer() + 1u32;
-        if Q::from_integer(next.clone()) <= hi {
+        let next: BigInt = &fl + 1u32;
+        if &next * &d <= c {
             break next;
         }
-        // fl < lo ≤ hi < fl + 1: recurse on the reciprocals of the fractional
-        // parts, which swaps the ends.
-        terms.push(fl.to_integer());
-        let (l2, h2) = (Q::one() / (&hi - &fl), Q::one() / (&lo - &fl));
-        lo = l2;
-        hi = h2;
+        // fl < lo ≤ hi < fl + 1: recurse on 1/(hi − fl) ≤ 1/(lo − fl).
+        let c_rem = &c - &fl * &d;
+        (a, b, c, d) = (d, c_rem, b, rem);
+        terms.push(fl);
     };
-    terms
+    let (p, q) = terms
         .into_iter()
         .rev()
-        .fold(Q::from_integer(last), |acc, t| Q::from_integer(t) + acc.recip())
+        .fold((last, BigInt::one()), |(p, q), t| (&t * &p + q, p));
+    Q::new(p, q)
 }
 
 /// Whether `x` is a root of the integer polynomial `a`, with the cheap
@@ -80,6 +91,39 @@ pub(crate) fn is_rational_root(a: &[BigInt], x: &Q) -> bool {
         return false;
     }
     sign_at_ints(a, x).is_eq()
+}
+
+/// Small primes for [`may_have_rational_roots`]: above most degrees met, so
+/// that `a mod p` behaves like a random polynomial, and small enough that
+/// evaluating at every point of 𝔽_p is cheap.
+const FILTER_PRIMES: [u64; 10] = [131, 137, 139, 149, 151, 157, 163, 167, 173, 179];
+
+/// `false` when the integer polynomial `a` (degree ≥ 1) provably has no
+/// rational root: `a mod p` has no root in 𝔽_p for some prime `p ∤ aₙ`.
+/// `true` means only that the test could not rule them out.
+///
+/// ```
+/// use aeropoly::algo::rational_roots::may_have_rational_roots;
+/// let ints = |c: &[i64]| c.iter().map(|&x| x.into()).collect::<Vec<num_bigint::BigInt>>();
+/// assert!(!may_have_rational_roots(&ints(&[-2, 0, 1]))); // x² − 2
+/// assert!(may_have_rational_roots(&ints(&[-1, 3]))); // 3x − 1
+/// ```
+pub fn may_have_rational_roots(a: &[BigInt]) -> bool {
+    let Some(lead) = a.last().filter(|_| a.len() >= 2) else {
+        return false;
+    };
+    if a[0].is_zero() {
+        return true;
+    }
+    !FILTER_PRIMES.iter().any(|&p| {
+        let big_p = BigInt::from(p);
+        let residue = |c: &BigInt| c.mod_floor(&big_p).iter_u64_digits().next().unwrap_or(0);
+        if residue(lead) == 0 {
+            return false;
+        }
+        let r: Vec<u64> = a.iter().map(residue).collect();
+        (0..p).all(|x| r.iter().rev().fold(0u64, |acc, &c| (acc * x + c) % p) != 0)
+    })
 }
 
 /// Decides whether the one root of the square-free primitive integer

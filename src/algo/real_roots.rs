@@ -12,10 +12,11 @@
 use std::cmp::Ordering;
 
 use num_bigint::BigInt;
-use num_traits::One;
+use num_traits::{One, Signed, Zero};
 
-use super::descartes::{Isolated, isolate_real_roots};
-use super::rational_roots::exact_if_rational;
+use super::descartes::isolate_real_roots;
+use super::isolated::Isolated;
+use super::rational_roots::{exact_if_rational, may_have_rational_roots};
 use super::refine::{DEFAULT_BITS, Stop, refine_ints, sign_at_ints};
 use super::squarefree::{SquareFreeFactor, square_free_decomposition};
 use crate::domain::Q;
@@ -90,11 +91,24 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
     let a = sqf.primitive_ints();
     let da = derivative_ints(&a);
     let factor_ints: Vec<Vec<BigInt>> = factors.iter().map(|f| f.factor.primitive_ints()).collect();
-    let mut roots: Vec<RealRoot> = isolate_real_roots(&a)
+    let rational_possible = may_have_rational_roots(&a);
+    // For f(−x) = ±f(x) the negative roots are the mirrors of the positive
+    // ones, with the same multiplicities (Yun's factors are symmetric too).
+    let symmetric = [0, 1]
+        .iter()
+        .any(|&parity| a.iter().skip(parity).step_by(2).all(|c| c.is_zero()));
+    let isolated: Vec<Isolated> = isolate_real_roots(&a)
+        .into_iter()
+        .filter(|iso| !symmetric || !iso.hi().is_negative())
+        .collect();
+    let mut roots: Vec<RealRoot> = isolated
         .into_iter()
         .map(|iso| {
             let iso = match iso {
                 Isolated::Open(l, h) => match proper_bracket(&a, &da, l, h) {
+                    Isolated::Open(l, h) if !rational_possible => {
+                        refine_ints(&a, &l, &h, Stop::Relative(bits)).unwrap_or(Isolated::Open(l, h))
+                    }
                     Isolated::Open(l, h) => match exact_if_rational(&a, &l, &h) {
                         Isolated::Open(l, h) => {
                             refine_ints(&a, &l, &h, Stop::Relative(bits)).unwrap_or(Isolated::Open(l, h))
@@ -122,6 +136,19 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
             }
         })
         .collect();
+    if symmetric {
+        let mirrored: Vec<RealRoot> = roots
+            .iter()
+            .filter(|r| r.hi.is_positive())
+            .map(|r| RealRoot {
+                lo: -&r.hi,
+                hi: -&r.lo,
+                exact: r.exact.as_ref().map(|x| -x),
+                multiplicity: r.multiplicity,
+            })
+            .collect();
+        roots.extend(mirrored);
+    }
     roots.sort_by(|x, y| x.lo.cmp(&y.lo).then_with(|| x.hi.cmp(&y.hi)));
     roots
 }

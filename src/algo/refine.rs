@@ -26,7 +26,7 @@ use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
-use super::descartes::Isolated;
+use super::isolated::Isolated;
 use crate::domain::Q;
 use crate::poly::UPoly;
 

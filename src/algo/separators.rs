@@ -21,7 +21,7 @@ use std::cmp::Ordering;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
 
-use super::descartes::Isolated;
+use super::isolated::Isolated;
 use super::rational_roots::exact_if_rational;
 use super::real_roots::RealRoot;
 use super::refine::{Stop, eval_dyadic, refine_ints, sign_at_ints};
