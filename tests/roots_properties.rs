@@ -14,7 +14,7 @@ use aeropoly::domain::{Q, int, rat};
 use aeropoly::numeric::{complex_roots, q_to_f64};
 use aeropoly::poly::UPoly;
 use num_bigint::BigInt;
-use num_traits::One;
+use num_traits::{One, Signed};
 use proptest::prelude::*;
 
 /// Every bracket certified by exact signs of the square-free part, brackets
@@ -202,5 +202,119 @@ fn chain_polynomial_timings() {
     for n in [100, 200, 400] {
         let secs = check_chain(n);
         eprintln!("chain N={n}: isolate+refine {secs:.3} s");
+    }
+}
+
+/// A planted root: a rational `r` (some dyadic, some not) or an irrational
+/// pair `a ± √c / 2^k` (`c` not a square).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Planted {
+    Rational(Q),
+    Pair(Q, i64, usize),
+}
+
+impl Planted {
+    fn factor(&self) -> UPoly<Q> {
+        match self {
+            Planted::Rational(r) => lin(r),
+            // (x − a)² − c/4^k
+            Planted::Pair(a, c, k) => {
+                let eps = Q::new(BigInt::from(*c), BigInt::one() << (2 * k));
+                lin(a).pow(2).sub(&UPoly::constant(eps))
+            }
+        }
+    }
+
+    fn mirrored(&self) -> Planted {
+        match self {
+            Planted::Rational(r) => Planted::Rational(-r),
+            Planted::Pair(a, c, k) => Planted::Pair(-a, *c, *k),
+        }
+    }
+
+    fn distinct_roots(&self) -> usize {
+        match self {
+            Planted::Rational(..) => 1,
+            Planted::Pair(..) => 2,
+        }
+    }
+}
+
+/// Up to 64 planted simple roots, many of them close: rationals `a`,
+/// `a + 2⁻ᵏ`, `a/7 + 1/(3·2ᵏ)` and irrational pairs `2⁻ᵏ·√c` apart (k up to
+/// 60), optionally mirrored (an even or odd polynomial). Simple roots only:
+/// repeated ones are covered at lower degree above (the square-free
+/// decomposition of such products is what would dominate here).
+fn close_roots_strategy() -> impl Strategy<Value = (UPoly<Q>, Vec<Planted>)> {
+    let item = prop_oneof![
+        (-30i64..30, 1i64..8).prop_map(|(a, b)| vec![rat(a, b)]),
+        (-30i64..30, 4usize..60).prop_map(|(a, k)| vec![int(a), int(a) + Q::new(BigInt::one(), BigInt::one() << k)]),
+        (-30i64..30, 2usize..40)
+            .prop_map(|(a, k)| vec![rat(a, 7), rat(a, 7) + Q::new(BigInt::one(), BigInt::from(3) << k)]),
+    ];
+    let rationals = prop::collection::vec(item, 0..14);
+    let pairs = prop::collection::vec(
+        (-20i64..20, prop::sample::select(vec![2i64, 3, 5, 7]), 1usize..60),
+        0..7,
+    );
+    (rationals, pairs, any::<bool>()).prop_filter_map("degree", |(rationals, pairs, mirror)| {
+        let mut planted: Vec<Planted> = rationals
+            .into_iter()
+            .flatten()
+            .map(Planted::Rational)
+            .chain(pairs.into_iter().map(|(a, c, k)| Planted::Pair(rat(a, 3), c, k)))
+            .collect();
+        if mirror {
+            let mirrored: Vec<Planted> = planted.iter().map(Planted::mirrored).collect();
+            planted.extend(mirrored);
+        }
+        planted.sort();
+        planted.dedup();
+        let p = planted
+            .iter()
+            .fold(UPoly::constant(int(1)), |acc, f| acc.mul(&f.factor()));
+        (p.degree().is_some_and(|d| (1..=64).contains(&d))).then_some((p, planted))
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// Products of linear factors and irrational pairs with close roots (the
+    /// paths for close pairs, even polynomials and the rational-root test):
+    /// as many disjoint certified brackets as planted roots prove every root
+    /// found once; rational ones come out exact, irrational ones to 60 bits.
+    #[test]
+    fn close_planted_roots_are_all_certified((p, planted) in close_roots_strategy()) {
+        let r = real_roots(&p);
+        prop_assert_eq!(r.len(), planted.iter().map(Planted::distinct_roots).sum::<usize>());
+        for w in r.windows(2) {
+            prop_assert!(w[0].hi < w[1].lo, "overlap {:?}", w);
+        }
+        for x in &r {
+            prop_assert_eq!(x.multiplicity, 1);
+            match &x.exact {
+                Some(e) => prop_assert_eq!(sign_at(&p, e), Ordering::Equal),
+                None => {
+                    let (sl, sh) = (sign_at(&p, &x.lo), sign_at(&p, &x.hi));
+                    prop_assert!(sl.is_ne() && sh.is_ne() && sl != sh, "bracket {:?}", x);
+                    let width = (&x.hi - &x.lo) * Q::from_integer(BigInt::one() << 60usize);
+                    prop_assert!(width <= x.lo.clone().abs().min(x.hi.clone().abs()));
+                }
+            }
+        }
+        for f in &planted {
+            match f {
+                Planted::Rational(root) => {
+                    prop_assert!(r.iter().any(|x| x.exact.as_ref() == Some(root)), "missing {}", root);
+                }
+                Planted::Pair(..) => {
+                    // Two brackets where the pair's factor changes sign.
+                    let q = f.factor();
+                    let hits = r.iter().filter(|x| x.exact.is_none() && sign_at(&q, &x.lo) != sign_at(&q, &x.hi)).count();
+                    prop_assert_eq!(hits, 2, "pair {:?}", f);
+                }
+            }
+        }
     }
 }

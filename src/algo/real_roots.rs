@@ -99,7 +99,7 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
         .any(|&parity| a.iter().skip(parity).step_by(2).all(|c| c.is_zero()));
     let isolated: Vec<Isolated> = isolate_real_roots(&a)
         .into_iter()
-        .filter(|iso| !symmetric || !iso.hi().is_negative())
+        .filter(|iso| !symmetric || !iso.lo().is_negative())
         .collect();
     let mut roots: Vec<RealRoot> = isolated
         .into_iter()
