@@ -12,17 +12,18 @@
 //! Each bracket is then shrunk around one Newton step from `r` (the
 //! approximation has up to ~50 good bits, the step twice as many; exact signs
 //! confirm or it is skipped, and then `r ± 2^{−k}|r|` is tried), tested for a rational root (the rational root theorem, as in
-//! [`super::real_roots()`]), and refined by quadratic interval refinement ([`super::refine`]).
+//! [`super::real_roots()`], unless a modular test rules rational roots out), and refined by quadratic interval refinement ([`super::refine`]).
 //! O(d) exact evaluations instead of a Descartes bisection tree; the caller
 //! falls back to Descartes when certification fails.
 
 use std::cmp::Ordering;
 
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_traits::{Signed, Zero};
 
 use super::isolated::Isolated;
-use super::rational_roots::exact_if_rational;
+use super::rational_roots::{exact_if_rational, may_have_rational_roots};
 use super::real_roots::RealRoot;
 use super::refine::{Stop, eval_dyadic, refine_ints, sign_at_ints};
 use crate::domain::Q;
@@ -63,6 +64,7 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
     if signs.iter().any(|s| s.is_eq()) || signs.windows(2).any(|w| w[0] == w[1]) {
         return None;
     }
+    let rational_possible = may_have_rational_roots(&a);
     let mut out = Vec::with_capacity(d);
     for i in 0..d {
         let (mut lo, mut hi) = (seps[i].clone(), seps[i + 1].clone());
@@ -85,7 +87,11 @@ pub fn real_roots_from_approximations(p: &UPoly<Q>, approx: &[Q], bits: u32) -> 
                 }
             }
         }
-        let iso = match exact_if_rational(&a, &lo, &hi) {
+        let iso = match if rational_possible {
+            exact_if_rational(&a, &lo, &hi)
+        } else {
+            Isolated::Open(lo, hi)
+        } {
             Isolated::Open(l, h) if meets(&l, &h, bits) => Some(Isolated::Open(l, h)),
             Isolated::Open(l, h) => refine_ints(&a, &l, &h, Stop::Relative(bits)),
             exact => Some(exact),
@@ -132,14 +138,19 @@ fn newton_bracket(
     if dv.is_zero() {
         return None;
     }
-    let step = Q::new(v, dv << s as usize);
-    let r1 = r - step;
-    // Round r′ to a dyadic with bits + 8 significant bits beyond |r′|.
-    let k = (r1.denom().bits() as i64 - r1.numer().bits() as i64) + bits as i64 + 8;
-    let scale = Q::from_integer(BigInt::from(1) << k.max(0) as usize);
-    let r1 = (&r1 * &scale).round() / &scale;
-    let w = r1.abs() / Q::from_integer(BigInt::from(1) << (bits as usize + 3));
-    let (l, h) = (&r1 - &w, &r1 + &w);
+    // r′ = (m·f′ − f) / (2^s·f′) in the scaled values, rounded to the
+    // nearest multiple of 2^{−t}, t giving bits + 8 significant bits beyond
+    // |r| (integer division: the exact quotient would need a huge gcd).
+    let t = (s as i64 - m.bits() as i64 + bits as i64 + 8).max(0) as usize;
+    let (mut num, mut den) = ((m * &dv - v) << t, dv << s as usize);
+    if den.is_negative() {
+        (num, den) = (-num, -den);
+    }
+    let r1 = ((num << 1u32) + &den).div_floor(&(den << 1u32));
+    // r′ ± 2^{−bits−3}|r′|, over the common denominator 2^{t+bits+3}.
+    let scale = BigInt::from(1) << (t + bits as usize + 3);
+    let (w, centre) = (r1.abs(), r1 << (bits as usize + 3));
+    let (l, h) = (Q::new(&centre - &w, scale.clone()), Q::new(centre + w, scale));
     (l.is_positive() == h.is_positive()
         && &l > lo
         && &h < hi
