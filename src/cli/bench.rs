@@ -129,10 +129,11 @@ elif job["kind"] == "quadratic":
         out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
 elif job["kind"] == "poly":
     c = job["delta"]
-    if flint:
+    want = job.get("peer")
+    if flint and want in (None, "flint"):
         p = flint.fmpz_poly(c)
         out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
-    if sympy:
+    if sympy and want in (None, "sympy"):
         x = sympy.Symbol("x")
         q = sympy.Poly(list(reversed(c)), x)
         out["sympy intervals"] = best(lambda: q.intervals(), 1)
@@ -350,7 +351,7 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
                 &k,
                 Some(&parts),
                 full,
-                |delta| matrix_job("pencil", &parts, Some(delta)),
+                |delta| vec![matrix_job("pencil", &parts, Some(delta))],
             );
         }
     }
@@ -367,13 +368,13 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let label = format!("n={n}, quadratic in q̄");
         let full = n <= args.analyze_up_to;
         general_rows(&mut rows, &cfg, &mut missing, &label, &model, &k, None, full, |delta| {
-            format!(
+            vec![format!(
                 "{{\"kind\": \"quadratic\", \"n\": {n}, \"ks\": [], \"ka\": [], \"k0\": {}, \"k1\": {}, \"k2\": {}, \"delta\": {}}}",
                 coeff(0),
                 coeff(1),
                 coeff(2),
                 json_ints(&ints_of(delta))
-            )
+            )]
         });
     }
     let mut polys: Vec<(String, UPoly<Q>)> = Vec::new();
@@ -395,11 +396,16 @@ pub fn run(args: BenchArgs) -> Result<String, InputError> {
         let model = workloads::polynomial_model(label, p);
         let mut k = Matrix::zeros(1, 1);
         k.set(0, 0, p.clone());
+        // One process per peer: a slow FLINT run must not hide SymPy's time.
         general_rows(&mut rows, &cfg, &mut missing, label, &model, &k, None, true, |delta| {
-            format!(
-                "{{\"kind\": \"poly\", \"n\": 1, \"ks\": [], \"ka\": [], \"delta\": {}}}",
-                json_ints(&ints_of(delta))
-            )
+            let delta = json_ints(&ints_of(delta));
+            ["flint", "sympy"]
+                .map(|peer| {
+                    format!(
+                        "{{\"kind\": \"poly\", \"peer\": \"{peer}\", \"n\": 1, \"ks\": [], \"ka\": [], \"delta\": {delta}}}"
+                    )
+                })
+                .to_vec()
         });
     }
     let (t, _) = best_of(3, || {
@@ -438,11 +444,17 @@ fn general_rows(
     k: &Matrix<UPoly<Q>>,
     parts: Option<&Parts>,
     full: bool,
-    job: impl FnOnce(&UPoly<Q>) -> String,
+    jobs: impl FnOnce(&UPoly<Q>) -> Vec<String>,
 ) {
     let (det_s, delta) = best_of(1, || determinant_auto(k));
     let (roots_s, (real, complex)) = best_of(1, || certified_roots(&delta, parts, k.rows()));
-    let peer = peer_of(cfg, &job(&delta), missing);
+    let mut peer = serde_json::Map::new();
+    for job in jobs(&delta) {
+        if let serde_json::Value::Object(found) = peer_of(cfg, &job, missing) {
+            peer.extend(found);
+        }
+    }
+    let peer = serde_json::Value::Object(peer);
     let flint = match (get(&peer, "flint det"), get(&peer, "flint complex_roots")) {
         (Some((_, d)), Some((_, r))) => Some(("flint det+roots".to_string(), d + r)),
         (None, Some((_, r))) => Some(("flint complex_roots".to_string(), r)),
