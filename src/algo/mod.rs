@@ -8,6 +8,7 @@ pub(crate) mod bounds;
 pub(crate) mod descartes;
 pub(crate) mod factor;
 mod fixed_eval;
+mod isolated;
 pub(crate) mod rational_roots;
 pub(crate) mod real_roots;
 pub(crate) mod refine;
@@ -16,8 +17,9 @@ pub(crate) mod squarefree;
 pub(crate) mod sturm;
 
 pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
-pub use descartes::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection};
+pub use descartes::{isolate_real_roots, isolate_real_roots_by_bisection};
 pub use factor::{Factored, factor_over_q, square_free_mpoly};
+pub use isolated::Isolated;
 pub use rational_roots::simplest_rational_between;
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
 pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};
