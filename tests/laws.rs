@@ -353,3 +353,19 @@ fn warnings_name_the_model_variable() {
     let w = warn("dofs = [\"a\"]\nstructural = [[2]]\naerodynamic = [[0]]");
     assert!(w[0].ends_with("so nothing depends on q̄"), "{w:?}");
 }
+
+#[test]
+fn analyses_compare_equal_whatever_their_timings() {
+    let m = parse_model(
+        "dofs = [\"a\", \"b\"]\nstructural = [[5, -2], [-2, 2]]\naerodynamic = [[1, 0], [0, 1]]",
+        &Default::default(),
+    )
+    .unwrap();
+    let a = analyze(&m, &AnalysisOptions::default());
+    let mut b = analyze(&m, &AnalysisOptions::default());
+    b.timings.total = a.timings.total + 1000.0;
+    b.timings.parse = 42.0;
+    assert_eq!(a, b);
+    b.warnings.push(aeropoly::Warning::InternalCheckFailed);
+    assert_ne!(a, b);
+}

@@ -225,3 +225,24 @@ impl<R: Ring> Matrix<R> {
         m
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{Q, int};
+
+    #[test]
+    #[should_panic(expected = "index (0, 2) out of a 2 × 2 matrix")]
+    fn a_column_past_the_end_is_refused_not_read_from_the_next_row() {
+        let m: Matrix<Q> = Matrix::from_rows(vec![vec![int(1), int(2)], vec![int(3), int(4)]]).unwrap();
+        let _ = m.get(0, 2);
+    }
+
+    #[test]
+    fn entries_are_where_they_were_set() {
+        let mut m: Matrix<Q> = Matrix::zeros(2, 3);
+        m.set(1, 2, int(7));
+        assert_eq!(m.get(1, 2), &int(7));
+        assert_eq!(m.row(1), &[int(0), int(0), int(7)]);
+    }
+}
