@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use super::format::{fmt_f, root_text};
+use super::format::{fmt_f, interval_text, root_text};
 use super::primitive;
 use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
 use crate::domain::format_rational;
@@ -174,11 +174,10 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
         for iv in &r.intervals {
-            let from = iv.from.map_or("-∞".to_string(), fmt_f);
-            let to = iv.to.map_or("+∞".to_string(), fmt_f);
             let _ = writeln!(
                 o,
-                "  {from} < {var} < {to}: index {}{}",
+                "  {}: index {}{}",
+                interval_text(iv.from, iv.to, var),
                 iv.index,
                 match (iv.undecidable, iv.index) {
                     (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",

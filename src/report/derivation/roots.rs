@@ -6,7 +6,7 @@ use super::blocks::{Block, Context, m, t};
 use crate::analysis::{CertifiedRoot, RootAnalysis};
 use crate::numeric::q_to_f64;
 use crate::poly::latex_rational;
-use crate::report::format::{eq_root, fmt_f, latex_bracket, latex_certified, sci_latex, vector_latex};
+use crate::report::format::{eq_root, fmt_f, interval_latex, latex_bracket, latex_certified, sci_latex, vector_latex};
 
 /// The real roots of Δ as a table, the complex roots, and the stability
 /// index of each interval between roots.
@@ -82,10 +82,8 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         .intervals
         .iter()
         .map(|iv| {
-            let from = iv.from.map_or("-\\infty".to_string(), fmt_f);
-            let to = iv.to.map_or("+\\infty".to_string(), fmt_f);
             vec![
-                vec![m(format!("{from} < {v} < {to}"))],
+                vec![m(interval_latex(iv.from, iv.to, v))],
                 vec![m(latex_rational(&iv.sample))],
                 vec![t(iv.index.to_string())],
                 vec![t(match (iv.undecidable, iv.index) {

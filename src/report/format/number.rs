@@ -37,6 +37,21 @@ pub fn fmt_f(x: f64) -> String {
     }
 }
 
+/// An interval of the variable between roots, `None` ends unbounded, in
+/// text: `-∞ < qbar < 0.3819660113`.
+pub fn interval_text(from: Option<f64>, to: Option<f64>, var: &str) -> String {
+    let from = from.map_or("-∞".to_string(), fmt_f);
+    let to = to.map_or("+∞".to_string(), fmt_f);
+    format!("{from} < {var} < {to}")
+}
+
+/// The same in LaTeX, `v` the variable's LaTeX: `-\infty < \bar{q} < 1`.
+pub fn interval_latex(from: Option<f64>, to: Option<f64>, v: &str) -> String {
+    let from = from.map_or("-\\infty".to_string(), fmt_f);
+    let to = to.map_or("+\\infty".to_string(), fmt_f);
+    format!("{from} < {v} < {to}")
+}
+
 /// The word for a root's multiplicity, as the reports say it (nothing for a
 /// simple root): `double`, `triple`, `multiplicity 4`.
 pub fn multiplicity_word(m: usize) -> Option<String> {
@@ -134,6 +149,12 @@ mod tests {
         let one = root(1.0, int(1), int(1), Some(int(1)), 4);
         assert_eq!(root_text(&one), "1 (multiplicity 4)");
         assert_eq!(eq_root("x", &one), "x = 1");
+    }
+
+    #[test]
+    fn intervals_between_roots() {
+        assert_eq!(interval_text(None, Some(0.5), "qbar"), "-∞ < qbar < 0.5");
+        assert_eq!(interval_latex(Some(1.0), None, "\\bar{q}"), "1 < \\bar{q} < +\\infty");
     }
 
     #[test]
