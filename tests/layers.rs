@@ -20,7 +20,7 @@ use std::path::Path;
 /// Known circles that other work is breaking right now; each entry lists the
 /// files (or `dir/` prefixes) a circle may stay within. Empty this list as
 /// the circles go.
-const ALLOWED_CIRCLES: &[&[&str]] = &[&["model/"], &["report/"], &["algo/descartes.rs", "algo/refine.rs"]];
+const ALLOWED_CIRCLES: &[&[&str]] = &[];
 
 /// One source file.
 struct File {

@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use super::format::{fmt_f, root_text};
+use super::format::{fmt_f, interval_text, root_text};
 use super::primitive;
 use super::root::{RootReport, certified_from};
 use super::types::{AnalysisReport, CharacteristicRootReport};
@@ -268,11 +268,10 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     }
     let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
     for iv in &stability.intervals {
-        let from = iv.from.map_or("-∞".to_string(), fmt_f);
-        let to = iv.to.map_or("+∞".to_string(), fmt_f);
         let _ = writeln!(
             o,
-            "  {from} < {var} < {to}: index {}{}",
+            "  {}: index {}{}",
+            interval_text(iv.from, iv.to, var),
             iv.index,
             match (iv.undecidable, iv.index) {
                 (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",

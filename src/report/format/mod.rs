@@ -2,7 +2,7 @@
 //! certified roots ([`fmt_f`], [`root_text`], [`latex_root`]), the brackets
 //! that prove roots, shortened for reading ([`reading_bracket`],
 //! [`latex_certified`]), and LaTeX maths (matrices, factor products,
-//! fractions over Δ, line breaking). The text, JSON, Markdown and LaTeX
+//! fractions over Δ, line breaking). The text, Markdown and LaTeX
 //! renderers call these instead of formatting their own.
 //!
 //! Polynomials and rationals print in [`crate::poly`] (`to_text` re-parses,
@@ -15,4 +15,4 @@ mod number;
 
 pub use bracket::{latex_bracket, latex_certified, latex_decimal, reading_bracket};
 pub use math::{WRAP, factored_latex, matrix_latex, over_delta, paren, vector_latex, wrap_line};
-pub use number::{eq_root, fmt_f, latex_root, multiplicity_word, root_text, sci_latex};
+pub use number::{eq_root, fmt_f, interval_latex, interval_text, latex_root, multiplicity_word, root_text, sci_latex};
