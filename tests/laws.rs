@@ -369,3 +369,23 @@ fn analyses_compare_equal_whatever_their_timings() {
     b.warnings.push(aeropoly::Warning::InternalCheckFailed);
     assert_ne!(a, b);
 }
+
+/// The stability method and the no-divergence sentence of every report name
+/// the model's variable, as the warnings do.
+#[test]
+fn report_sentences_name_the_model_variable() {
+    let text = |src: &str| {
+        let m = parse_model(src, &Default::default()).unwrap();
+        let a = analyze(&m, &AnalysisOptions::default());
+        let md = aeropoly::report::markdown::report(&m, &a);
+        (aeropoly::report::text::report(&m, &a), md)
+    };
+    // K(0) = diag(1, -1) is indefinite: the unloaded structure is the reference.
+    let (t, md) = text("variable = \"x\"\ndofs = [\"a\", \"b\"]\nstiffness = [[\"1 - x\", \"0\"], [\"0\", \"-1\"]]");
+    assert!(t.contains("method: negative real eigenvalues of K(0)⁻¹K(x)"), "{t}");
+    assert!(!t.contains('q'), "{t}");
+    assert!(md.contains("K(0)⁻¹K(x)"), "{md}");
+    let (t, md) = text("variable = \"x\"\ndofs = [\"a\"]\nstiffness = [[\"1 + x\"]]");
+    assert!(t.contains("every real root is negative"), "{t}");
+    assert!(!t.contains("q̄") && !md.contains("q̄"), "{t}\n{md}");
+}

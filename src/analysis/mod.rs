@@ -9,15 +9,14 @@
 //!
 //! The files, lowest first: `param_poly` (polynomials with symbolic
 //! coefficients), `warning` (the typed warnings), one algorithm each
-//! (`stability`, `constraints`, `modes`, `fast`, `closed_form` with its
-//! rendering in `closed_form_text`, `merged`, `equivalence`), `types` (the
+//! (`stability`, `constraints`, `modes`, `fast`, `closed_form` (its
+//! rendering is `report::format`'s), `merged`, `equivalence`), `types` (the
 //! result types), the passes over a result (`check`, `params`,
 //! `diagnostics`), `pipeline` ([`analyze`]) and `sweep` on top. This file only
 //! declares them and names the public items.
 
 mod check;
 mod closed_form;
-mod closed_form_text;
 mod constraints;
 mod diagnostics;
 mod equivalence;

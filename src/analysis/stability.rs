@@ -86,6 +86,16 @@ pub enum IndexMethod {
 impl IndexMethod {
     /// A short description for reports.
     pub fn describe(self) -> &'static str {
+        self.sentence()
+    }
+
+    /// [`describe`](Self::describe) naming the model's variable (`q̄` for
+    /// `qbar`, else its name), as the warnings do.
+    pub fn describe_for(self, variable: &str) -> String {
+        self.sentence().replace("q̄", super::warning::variable_symbol(variable))
+    }
+
+    fn sentence(self) -> &'static str {
         match self {
             IndexMethod::RootCount => {
                 "negative real eigenvalues of K(0)⁻¹K(q̄) (the unloaded structure is the reference); a linear pencil: the number of roots of Δ between 0 and q̄, no per-interval work"

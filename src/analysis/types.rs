@@ -145,6 +145,16 @@ pub enum NoDivergence {
 impl NoDivergence {
     /// A sentence for reports.
     pub fn describe(self) -> &'static str {
+        self.sentence()
+    }
+
+    /// [`describe`](Self::describe) naming the model's variable (`q̄` for
+    /// `qbar`, else its name), as the warnings do.
+    pub fn describe_for(self, variable: &str) -> String {
+        self.sentence().replace("q̄", super::warning::variable_symbol(variable))
+    }
+
+    fn sentence(self) -> &'static str {
         match self {
             NoDivergence::ConstantDeterminant => {
                 "the determinant does not depend on the variable: no divergence is possible"

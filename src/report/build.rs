@@ -162,8 +162,8 @@ impl AnalysisReport {
         let (content, prim) = primitive(&a.characteristic);
         let roots = a.roots.as_ref();
         let divergence_note = match roots {
-            Some(r) => r.divergence().err().map(|why| why.describe().to_string()),
-            None if a.characteristic.is_zero() => Some(NoDivergence::Singular.describe().to_string()),
+            Some(r) => r.divergence().err().map(|why| why.describe_for(var)),
+            None if a.characteristic.is_zero() => Some(NoDivergence::Singular.describe_for(var)),
             None => Some("roots are not computed while symbols are free".to_string()),
         };
         let t = &a.timings;
@@ -236,7 +236,7 @@ impl AnalysisReport {
                     .collect()
             }),
             stability: roots.map(|r| StabilityReport {
-                method: r.index_method.describe().to_string(),
+                method: r.index_method.describe_for(var),
                 intervals: r
                     .intervals
                     .iter()

@@ -76,7 +76,7 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
         m(format!("K({v})")),
         t(" where K is an energy gradient; 0 = stable). It is counted exactly, not read from the sign of "),
         m("\\Delta"),
-        t(format!(" ({}).", r.index_method.describe())),
+        t(format!(" ({}).", r.index_method.describe_for(&cx.model.variable))),
     ]));
     let rows = r
         .intervals
@@ -137,7 +137,7 @@ pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
                 b.push(Block::Display(vec![line]));
             }
         }
-        Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe()))])),
+        Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe_for(&cx.model.variable)))])),
     }
     b
 }

@@ -2,7 +2,8 @@
 //! certified roots ([`fmt_f`], [`root_text`], [`latex_root`]), the brackets
 //! that prove roots, shortened for reading ([`reading_bracket`],
 //! [`latex_certified`]), and LaTeX maths (matrices, factor products,
-//! fractions over Δ, line breaking). The text, Markdown and LaTeX
+//! fractions over Δ, line breaking), and closed forms ([`ClosedForm`](crate::analysis::ClosedForm)'s
+//! `to_text` / `to_latex` / `roots_text`). The text, Markdown and LaTeX
 //! renderers call these instead of formatting their own.
 //!
 //! Polynomials and rationals print in [`crate::poly`] (`to_text` re-parses,
@@ -10,6 +11,7 @@
 //! builds on them.
 
 mod bracket;
+mod closed_form;
 mod math;
 mod number;
 

@@ -3,12 +3,11 @@
 //! with the two styles side by side. Contents are shown as products of
 //! their square-free factors, coefficients with their rational and monomial
 //! content pulled out, quadratic roots with the radical simplified by
-//! [`super::closed_form`].
+//! the analysis's closed-form algebra.
 
 use num_traits::{One, Signed};
 
-use super::closed_form::{ClosedForm, Factorization, RootExpr, one};
-use super::param_poly::ParamPoly;
+use crate::analysis::{ClosedForm, Factorization, ParamPoly, RootExpr};
 use crate::algo::square_free_mpoly;
 use crate::domain::{Q, format_rational};
 use crate::poly::{MPoly, Monomial, Symbols, UPoly, latex_symbol, normalize};
@@ -98,7 +97,7 @@ fn factored_mpoly(p: &MPoly, syms: &Symbols, style: Style) -> (String, bool) {
     if !c.abs().is_one() {
         parts.push(rational(&c.abs(), style));
     }
-    if mono != one() {
+    if mono != MPoly::constant(Q::one()) {
         parts.push(mpoly(&mono, syms, style));
     }
     if parts.is_empty() && c.is_positive() {
@@ -110,7 +109,7 @@ fn factored_mpoly(p: &MPoly, syms: &Symbols, style: Style) -> (String, bool) {
 }
 
 fn fraction(num: &str, num_product: bool, den: &MPoly, syms: &Symbols, style: Style) -> String {
-    if *den == one() {
+    if *den == MPoly::constant(Q::one()) {
         return num.to_string();
     }
     let (d, _) = factored_mpoly(den, syms, style);
@@ -161,7 +160,7 @@ impl RootExpr {
                 if *imaginary {
                     parts.push("i".to_string());
                 }
-                if *radicand != one() || parts.is_empty() {
+                if *radicand != MPoly::constant(Q::one()) || parts.is_empty() {
                     parts.push(rad);
                 }
                 let radical = parts.join(times(style));
@@ -243,7 +242,7 @@ fn factor_body(p: &ParamPoly, var: &str, syms: &Symbols, style: Style) -> String
 impl Factorization {
     fn render(&self, var: &str, syms: &Symbols, style: Style) -> String {
         let mut parts = Vec::new();
-        if self.content != one() {
+        if self.content != MPoly::constant(Q::one()) {
             parts.push(content_text(&self.content, syms, style));
         }
         let v = match style {
