@@ -56,6 +56,9 @@ pub struct BenchArgs {
     /// Give up on a peer after this many seconds (its column then shows —).
     #[arg(long, default_value_t = 300)]
     pub peer_timeout: u64,
+    /// Time limit for the whole run (peers have their own `--peer-timeout`).
+    #[command(flatten)]
+    pub timeout: super::guard::Timeout,
 }
 
 /// The reference figures quoted in the issue (seconds, same 2-core machine class).
@@ -252,6 +255,12 @@ fn peer_of(cfg: &PeerConfig, job: &str, missing: &mut Vec<String>) -> serde_json
 
 /// Runs `bench`, returning the table.
 pub fn run(args: BenchArgs) -> Result<String, InputError> {
+    let timeout = args.timeout.clone();
+    timeout.run(move || run_all(args))
+}
+
+/// Every requested workload, with the peers' figures beside ours.
+fn run_all(args: BenchArgs) -> Result<String, InputError> {
     let mut rows = Table::default();
     let mut missing: Vec<String> = Vec::new();
     let cfg = PeerConfig {
