@@ -173,9 +173,16 @@ pub(crate) fn pseudo_remainder(mut a: Vec<BigInt>, b: &[BigInt]) -> Vec<BigInt> 
 
 /// The non-negative gcd of the coefficients (zero for the empty polynomial).
 pub(crate) fn content_ints(a: &[BigInt]) -> BigInt {
+    // Shortest coefficients first, and each one reduced modulo the running gcd
+    // before the gcd: num-bigint's binary gcd costs O(bits²) even when one
+    // operand is a few bits long, the division O(bits). For the pseudo-
+    // remainders of a PRS (thousands of bits, small content) this is most of
+    // the square-free decomposition's time otherwise.
+    let mut by_size: Vec<&BigInt> = a.iter().filter(|c| !c.is_zero()).collect();
+    by_size.sort_by_key(|c| c.bits());
     let mut g = BigInt::zero();
-    for c in a {
-        g = g.gcd(c);
+    for c in by_size {
+        g = if g.is_zero() { c.abs() } else { g.gcd(&(c % &g)) };
         if g.is_one() {
             break;
         }
