@@ -313,7 +313,16 @@ fn every_long_running_physics_subcommand_takes_a_timeout() {
 /// `bench` stops at its `--timeout` like every other long-running subcommand.
 #[test]
 fn bench_stops_at_its_timeout() {
-    let out = aeropoly(&["bench", "--chain", "1000", "--dense", "80", "--no-peers", "--timeout", "0.05"]);
+    let out = aeropoly(&[
+        "bench",
+        "--chain",
+        "1000",
+        "--dense",
+        "80",
+        "--no-peers",
+        "--timeout",
+        "0.05",
+    ]);
     let e = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{e}");
     assert!(e.contains("did not finish within 0.05 s"), "{e}");

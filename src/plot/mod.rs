@@ -184,7 +184,9 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
             label: format!("divergence {v}_D = {}", short(d.root.value)),
             stroke: Stroke::dashed(ENTRY, 1.5),
         }),
-        Err(why) => chart.notes.push(format!("No divergence: {}.", why.describe_for(&model.variable))),
+        Err(why) => chart
+            .notes
+            .push(format!("No divergence: {}.", why.describe_for(&model.variable))),
     }
     chart.notes.extend(parameter_note(model));
     Ok(chart)

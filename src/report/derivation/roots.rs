@@ -137,7 +137,10 @@ pub(super) fn divergence(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
                 b.push(Block::Display(vec![line]));
             }
         }
-        Err(why) => b.push(Block::Para(vec![t(format!("No divergence: {}.", why.describe_for(&cx.model.variable)))])),
+        Err(why) => b.push(Block::Para(vec![t(format!(
+            "No divergence: {}.",
+            why.describe_for(&cx.model.variable)
+        ))])),
     }
     b
 }

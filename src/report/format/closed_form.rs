@@ -7,8 +7,8 @@
 
 use num_traits::{One, Signed};
 
-use crate::analysis::{ClosedForm, Factorization, ParamPoly, RootExpr};
 use crate::algo::square_free_mpoly;
+use crate::analysis::{ClosedForm, Factorization, ParamPoly, RootExpr};
 use crate::domain::{Q, format_rational};
 use crate::poly::{MPoly, Monomial, Symbols, UPoly, latex_symbol, normalize};
 
