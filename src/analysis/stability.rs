@@ -86,16 +86,6 @@ pub enum IndexMethod {
 impl IndexMethod {
     /// A short description for reports.
     pub fn describe(self) -> &'static str {
-        self.sentence()
-    }
-
-    /// [`describe`](Self::describe) naming the model's variable (`q̄` for
-    /// `qbar`, else its name), as the warnings do.
-    pub fn describe_for(self, variable: &str) -> String {
-        self.sentence().replace("q̄", super::warning::variable_symbol(variable))
-    }
-
-    fn sentence(self) -> &'static str {
         match self {
             IndexMethod::RootCount => {
                 "negative real eigenvalues of K(0)⁻¹K(q̄) (the unloaded structure is the reference); a linear pencil: the number of roots of Δ between 0 and q̄, no per-interval work"
@@ -113,6 +103,11 @@ impl IndexMethod {
                 "K(0) singular and K not symmetric: negative real eigenvalues of K(s) as the equations are written, at a point of each interval and just below and above each root"
             }
         }
+    }
+
+    /// [`describe`](Self::describe) naming the model's variable, as the warnings do.
+    pub fn describe_for(self, variable: &str) -> String {
+        super::warning::name_variable(self.describe(), variable)
     }
 
     /// Whether the index depends only on the physics (not on the sign and

@@ -145,16 +145,6 @@ pub enum NoDivergence {
 impl NoDivergence {
     /// A sentence for reports.
     pub fn describe(self) -> &'static str {
-        self.sentence()
-    }
-
-    /// [`describe`](Self::describe) naming the model's variable (`q̄` for
-    /// `qbar`, else its name), as the warnings do.
-    pub fn describe_for(self, variable: &str) -> String {
-        self.sentence().replace("q̄", super::warning::variable_symbol(variable))
-    }
-
-    fn sentence(self) -> &'static str {
         match self {
             NoDivergence::ConstantDeterminant => {
                 "the determinant does not depend on the variable: no divergence is possible"
@@ -166,6 +156,11 @@ impl NoDivergence {
             NoDivergence::NoEntry => "no root at non-negative q̄ is a stability entry",
             NoDivergence::Singular => "K is singular at every q̄ (det K ≡ 0)",
         }
+    }
+
+    /// [`describe`](Self::describe) naming the model's variable, as the warnings do.
+    pub fn describe_for(self, variable: &str) -> String {
+        super::warning::name_variable(self.describe(), variable)
     }
 }
 

@@ -15,6 +15,11 @@ use super::constraints::ConstraintError;
 use crate::domain::{Q, format_rational};
 use crate::poly::UPoly;
 
+/// A sentence written with `q̄`, naming the model's variable instead.
+pub(crate) fn name_variable(sentence: &str, variable: &str) -> String {
+    sentence.replace("q̄", variable_symbol(variable))
+}
+
 /// How sentences write the model variable: `q̄` for `qbar`, else its name.
 pub fn variable_symbol(variable: &str) -> &str {
     if variable == "qbar" { "q̄" } else { variable }
