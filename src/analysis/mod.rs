@@ -12,7 +12,7 @@
 //! (`stability`, `constraints`, `modes`, `fast`, `closed_form` with its
 //! rendering in `closed_form_text`, `merged`, `equivalence`), `types` (the
 //! result types), the passes over a result (`check`, `params`,
-//! `diagnostics`), `pipeline` ([`analyze`]) and `sweep` on top. This file only
+//! `diagnostics`, `pi` (Δ with π kept for display)), `pipeline` ([`analyze`]) and `sweep` on top. This file only
 //! declares them and names the public items.
 
 mod check;
@@ -26,6 +26,7 @@ mod merged;
 mod modes;
 mod param_poly;
 mod params;
+mod pi;
 mod pipeline;
 mod stability;
 pub mod sweep;
@@ -44,7 +45,7 @@ pub use pipeline::{analyze, certified_roots};
 pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
-    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, RootAnalysis, RootClass,
-    SymbolicAnalysis, Timings,
+    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, RootAnalysis,
+    RootClass, SymbolicAnalysis, Timings,
 };
 pub use warning::{Dependence, Warning};

@@ -86,7 +86,7 @@ const MAX_CLOSED_FORM_TERMS: usize = 300;
 /// only to print factors nobody reads.
 const MAX_CLOSED_FORM_DEGREE: usize = 40;
 
-fn bounded_closed_form(p: &ParamPoly) -> Option<ClosedForm> {
+pub(super) fn bounded_closed_form(p: &ParamPoly) -> Option<ClosedForm> {
     let terms: usize = p.coeffs().iter().map(MPoly::len).sum();
     if terms > MAX_CLOSED_FORM_TERMS || p.degree().is_some_and(|d| d > MAX_CLOSED_FORM_DEGREE) {
         return None;

@@ -14,6 +14,7 @@ use super::fast;
 use super::modes;
 use super::param_poly::{ParamPoly, constant_matrix, to_param, to_rational};
 use super::params::symbolic_analysis;
+use super::pi::pi_characteristic;
 use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_threshold, stability_indices};
 use super::types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, CrossoverAnalysis, Interval, NoDivergence,
@@ -229,10 +230,15 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
             ..stages
         },
         symbolic: SymbolicAnalysis::default(),
+        pi: None,
     };
     if options.symbolic {
         analysis.symbolic = symbolic_analysis(model, &analysis.characteristic, &analysis.outputs, options);
     }
+    analysis.pi = model
+        .pi
+        .as_ref()
+        .and_then(|form| pi_characteristic(form, &analysis.characteristic, options.symbolic));
     analysis.checks = check_expected(model, &analysis);
     for c in analysis.checks.iter().filter(|c| c.status.is_disagreement()) {
         analysis.warnings.push(Warning::PrintedDisagrees {

@@ -13,7 +13,7 @@ use super::warning::Warning;
 use crate::algo::RealRoot;
 use crate::domain::{Q, format_rational};
 use crate::numeric::{ComplexRoot, q_to_f64};
-use crate::poly::UPoly;
+use crate::poly::{Symbols, UPoly};
 
 /// Options of an analysis.
 #[derive(Clone, Debug)]
@@ -271,6 +271,22 @@ pub struct Analysis {
     pub timings: Timings,
     /// Closed forms and critical parameter values.
     pub symbolic: SymbolicAnalysis,
+    /// Δ with π kept as a symbol, for display, when the model has its
+    /// [`PiForm`](crate::model::PiForm).
+    pub pi: Option<PiCharacteristic>,
+}
+
+/// Δ with π kept as a symbol: what the reports print for a model that uses
+/// π, while every number comes from [`Analysis::characteristic`] (π's
+/// rational substituted gives exactly that polynomial).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PiCharacteristic {
+    /// The model's symbols followed by π.
+    pub symbols: Symbols,
+    /// Δ over these symbols.
+    pub characteristic: ParamPoly,
+    /// Its closed form (when closed forms are computed).
+    pub closed_form: Option<ClosedForm>,
 }
 
 impl Analysis {
@@ -303,6 +319,7 @@ impl PartialEq for Analysis {
             warnings,
             timings: _,
             symbolic,
+            pi,
         } = self;
         *characteristic == other.characteristic
             && *numeric == other.numeric
@@ -313,6 +330,7 @@ impl PartialEq for Analysis {
             && *checks == other.checks
             && *warnings == other.warnings
             && *symbolic == other.symbolic
+            && *pi == other.pi
     }
 }
 

@@ -247,6 +247,7 @@ impl Model {
             continuous: None,
             assumed_modes: None,
             constraints: Vec::new(),
+            pi: None,
             notes: Vec::new(),
             origin: Origin::default(),
         }

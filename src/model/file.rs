@@ -12,14 +12,16 @@ use toml_edit::Table;
 use super::assemble::{clear_rows, constraints, read_stiffness};
 use super::error::{ModelError, ModelErrorKind};
 use super::expected::read_expected;
-use super::expr::PI_DIGITS;
+use super::expr::{PI_DIGITS, PI_SYMBOL, pi};
 use super::io::{read_crossovers, read_inputs, read_outputs};
-use super::model::Model;
+use super::model::{Model, PiForm};
 use super::names::{ModelScope, NameTable, dofs, free, header, scopes};
 use super::options::{LoadOptions, MAX_DOFS, Origin, Source};
-use super::params::{NonConstants, parameters};
+use super::params::{NonConstants, Parameters, parameters};
 use super::read::Reader;
 use crate::domain::Q;
+use crate::matrix::Matrix;
+use crate::poly::MPoly;
 
 // The key tables of the unknown-key check; `schema.rs` builds the JSON Schema from them.
 pub(crate) const TOP_KEYS: &[&str] = &[
@@ -73,7 +75,7 @@ pub fn parse_model(src: &str, options: &LoadOptions) -> Result<Model, ModelError
         Some((t, spec)) => (t, Some(spec)),
         None => (top, None),
     };
-    let mut model = load(&top, src, options)?;
+    let mut model = load(&top, src, options, false)?;
     model.continuous = continuous;
     model.assumed_modes = assumed_modes;
     // Only a model with something to vary keeps its document.
@@ -113,7 +115,7 @@ impl Model {
             options.overrides.retain(|(n, _)| n != name);
             options.overrides.push((name.to_string(), value.clone()));
         }
-        let mut model = load(&source.top, &source.src, &options)?;
+        let mut model = load(&source.top, &source.src, &options, false)?;
         model.continuous = self.continuous.clone();
         model.assumed_modes = self.assumed_modes.clone();
         model.origin = Origin(Some(Arc::new(Source {
@@ -140,8 +142,11 @@ fn toml_message(src: &str, e: &toml_edit::TomlError) -> String {
     }
 }
 
-/// Reads the model from the expanded top table of the file `src`.
-fn load(top: &Table, src: &str, options: &LoadOptions) -> Result<Model, ModelError> {
+/// Reads the model from the expanded top table of the file `src`; with
+/// `keep_pi`, `pi` is a symbol (the variable after the free symbols) rather
+/// than its rational. A model that uses π is read a second time that way, for
+/// [`Model::pi`].
+fn load(top: &Table, src: &str, options: &LoadOptions, keep_pi: bool) -> Result<Model, ModelError> {
     let r = Reader::new(src);
     let max_dofs = if options.max_dofs == 0 {
         MAX_DOFS
@@ -159,8 +164,19 @@ fn load(top: &Table, src: &str, options: &LoadOptions) -> Result<Model, ModelErr
         variable: &variable,
         dofs: &dofs,
     };
-    let parameters = parameters(&r, top, &mut names, &mut free, others, &options.overrides)?;
-    let scopes = scopes(&variable, &free, &parameters, &dofs);
+    let Parameters { values, pi_var } =
+        parameters(&r, top, &mut names, &mut free, others, &options.overrides, keep_pi)?;
+    let scopes = scopes(&variable, &free, &values, &dofs, pi_var);
+    let parameters = values
+        .iter()
+        .map(|(k, v)| {
+            let v = pi_var.map_or_else(|| v.clone(), |i| v.substitute(i, &pi()));
+            (
+                k.clone(),
+                v.as_constant().expect("a parameter is a constant once π has its value"),
+            )
+        })
+        .collect();
     let entry_scope = ModelScope { names: &scopes.entries };
     let scope = ModelScope { names: &scopes.names };
 
@@ -196,15 +212,57 @@ fn load(top: &Table, src: &str, options: &LoadOptions) -> Result<Model, ModelErr
     model.mass = mass;
     model.reference = reference;
     model.constraints = constraints;
-    model.notes = notes(&r, &given).into_iter().chain(assembled.notes).collect();
+    if !keep_pi && r.used_pi() && n <= MAX_PI_DOFS {
+        // A second reading that fails or disagrees only loses the display.
+        model.pi = load(top, src, options, true)
+            .ok()
+            .and_then(|kept| pi_form(kept, &model));
+    }
+    model.notes = notes(&r, &given, model.pi.is_some())
+        .into_iter()
+        .chain(assembled.notes)
+        .collect();
     debug_assert_eq!(model.check(), Ok(()));
     Ok(model)
 }
 
-/// The statements the report makes about how the model was read.
-fn notes(r: &Reader, given: &[bool; 3]) -> Vec<String> {
+/// Up to this many dofs, a model that uses π also gets Δ with π kept as a
+/// symbol (one multivariate determinant more).
+pub const MAX_PI_DOFS: usize = 12;
+
+/// K of `kept` (read with π a symbol) as [`Model::pi`], if π's rational in it
+/// gives exactly the K of `model` and π appears in it.
+fn pi_form(kept: Model, model: &Model) -> Option<PiForm> {
+    let v = model.symbols.names().len();
+    let names = kept.symbols.names();
+    if names.len() != v + 1 || names[v] != PI_SYMBOL || names[..v] != *model.symbols.names() {
+        return None;
+    }
+    let n = model.size();
+    let cells = || (0..n).flat_map(|i| (0..n).map(move |j| (i, j)));
+    let same =
+        |a: &Matrix<MPoly>, b: &Matrix<MPoly>| cells().all(|(i, j)| a.get(i, j).substitute(v, &pi()) == *b.get(i, j));
+    let uses = cells().any(|(i, j)| kept.stiffness.get(i, j).has_var(v));
+    let parts = match (kept.parts, &model.parts) {
+        (Some((ks, ka)), Some((ms, ma))) if same(&ks, ms) && same(&ka, ma) => Some((ks, ka)),
+        _ => None,
+    };
+    (uses && same(&kept.stiffness, &model.stiffness)).then_some(PiForm {
+        symbols: kept.symbols,
+        stiffness: kept.stiffness,
+        parts,
+    })
+}
+
+/// The statements the report makes about how the model was read; `pi_kept`
+/// when Δ keeps π as a symbol.
+fn notes(r: &Reader, given: &[bool; 3], pi_kept: bool) -> Vec<String> {
     let mut notes = Vec::new();
-    if r.used_pi() {
+    if pi_kept {
+        notes.push(format!(
+            "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every root and numeric result of this model; K, Δ and its closed form keep it as the symbol {PI_SYMBOL}"
+        ));
+    } else if r.used_pi() {
         notes.push(format!(
             "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every polynomial and root of this model"
         ));

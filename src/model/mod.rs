@@ -35,8 +35,8 @@ pub use continuous::{
     CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
 };
 pub use error::{Location, ModelError, ModelErrorKind};
-pub use file::parse_model;
+pub use file::{MAX_PI_DOFS, parse_model};
 pub use flap::{FLAP_KEYS, FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
-pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PrintedNumber};
+pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PiForm, PrintedNumber};
 pub use options::{LoadOptions, MAX_DOFS};
 pub use reference::{REFERENCE_KEYS, Reference, Units};

@@ -79,6 +79,18 @@ pub struct ExpectedOutput {
     pub reversal: Option<PrintedNumber>,
 }
 
+/// K(q̄) with π kept as a symbol, for display: the model's K is this with
+/// π replaced by its rational ([`PI_DIGITS`](crate::model::expr::PI_DIGITS)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PiForm {
+    /// The model's symbols followed by π (named [`PI_SYMBOL`](crate::model::expr::PI_SYMBOL)).
+    pub symbols: Symbols,
+    /// K(q̄) over these symbols.
+    pub stiffness: Matrix<MPoly>,
+    /// K_S and K_A over these symbols, when the model has them.
+    pub parts: Option<(Matrix<MPoly>, Matrix<MPoly>)>,
+}
+
 /// An aeroelastic model with its aeroelastic stiffness matrix assembled.
 ///
 /// Polynomials are [`MPoly`]s whose variable 0 is the model variable (q̄) and
@@ -128,6 +140,10 @@ pub struct Model {
     /// dof and eliminated before stability is judged (`constraints = [...]`),
     /// ascending.
     pub constraints: Vec<usize>,
+    /// K with π kept as a symbol, when the file used π (`pi`, `π`) in K and
+    /// has at most [`MAX_PI_DOFS`](crate::model::MAX_PI_DOFS) dofs. Every
+    /// computation uses [`Model::stiffness`]; this is for display only.
+    pub pi: Option<PiForm>,
     /// What the loader did that the report must state (π replaced by a
     /// rational; matrices of several forms added together).
     pub notes: Vec<String>,
@@ -144,5 +160,23 @@ impl Model {
     /// Names of the free symbols (unbound parameters).
     pub fn free_symbols(&self) -> &[String] {
         &self.symbols.names()[1..]
+    }
+
+    /// K(q̄) as the reports print it, with the symbols to print it by: with
+    /// π kept when the model has its [`PiForm`], else [`Model::stiffness`].
+    pub fn shown_stiffness(&self) -> (&Matrix<MPoly>, &Symbols) {
+        match &self.pi {
+            Some(p) => (&p.stiffness, &p.symbols),
+            None => (&self.stiffness, &self.symbols),
+        }
+    }
+
+    /// K_S and K_A as the reports print them (π kept when the model has its
+    /// [`PiForm`]), with the symbols to print them by.
+    pub fn shown_parts(&self) -> Option<(&Matrix<MPoly>, &Matrix<MPoly>, &Symbols)> {
+        match self.pi.as_ref().and_then(|p| Some((p.parts.as_ref()?, &p.symbols))) {
+            Some(((ks, ka), syms)) => Some((ks, ka, syms)),
+            None => self.parts.as_ref().map(|(ks, ka)| (ks, ka, &self.symbols)),
+        }
     }
 }

@@ -8,10 +8,9 @@ use std::ops::Range;
 use toml_edit::Table;
 
 use super::error::{ModelError, ModelErrorKind};
-use super::expr::{Binding, Scope};
+use super::expr::{Binding, PI_SYMBOL, Scope};
 use super::read::Reader;
-use crate::domain::Q;
-use crate::poly::Symbols;
+use crate::poly::{MPoly, Symbols};
 
 /// Where names resolve while reading one kind of expression.
 pub(crate) struct ModelScope<'a> {
@@ -74,6 +73,11 @@ impl<'r, 's> NameTable<'r, 's> {
         let mut used = HashMap::new();
         used.insert(variable.to_string(), "the variable");
         NameTable { reader, used }
+    }
+
+    /// Whether `name` is claimed.
+    pub fn has(&self, name: &str) -> bool {
+        self.used.contains_key(name)
     }
 
     /// Claims `name` as `what`: it must be an identifier not used before.
@@ -146,16 +150,36 @@ pub(crate) struct Scopes {
     pub entries: HashMap<String, Binding>,
 }
 
-/// The scopes once the parameters have their values.
-pub(crate) fn scopes(variable: &str, free: &[String], parameters: &[(String, Q)], dofs: &[String]) -> Scopes {
+/// The scopes once the parameters have their values. With `pi_var`, `pi`
+/// and `π` name that variable (the next after the free symbols, interned as
+/// `pi`) instead of π's rational; a parameter whose value holds it binds to
+/// its polynomial.
+pub(crate) fn scopes(
+    variable: &str,
+    free: &[String],
+    parameters: &[(String, MPoly)],
+    dofs: &[String],
+    pi_var: Option<usize>,
+) -> Scopes {
     let mut symbols = Symbols::new(vec![variable.to_string()]);
     let mut names: HashMap<String, Binding> = HashMap::new();
     names.insert(variable.to_string(), Binding::Var(0));
     for f in free {
         names.insert(f.clone(), Binding::Var(symbols.intern(f)));
     }
+    if let Some(v) = pi_var {
+        debug_assert_eq!(symbols.names().len(), v);
+        let v = symbols.intern(PI_SYMBOL);
+        for name in ["pi", "π"] {
+            names.insert(name.to_string(), Binding::Var(v));
+        }
+    }
     for (k, v) in parameters {
-        names.insert(k.clone(), Binding::Value(v.clone()));
+        let binding = match v.as_constant() {
+            Some(c) => Binding::Value(c),
+            None => Binding::Poly(v.clone()),
+        };
+        names.insert(k.clone(), binding);
     }
     let mut entries = names.clone();
     for d in dofs {

@@ -13,6 +13,7 @@ use super::expr::{Binding, ExprErrorKind, closest};
 use super::names::{ModelScope, NameTable};
 use super::read::{Reader, type_name};
 use crate::domain::Q;
+use crate::poly::MPoly;
 
 /// The model's names a parameter may not use (it must be a constant).
 pub(crate) struct NonConstants<'a> {
@@ -22,9 +23,19 @@ pub(crate) struct NonConstants<'a> {
     pub dofs: &'a [String],
 }
 
+/// The bound parameters in order, each an exact constant, or a polynomial in
+/// π's variable where π is kept as a symbol; and that variable, if it is.
+pub(crate) struct Parameters {
+    /// Each parameter's name and value.
+    pub values: Vec<(String, MPoly)>,
+    /// π's variable (the next after the free symbols), when π is kept.
+    pub pi_var: Option<usize>,
+}
+
 /// Reads `[parameters]` and applies `overrides`: the bound parameters with
 /// their exact values (overrides first, then in evaluation order). A free
-/// symbol given a value by an override leaves `free`.
+/// symbol given a value by an override leaves `free`. With `keep_pi`, and no
+/// model name `pi` or `π`, π is the variable after the free symbols.
 pub(crate) fn parameters(
     r: &Reader,
     top: &Table,
@@ -32,7 +43,8 @@ pub(crate) fn parameters(
     free: &mut Vec<String>,
     others: NonConstants,
     overrides: &[(String, Q)],
-) -> Result<Vec<(String, Q)>, ModelError> {
+    keep_pi: bool,
+) -> Result<Parameters, ModelError> {
     let mut pending: Vec<(String, &Item, Option<Range<usize>>)> = Vec::new();
     if let Some(p) = top.get("parameters") {
         let table = r.table(p, "parameters")?;
@@ -46,14 +58,14 @@ pub(crate) fn parameters(
             pending.push((name.to_string(), item, key_span));
         }
     }
-    let mut parameters: Vec<(String, Q)> = Vec::new();
+    let mut parameters: Vec<(String, MPoly)> = Vec::new();
     for (name, value) in overrides {
         if let Some(i) = pending.iter().position(|(k, _, _)| k == name) {
             pending.remove(i);
-            parameters.push((name.clone(), value.clone()));
+            parameters.push((name.clone(), MPoly::constant(value.clone())));
         } else if let Some(i) = free.iter().position(|f| f == name) {
             free.remove(i);
-            parameters.push((name.clone(), value.clone()));
+            parameters.push((name.clone(), MPoly::constant(value.clone())));
         } else if !parameters.iter().any(|(k, _)| k == name) {
             let known: Vec<String> = pending
                 .iter()
@@ -70,11 +82,24 @@ pub(crate) fn parameters(
             });
         }
     }
+    // Every name is claimed by now: π is free to be a symbol unless one is `pi`.
+    let pi_var = (keep_pi && !names.has("pi") && !names.has("π")).then_some(1 + free.len());
     while !pending.is_empty() {
         let mut scope_names: HashMap<String, Binding> = parameters
             .iter()
-            .map(|(k, v)| (k.clone(), Binding::Value(v.clone())))
+            .map(|(k, v)| {
+                let binding = match v.as_constant() {
+                    Some(c) => Binding::Value(c),
+                    None => Binding::Poly(v.clone()),
+                };
+                (k.clone(), binding)
+            })
             .collect();
+        if let Some(v) = pi_var {
+            for name in ["pi", "π"] {
+                scope_names.insert(name.to_string(), Binding::Var(v));
+            }
+        }
         let constant_only = Binding::Forbidden("a parameter must be a constant".into());
         scope_names.insert(others.variable.to_string(), constant_only.clone());
         for x in free.iter().chain(others.dofs) {
@@ -104,7 +129,6 @@ pub(crate) fn parameters(
             };
             match result {
                 Ok(value) => {
-                    let value = value.as_constant().expect("parameters see only constants");
                     parameters.push((name, value));
                     progressed = true;
                 }
@@ -127,5 +151,8 @@ pub(crate) fn parameters(
             return Err(e);
         }
     }
-    Ok(parameters)
+    Ok(Parameters {
+        values: parameters,
+        pi_var,
+    })
 }

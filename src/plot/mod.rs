@@ -163,7 +163,10 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
     let points: Vec<(f64, f64)> = grid(range).map(|x| (x, eval(&a.characteristic, x))).collect();
     let mut chart = Chart {
         title: format!("Characteristic polynomial: {}", model.title),
-        subtitle: format!("Δ({v}) = {}", pretty(&a.characteristic.to_text(&v, &model.symbols))),
+        subtitle: format!("Δ({v}) = {}", {
+            let (delta, syms) = a.shown_characteristic(&model.symbols);
+            pretty(&delta.to_text(&v, syms))
+        }),
         x_label: var_label(model),
         y_label: format!("Δ({v}) = det K({v})"),
         x_range: range,

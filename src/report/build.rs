@@ -159,7 +159,10 @@ impl AnalysisReport {
     pub fn new(model: &Model, a: &Analysis) -> Self {
         let syms = &model.symbols;
         let var = model.variable.as_str();
-        let (content, prim) = primitive(&a.characteristic);
+        // π stays a symbol in Δ and its closed form when the model has it.
+        let (delta, delta_syms) = a.shown_characteristic(syms);
+        let (delta_closed, closed_syms) = a.shown_closed_form(syms);
+        let (content, prim) = primitive(delta);
         let roots = a.roots.as_ref();
         let divergence_note = match roots {
             Some(r) => r.divergence().err().map(|why| why.describe().to_string()),
@@ -178,12 +181,12 @@ impl AnalysisReport {
                 .map(|(k, v)| (k.clone(), format_rational(v)))
                 .collect(),
             characteristic: Characteristic {
-                coefficients: coefficient_strings(&a.characteristic, syms),
-                primitive: coefficient_strings(&prim, syms),
+                coefficients: coefficient_strings(delta, delta_syms),
+                primitive: coefficient_strings(&prim, delta_syms),
                 content: format_rational(&content),
-                degree: a.characteristic.degree(),
-                text: a.characteristic.to_text(var, syms),
-                latex: a.characteristic.to_latex(var, syms),
+                degree: delta.degree(),
+                text: delta.to_text(var, delta_syms),
+                latex: delta.to_latex(var, delta_syms),
             },
             responses: a
                 .responses
@@ -263,7 +266,7 @@ impl AnalysisReport {
                 })
                 .collect(),
             closed_form: ClosedFormsReport {
-                characteristic: a.symbolic.characteristic.as_ref().map(|cf| closed_form(cf, var, syms)),
+                characteristic: delta_closed.map(|cf| closed_form(cf, var, closed_syms)),
                 outputs: a
                     .symbolic
                     .outputs

@@ -45,20 +45,20 @@ pub fn text(model: &Model, a: &Analysis) -> String {
     let syms = &model.symbols;
     let var = model.variable.as_str();
     let s = &a.symbolic;
+    // π stays a symbol in Δ and its closed form when the model has it.
+    let (delta, delta_syms) = a.shown_characteristic(syms);
+    let (delta_closed, closed_syms) = a.shown_closed_form(syms);
     let mut o = String::new();
-    if a.characteristic.degree() == Some(0) && !a.characteristic.is_zero() {
+    if delta.degree() == Some(0) && !delta.is_zero() {
         let _ = writeln!(
             o,
             "Closed form:\n  Δ = {} does not depend on {var}: no root",
-            s.characteristic
-                .as_ref()
-                .filter(|cf| cf.factorization.is_informative())
-                .map_or_else(
-                    || a.characteristic.to_text(var, syms),
-                    |cf| cf.factorization.to_text(var, syms)
-                )
+            delta_closed.filter(|cf| cf.factorization.is_informative()).map_or_else(
+                || delta.to_text(var, delta_syms),
+                |cf| cf.factorization.to_text(var, closed_syms)
+            )
         );
-    } else if let Some(cf) = &s.characteristic
+    } else if let Some(cf) = delta_closed
         && (cf.factorization.is_informative() || !cf.roots.is_empty())
     {
         let _ = writeln!(
@@ -66,7 +66,7 @@ pub fn text(model: &Model, a: &Analysis) -> String {
             "Closed form{}:",
             if cf.complete { "" } else { " (factors of degree ≤ 2)" }
         );
-        closed_form_lines(&mut o, "Δ", cf, var, syms);
+        closed_form_lines(&mut o, "Δ", cf, var, closed_syms);
     }
     for (name, cf) in &s.outputs {
         if cf.factorization.is_informative() || !cf.roots.is_empty() {

@@ -110,11 +110,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         let _ = writeln!(o, "parameters: {}", ps.join(", "));
     }
     let _ = writeln!(o);
-    if let Some((ks, ka)) = &model.parts {
+    if let Some((ks, ka, part_syms)) = model.shown_parts() {
         let _ = writeln!(o, "Structural stiffness K_S:");
-        o.push_str(&matrix_lines(ks, syms, "  "));
+        o.push_str(&matrix_lines(ks, part_syms, "  "));
         let _ = writeln!(o, "Aerodynamic stiffness K_A:");
-        o.push_str(&matrix_lines(ka, syms, "  "));
+        o.push_str(&matrix_lines(ka, part_syms, "  "));
     }
     let _ = writeln!(
         o,
@@ -126,15 +126,17 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         .replace("{var}", var)
     );
-    o.push_str(&matrix_lines(&model.stiffness, syms, "  "));
+    let (k, k_syms) = model.shown_stiffness();
+    o.push_str(&matrix_lines(k, k_syms, "  "));
     let _ = writeln!(o);
 
     let _ = writeln!(o, "Characteristic polynomial Δ({var}) = det K({var}):");
     let _ = writeln!(o, "  Δ = {}", r.characteristic.text);
     let content = &r.characteristic.content;
     if r.characteristic.degree.is_some_and(|d| d > 0) && content != "1" && content != "-1" {
-        let (_, prim) = primitive(&a.characteristic);
-        let _ = writeln!(o, "    = {content} · ({})", prim.to_text(var, syms));
+        let (delta, delta_syms) = a.shown_characteristic(syms);
+        let (_, prim) = primitive(delta);
+        let _ = writeln!(o, "    = {content} · ({})", prim.to_text(var, delta_syms));
     }
     let _ = writeln!(o);
     o.push_str(&super::symbolic::text(model, a));

@@ -1,5 +1,6 @@
 //! The constant π of the expression language: `pi` or `π`, an exact rational
-//! unless a model name shadows it.
+//! unless a model name shadows it (or, where the loader keeps π for display,
+//! the symbol [`PI_SYMBOL`]).
 
 use super::lexer::{Tok, tokenize};
 use super::scope::Scope;
@@ -7,6 +8,9 @@ use crate::domain::{Q, parse_rational};
 
 /// The digits of π used for the constant `pi` (error below 10⁻²⁰).
 pub const PI_DIGITS: &str = "3.14159265358979323846";
+
+/// The name π prints as where polynomials keep it as a symbol (LaTeX `\\pi`).
+pub const PI_SYMBOL: &str = "pi";
 
 /// Whether `name` is the constant π (`pi` or `π`) when no model name shadows it.
 pub fn is_pi(name: &str) -> bool {

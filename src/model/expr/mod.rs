@@ -25,7 +25,7 @@ mod scope;
 #[cfg(test)]
 mod tests;
 
-pub use constants::{PI_DIGITS, is_pi, pi, uses_pi};
+pub use constants::{PI_DIGITS, PI_SYMBOL, is_pi, pi, uses_pi};
 pub use error::{
     ExprError, ExprErrorKind, MAX_COEFFICIENT_BITS, MAX_DEGREE, MAX_EXPONENT, MAX_EXPRESSION_LEN, MAX_NESTING,
     MAX_TERM_PRODUCT,

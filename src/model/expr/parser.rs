@@ -287,6 +287,7 @@ impl Parser<'_> {
                 match self.scope.resolve(&name) {
                     Some(Binding::Var(v)) => MPoly::var(v),
                     Some(Binding::Value(q)) => MPoly::constant(q),
+                    Some(Binding::Poly(p)) => p,
                     Some(Binding::Forbidden(reason)) => {
                         return self.err(ExprErrorKind::Forbidden { name, reason }, span);
                     }

@@ -2,6 +2,7 @@
 //! the "did you mean" suggestion for a name that does not.
 
 use crate::domain::Q;
+use crate::poly::MPoly;
 
 /// What a name stands for while parsing.
 #[derive(Clone, Debug, PartialEq)]
@@ -10,6 +11,9 @@ pub enum Binding {
     Var(usize),
     /// A fixed exact value (a bound parameter).
     Value(Q),
+    /// A bound parameter whose value keeps π as a symbol (a polynomial in
+    /// π's variable only).
+    Poly(MPoly),
     /// A known name that may not appear here (with the reason shown to the user).
     Forbidden(String),
 }

@@ -14,23 +14,26 @@ use crate::report::primitive;
 /// Δ expanded (by cofactors when small), collected, primitive and factored,
 /// then its degree and what the primitive form says.
 pub(super) fn characteristic(cx: &Context) -> Vec<Block> {
-    let (a, syms, var) = (cx.analysis, cx.syms, cx.var);
+    let (a, var) = (cx.analysis, cx.var);
+    // π stays a symbol in K and Δ when the model has it.
+    let (k, k_syms) = cx.model.shown_stiffness();
+    let (delta, syms) = a.shown_characteristic(cx.syms);
     let v = &cx.v;
     let mut b = vec![Block::Heading(1, "Characteristic polynomial".into())];
     let mut lines = if cx.small {
-        cofactor_lines(&cx.model.stiffness, syms, var).unwrap_or_default()
+        cofactor_lines(k, k_syms, var).unwrap_or_default()
     } else {
         Vec::new()
     };
-    let collected = a.characteristic.to_latex(var, syms);
+    let collected = delta.to_latex(var, syms);
     if lines.is_empty() {
         lines.push(format!("\\Delta({v}) &= {collected}"));
     } else {
         lines.push(format!("&= {collected}"));
     }
-    let (content, prim) = primitive(&a.characteristic);
+    let (content, prim) = primitive(delta);
     let prim_tex = prim.to_latex(var, syms);
-    if !a.characteristic.is_zero() && !content.is_one() {
+    if !delta.is_zero() && !content.is_one() {
         let c = if (-content.clone()).is_one() {
             "-".to_string()
         } else {
@@ -38,7 +41,14 @@ pub(super) fn characteristic(cx: &Context) -> Vec<Block> {
         };
         lines.push(format!("&= {c}{}", paren(&prim_tex)));
     }
-    if let Some(f) = a.numeric.as_ref().and_then(factor_over_q).filter(|f| f.is_nontrivial()) {
+    // With π kept, the rational Δ's factors would print π's digits.
+    if let Some(f) = a
+        .numeric
+        .as_ref()
+        .filter(|_| a.pi.is_none())
+        .and_then(factor_over_q)
+        .filter(|f| f.is_nontrivial())
+    {
         lines.push(format!("&= {}", factored_latex(&f, var)));
     }
     b.push(Block::Display(lines));

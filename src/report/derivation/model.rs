@@ -44,13 +44,13 @@ pub(super) fn model(cx: &Context) -> Vec<Block> {
             t("."),
         ]));
     }
-    if let Some((ks, ka)) = &model.parts
+    if let Some((ks, ka, part_syms)) = model.shown_parts()
         && cx.small
     {
         b.push(Block::Para(vec![t("Structural and aerodynamic stiffness:")]));
         b.push(Block::Display(vec![
-            format!("K_S &= {}", matrix_latex(ks, cx.syms)),
-            format!("K_A &= {}", matrix_latex(ka, cx.syms)),
+            format!("K_S &= {}", matrix_latex(ks, part_syms)),
+            format!("K_A &= {}", matrix_latex(ka, part_syms)),
         ]));
     }
     b
@@ -67,10 +67,10 @@ pub(super) fn stiffness(cx: &Context) -> Vec<Block> {
         } else {
             format!("K({v}) &= ")
         };
-        b.push(Block::Display(vec![format!(
-            "{lhs}{}",
-            matrix_latex(&cx.model.stiffness, cx.syms)
-        )]));
+        b.push(Block::Display(vec![format!("{lhs}{}", {
+            let (k, k_syms) = cx.model.shown_stiffness();
+            matrix_latex(k, k_syms)
+        })]));
     } else {
         b.push(Block::Para(vec![t(format!(
             "K is {n} × {n}; it is not printed (more than {MAX_PRINTED} dofs)."
