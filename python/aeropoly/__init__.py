@@ -261,7 +261,7 @@ class Critical:
 
 
 def _coefficients(strings: Iterable[str]) -> List[Union[Fraction, str]]:
-    """Rationals as Fractions; coefficients that hold free symbols stay expression strings."""
+    """Rationals as Fractions; coefficients that hold free symbols (or ``pi``) stay expression strings."""
     out: List[Union[Fraction, str]] = []
     for s in strings:
         try:
@@ -456,7 +456,7 @@ class Analysis:
     @property
     def characteristic(self) -> List[Union[Fraction, str]]:
         """Δ's coefficients, ascending in powers of q̄, as Fractions (expression
-        strings where free symbols are left)."""
+        strings where free symbols, or π kept as ``pi``, are left)."""
         return _coefficients(self._json["characteristic"]["coefficients"])
 
     @property
