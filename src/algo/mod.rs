@@ -20,7 +20,7 @@ pub use bounds::{nonzero_root_lower_bound_log2, root_bound_log2};
 pub use descartes::{isolate_real_roots, isolate_real_roots_by_bisection};
 pub use factor::{Factored, factor_over_q, square_free_mpoly};
 pub use isolated::Isolated;
-pub use rational_roots::simplest_rational_between;
+pub use rational_roots::{may_have_rational_roots, simplest_rational_between};
 pub use real_roots::{RealRoot, count_real_roots_in, real_roots, real_roots_with_precision};
 pub use refine::{DEFAULT_BITS, refine_root, sign_at, signs_at};
 pub use separators::real_roots_from_approximations;

@@ -103,7 +103,7 @@ const FILTER_PRIMES: [u64; 10] = [131, 137, 139, 149, 151, 157, 163, 167, 173, 1
 /// `true` means only that the test could not rule them out.
 ///
 /// ```
-/// use aeropoly::algo::rational_roots::may_have_rational_roots;
+/// use aeropoly::algo::may_have_rational_roots;
 /// let ints = |c: &[i64]| c.iter().map(|&x| x.into()).collect::<Vec<num_bigint::BigInt>>();
 /// assert!(!may_have_rational_roots(&ints(&[-2, 0, 1]))); // x² − 2
 /// assert!(may_have_rational_roots(&ints(&[-1, 3]))); // 3x − 1
