@@ -140,3 +140,20 @@ fn dividing_by_pi_keeps_the_rational_delta() {
     );
     assert!(!AnalysisReport::new(&m, &a).characteristic.text.contains("pi"));
 }
+
+#[test]
+fn a_large_delta_keeps_pi_without_its_closed_form() {
+    // Degree 4 in qbar: Δ keeps π, the closed form is the rational Δ's.
+    let m = parse_model(
+        "dofs = [\"a\", \"b\", \"c\", \"d\"]\nstiffness = [[\"1 - pi*qbar\", 0, 0, 0], [0, \"2 - qbar\", 0, 0], [0, 0, \"3 - qbar\", 0], [0, 0, 0, \"4 - qbar\"]]\n",
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    let a = analyze(&m, &AnalysisOptions::default());
+    let kept = a.pi.as_ref().expect("π kept in Δ");
+    assert!(kept.closed_form.is_none());
+    let r = AnalysisReport::new(&m, &a);
+    assert!(r.characteristic.text.contains("pi"), "{}", r.characteristic.text);
+    let cf = r.closed_form.characteristic.expect("the rational closed form");
+    assert!(cf.roots.iter().any(|x| x == "qbar = 2"), "{:?}", cf.roots);
+}

@@ -235,10 +235,12 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     if options.symbolic {
         analysis.symbolic = symbolic_analysis(model, &analysis.characteristic, &analysis.outputs, options);
     }
+    // Display only: not worth a second determinant where nothing is printed (sweeps).
     analysis.pi = model
         .pi
         .as_ref()
-        .and_then(|form| pi_characteristic(form, &analysis.characteristic, options.symbolic));
+        .filter(|_| options.symbolic)
+        .and_then(|form| pi_characteristic(form, &analysis.characteristic));
     analysis.checks = check_expected(model, &analysis);
     for c in analysis.checks.iter().filter(|c| c.status.is_disagreement()) {
         analysis.warnings.push(Warning::PrintedDisagrees {

@@ -272,7 +272,8 @@ pub struct Analysis {
     /// Closed forms and critical parameter values.
     pub symbolic: SymbolicAnalysis,
     /// Δ with π kept as a symbol, for display, when the model has its
-    /// [`PiForm`](crate::model::PiForm).
+    /// [`PiForm`](crate::model::PiForm) and closed forms are computed
+    /// ([`AnalysisOptions::symbolic`]).
     pub pi: Option<PiCharacteristic>,
 }
 
@@ -285,7 +286,8 @@ pub struct PiCharacteristic {
     pub symbols: Symbols,
     /// Δ over these symbols.
     pub characteristic: ParamPoly,
-    /// Its closed form (when closed forms are computed).
+    /// Its closed form (none past a small degree and size: the reports then
+    /// show the rational Δ's).
     pub closed_form: Option<ClosedForm>,
 }
 

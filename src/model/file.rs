@@ -228,7 +228,7 @@ fn load(top: &Table, src: &str, options: &LoadOptions, keep_pi: bool) -> Result<
 
 /// Up to this many dofs, a model that uses π also gets Δ with π kept as a
 /// symbol (one multivariate determinant more).
-pub const MAX_PI_DOFS: usize = 12;
+pub const MAX_PI_DOFS: usize = 8;
 
 /// K of `kept` (read with π a symbol) as [`Model::pi`], if π's rational in it
 /// gives exactly the K of `model` and π appears in it.
@@ -260,7 +260,7 @@ fn notes(r: &Reader, given: &[bool; 3], pi_kept: bool) -> Vec<String> {
     let mut notes = Vec::new();
     if pi_kept {
         notes.push(format!(
-            "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every root and numeric result of this model; K, Δ and its closed form keep it as the symbol {PI_SYMBOL}"
+            "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every root and numeric result of this model; K, Δ and (up to degree 3) Δ's closed form keep it as the symbol {PI_SYMBOL}"
         ));
     } else if r.used_pi() {
         notes.push(format!(
