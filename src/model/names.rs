@@ -175,11 +175,7 @@ pub(crate) fn scopes(
         }
     }
     for (k, v) in parameters {
-        let binding = match v.as_constant() {
-            Some(c) => Binding::Value(c),
-            None => Binding::Poly(v.clone()),
-        };
-        names.insert(k.clone(), binding);
+        names.insert(k.clone(), Binding::of_value(v));
     }
     let mut entries = names.clone();
     for d in dofs {

@@ -87,13 +87,7 @@ pub(crate) fn parameters(
     while !pending.is_empty() {
         let mut scope_names: HashMap<String, Binding> = parameters
             .iter()
-            .map(|(k, v)| {
-                let binding = match v.as_constant() {
-                    Some(c) => Binding::Value(c),
-                    None => Binding::Poly(v.clone()),
-                };
-                (k.clone(), binding)
-            })
+            .map(|(k, v)| (k.clone(), Binding::of_value(v)))
             .collect();
         if let Some(v) = pi_var {
             for name in ["pi", "π"] {

@@ -18,6 +18,17 @@ pub enum Binding {
     Forbidden(String),
 }
 
+impl Binding {
+    /// A bound parameter's binding: [`Binding::Value`] for a constant, else
+    /// [`Binding::Poly`].
+    pub fn of_value(v: &MPoly) -> Binding {
+        match v.as_constant() {
+            Some(c) => Binding::Value(c),
+            None => Binding::Poly(v.clone()),
+        }
+    }
+}
+
 /// Resolves symbol names; the model builds one per context (matrix entry,
 /// load vector, output).
 pub trait Scope {
