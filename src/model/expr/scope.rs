@@ -2,6 +2,7 @@
 //! the "did you mean" suggestion for a name that does not.
 
 use crate::domain::Q;
+use crate::poly::MPoly;
 
 /// What a name stands for while parsing.
 #[derive(Clone, Debug, PartialEq)]
@@ -10,8 +11,22 @@ pub enum Binding {
     Var(usize),
     /// A fixed exact value (a bound parameter).
     Value(Q),
+    /// A bound parameter whose value keeps π as a symbol (a polynomial in
+    /// π's variable only).
+    Poly(MPoly),
     /// A known name that may not appear here (with the reason shown to the user).
     Forbidden(String),
+}
+
+impl Binding {
+    /// A bound parameter's binding: [`Binding::Value`] for a constant, else
+    /// [`Binding::Poly`].
+    pub fn of_value(v: &MPoly) -> Binding {
+        match v.as_constant() {
+            Some(c) => Binding::Value(c),
+            None => Binding::Poly(v.clone()),
+        }
+    }
 }
 
 /// Resolves symbol names; the model builds one per context (matrix entry,
