@@ -157,3 +157,53 @@ fn a_large_delta_keeps_pi_without_its_closed_form() {
     let cf = r.closed_form.characteristic.expect("the rational closed form");
     assert!(cf.roots.iter().any(|x| x == "qbar = 2"), "{:?}", cf.roots);
 }
+
+/// π in a control derivative (the book's C_Mδ = −0.18π): the response, the
+/// lift numerator and its closed form keep π, the reversal is the one of π's
+/// rational written out.
+#[test]
+fn output_numerators_and_their_closed_forms_keep_pi() {
+    let src = |cm: &str| {
+        format!(
+            r#"
+dofs = ["theta"]
+structural = [[1]]
+aerodynamic = [[1]]
+[parameters]
+e_c = 0.1
+cl_delta = 0.8
+cm_delta = "{cm}"
+[inputs.delta]
+rhs = ["qbar*(cl_delta + cm_delta/e_c)"]
+[outputs.lift]
+expr = "theta + cl_delta"
+[outputs.twist]
+expr = "theta"
+[[crossover]]
+outputs = ["lift", "twist"]
+"#
+        )
+    };
+    let m = parse_model(&src("-0.18*pi"), &LoadOptions::default()).expect("loads");
+    let a = analyze(&m, &AnalysisOptions::default());
+    let r = AnalysisReport::new(&m, &a);
+    let lift = &r.outputs["lift"];
+    assert_eq!(lift.text, "-9/5*pi*qbar + 4/5");
+    assert_eq!(lift.numerator, ["4/5", "-9/5*pi"]);
+    assert_eq!(r.responses["delta"]["theta"], ["0", "-9/5*pi + 4/5"]);
+    assert_eq!(r.closed_form.outputs["lift"].roots, ["qbar = 4/9/pi"]);
+    // lift − twist is the rigid lift times Δ: no π, but printed by the same symbols.
+    assert_eq!(r.crossovers[0].text, "-4/5*qbar + 4/5");
+    let t = text::report(&m, &a);
+    assert!(t.contains("numerator N = -9/5*pi*qbar + 4/5"), "{t}");
+    assert!(latex::report(&m, &a, false).contains("\\pi"));
+    let digits = parse_model(&src("-0.18*3.14159265358979323846"), &LoadOptions::default()).expect("loads");
+    let d = analyze(&digits, &AnalysisOptions::default());
+    assert_eq!(
+        a.outputs[0].numerator, d.outputs[0].numerator,
+        "numbers come from π's rational"
+    );
+    assert_eq!(a.outputs[0].reversal, d.outputs[0].reversal);
+    let reversal = a.outputs[0].reversal.as_ref().expect("a reversal");
+    assert!((reversal.value - 4.0 / (9.0 * std::f64::consts::PI)).abs() < 1e-12);
+}

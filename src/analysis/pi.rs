@@ -13,25 +13,72 @@ const MAX_DEGREE: usize = 3;
 /// See [`MAX_DEGREE`].
 const MAX_TERMS: usize = 40;
 use super::types::{Analysis, PiCharacteristic};
-use crate::matrix::determinant;
+use crate::matrix::{determinant, solve};
+use crate::model::Model;
 use crate::model::PiForm;
 use crate::model::expr::pi;
 use crate::poly::{MPoly, Symbols};
 
-/// Δ of `form` with π kept, and its closed form, if substituting π's
-/// rational gives exactly `characteristic` (else `None`: the reports then
-/// print the rational Δ).
-pub(super) fn pi_characteristic(form: &PiForm, characteristic: &ParamPoly) -> Option<PiCharacteristic> {
+/// Δ of `form` with π kept, its closed form, and the response and output
+/// numerators with π kept, if substituting π's rational gives exactly what
+/// `a` analysed (else `None`: the reports then print the rational ones).
+pub(super) fn pi_characteristic(form: &PiForm, model: &Model, a: &Analysis) -> Option<PiCharacteristic> {
     let v = form.symbols.names().len() - 1;
-    let kept = determinant(&form.stiffness);
-    if kept.substitute(v, &pi()) != MPoly::from_upoly_in(characteristic, 0) {
+    let rhs: Vec<Vec<MPoly>> = form.inputs.iter().map(|i| i.rhs.clone()).collect();
+    let (kept, nums) = if rhs.is_empty() {
+        (determinant(&form.stiffness), Vec::new())
+    } else {
+        solve(&form.stiffness, &rhs)?
+    };
+    let agrees = |kept: &MPoly, analysed: &ParamPoly| kept.substitute(v, &pi()) == MPoly::from_upoly_in(analysed, 0);
+    if !agrees(&kept, &a.characteristic) {
         return None;
     }
+    let responses: Vec<Vec<ParamPoly>> = nums
+        .iter()
+        .map(|v| v.iter().map(|p| p.to_upoly_in(0)).collect())
+        .collect();
+    let responses_agree = a.responses.len() == nums.len()
+        && a.responses
+            .iter()
+            .zip(&nums)
+            .all(|((_, an), kn)| an.len() == kn.len() && kn.iter().zip(an).all(|(k, x)| agrees(k, x)));
+    let mut outputs = Vec::new();
+    for (o, analysed) in form.outputs.iter().zip(&a.outputs) {
+        let mut numerator = o.rigid.mul(&kept);
+        for (w, n) in o.weights.iter().zip(nums.get(o.input)?) {
+            numerator = numerator.add(&w.mul(n));
+        }
+        if !agrees(&numerator, &analysed.numerator) {
+            return None;
+        }
+        outputs.push((numerator.to_upoly_in(0), o.rigid.to_upoly_in(0)));
+    }
+    if !responses_agree || outputs.len() != a.outputs.len() {
+        return None;
+    }
+    let crossovers = model
+        .crossovers
+        .iter()
+        .filter(|_| !outputs.is_empty())
+        .map(|c| outputs[c.outputs[0]].0.sub(&outputs[c.outputs[1]].0))
+        .collect();
     let kept = kept.to_upoly_in(0);
+    let output_closed_forms = a
+        .outputs
+        .iter()
+        .zip(&outputs)
+        .filter(|(_, (n, _))| small(n))
+        .filter_map(|(o, (n, _))| Some((o.name.clone(), bounded_closed_form(n)?)))
+        .collect();
     Some(PiCharacteristic {
         symbols: form.symbols.clone(),
         closed_form: small(&kept).then(|| bounded_closed_form(&kept)).flatten(),
         characteristic: kept,
+        responses,
+        outputs,
+        crossovers,
+        output_closed_forms,
     })
 }
 
@@ -62,5 +109,52 @@ impl Analysis {
             Some((cf, syms)) => (Some(cf), syms),
             None => (self.symbolic.characteristic.as_ref(), symbols),
         }
+    }
+}
+
+impl Analysis {
+    /// The symbols to print every shown polynomial by: the model's, with π
+    /// after them when the analysis keeps π.
+    pub fn shown_symbols<'a>(&'a self, symbols: &'a Symbols) -> &'a Symbols {
+        self.pi.as_ref().map_or(symbols, |p| &p.symbols)
+    }
+
+    /// The response numerators of input `i` as the reports print them (π kept
+    /// when the analysis keeps it).
+    pub fn shown_response(&self, i: usize) -> &[ParamPoly] {
+        match &self.pi {
+            Some(p) => &p.responses[i],
+            None => &self.responses[i].1,
+        }
+    }
+
+    /// Output `i`'s numerator and rigid value as the reports print them.
+    pub fn shown_output(&self, i: usize) -> (&ParamPoly, &ParamPoly) {
+        match &self.pi {
+            Some(p) => (&p.outputs[i].0, &p.outputs[i].1),
+            None => (&self.outputs[i].numerator, &self.outputs[i].rigid),
+        }
+    }
+
+    /// Crossover `i`'s polynomial as the reports print it.
+    pub fn shown_crossover(&self, i: usize) -> &ParamPoly {
+        match &self.pi {
+            Some(p) => &p.crossovers[i],
+            None => &self.crossovers[i].poly,
+        }
+    }
+
+    /// Output `name`'s closed form as the reports print it: with π kept when
+    /// the analysis has it, else `cf` (the rational one) over `symbols`.
+    pub fn shown_output_closed_form<'a>(
+        &'a self,
+        name: &str,
+        cf: &'a ClosedForm,
+        symbols: &'a Symbols,
+    ) -> (&'a ClosedForm, &'a Symbols) {
+        self.pi
+            .as_ref()
+            .and_then(|p| Some((&p.output_closed_forms.iter().find(|(n, _)| n == name)?.1, &p.symbols)))
+            .unwrap_or((cf, symbols))
     }
 }

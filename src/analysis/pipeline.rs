@@ -240,7 +240,7 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         .pi
         .as_ref()
         .filter(|_| options.symbolic)
-        .and_then(|form| pi_characteristic(form, &analysis.characteristic));
+        .and_then(|form| pi_characteristic(form, model, &analysis));
     analysis.checks = check_expected(model, &analysis);
     for c in analysis.checks.iter().filter(|c| c.status.is_disagreement()) {
         analysis.warnings.push(Warning::PrintedDisagrees {

@@ -294,6 +294,15 @@ pub struct PiCharacteristic {
     /// Its closed form (none past a small degree and size: the reports then
     /// show the rational Δ's).
     pub closed_form: Option<ClosedForm>,
+    /// The response numerators, per input as in [`Analysis::responses`].
+    pub responses: Vec<Vec<ParamPoly>>,
+    /// Each output's numerator and rigid value, as in [`Analysis::outputs`].
+    pub outputs: Vec<(ParamPoly, ParamPoly)>,
+    /// Each crossover polynomial, as in [`Analysis::crossovers`].
+    pub crossovers: Vec<ParamPoly>,
+    /// Closed forms of the output numerators with π kept, by output name
+    /// (only those small enough to factor with π kept).
+    pub output_closed_forms: Vec<(String, ClosedForm)>,
 }
 
 impl Analysis {

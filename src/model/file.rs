@@ -230,8 +230,9 @@ fn load(top: &Table, src: &str, options: &LoadOptions, keep_pi: bool) -> Result<
 /// symbol (one multivariate determinant more).
 pub const MAX_PI_DOFS: usize = 8;
 
-/// K of `kept` (read with π a symbol) as [`Model::pi`], if π's rational in it
-/// gives exactly the K of `model` and π appears in it.
+/// K, the inputs and the outputs of `kept` (read with π a symbol) as
+/// [`Model::pi`], if π's rational in them gives exactly those of `model` and π
+/// appears in one of them.
 fn pi_form(kept: Model, model: &Model) -> Option<PiForm> {
     let v = model.symbols.names().len();
     let names = kept.symbols.names();
@@ -242,15 +243,36 @@ fn pi_form(kept: Model, model: &Model) -> Option<PiForm> {
     let cells = || (0..n).flat_map(|i| (0..n).map(move |j| (i, j)));
     let same =
         |a: &Matrix<MPoly>, b: &Matrix<MPoly>| cells().all(|(i, j)| a.get(i, j).substitute(v, &pi()) == *b.get(i, j));
-    let uses = cells().any(|(i, j)| kept.stiffness.get(i, j).has_var(v));
+    let equal =
+        |a: &[MPoly], b: &[MPoly]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.substitute(v, &pi()) == *y);
+    let loads_equal = kept.inputs.len() == model.inputs.len()
+        && kept
+            .inputs
+            .iter()
+            .zip(&model.inputs)
+            .all(|(k, m)| equal(&k.rhs, &m.rhs))
+        && kept.outputs.len() == model.outputs.len()
+        && kept.outputs.iter().zip(&model.outputs).all(|(k, m)| {
+            k.input == m.input
+                && equal(&k.weights, &m.weights)
+                && equal(std::slice::from_ref(&k.rigid), std::slice::from_ref(&m.rigid))
+        });
+    let uses = cells().any(|(i, j)| kept.stiffness.get(i, j).has_var(v))
+        || kept.inputs.iter().flat_map(|i| &i.rhs).any(|p| p.has_var(v))
+        || kept
+            .outputs
+            .iter()
+            .any(|o| o.rigid.has_var(v) || o.weights.iter().any(|w| w.has_var(v)));
     let parts = match (kept.parts, &model.parts) {
         (Some((ks, ka)), Some((ms, ma))) if same(&ks, ms) && same(&ka, ma) => Some((ks, ka)),
         _ => None,
     };
-    (uses && same(&kept.stiffness, &model.stiffness)).then_some(PiForm {
+    (uses && loads_equal && same(&kept.stiffness, &model.stiffness)).then_some(PiForm {
         symbols: kept.symbols,
         stiffness: kept.stiffness,
         parts,
+        inputs: kept.inputs,
+        outputs: kept.outputs,
     })
 }
 
@@ -260,7 +282,7 @@ fn notes(r: &Reader, given: &[bool; 3], pi_kept: bool) -> Vec<String> {
     let mut notes = Vec::new();
     if pi_kept {
         notes.push(format!(
-            "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every root and numeric result of this model; K, Δ and (up to degree 3) Δ's closed form keep it as the symbol {PI_SYMBOL}"
+            "π is the exact rational {PI_DIGITS} (within 1e-20 of π) in every root and numeric result of this model; K, Δ, the responses and output numerators, and (up to degree 3) their closed forms keep it as the symbol {PI_SYMBOL}"
         ));
     } else if r.used_pi() {
         notes.push(format!(

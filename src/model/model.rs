@@ -89,6 +89,10 @@ pub struct PiForm {
     pub stiffness: Matrix<MPoly>,
     /// K_S and K_A over these symbols, when the model has them.
     pub parts: Option<(Matrix<MPoly>, Matrix<MPoly>)>,
+    /// The inputs over these symbols (same order as [`Model::inputs`]).
+    pub inputs: Vec<Input>,
+    /// The outputs over these symbols (same order as [`Model::outputs`]).
+    pub outputs: Vec<Output>,
 }
 
 /// An aeroelastic model with its aeroelastic stiffness matrix assembled.

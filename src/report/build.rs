@@ -158,6 +158,7 @@ impl AnalysisReport {
     /// The report of `a`, the analysis of `model`.
     pub fn new(model: &Model, a: &Analysis) -> Self {
         let syms = &model.symbols;
+        let shown = a.shown_symbols(syms);
         let var = model.variable.as_str();
         // π stays a symbol in Δ and its closed form when the model has it.
         let (delta, delta_syms) = a.shown_characteristic(syms);
@@ -191,12 +192,13 @@ impl AnalysisReport {
             responses: a
                 .responses
                 .iter()
-                .map(|(input, nums)| {
+                .enumerate()
+                .map(|(i, (input, _))| {
                     let per_dof: IndexMap<String, Vec<String>> = model
                         .dofs
                         .iter()
-                        .zip(nums)
-                        .map(|(d, p)| (d.clone(), coefficient_strings(p, syms)))
+                        .zip(a.shown_response(i))
+                        .map(|(d, p)| (d.clone(), coefficient_strings(p, shown)))
                         .collect();
                     (input.clone(), per_dof)
                 })
@@ -204,12 +206,14 @@ impl AnalysisReport {
             outputs: a
                 .outputs
                 .iter()
-                .map(|o| {
+                .enumerate()
+                .map(|(i, o)| {
+                    let (numerator, rigid) = a.shown_output(i);
                     let report = OutputReport {
                         input: o.input.clone(),
-                        numerator: coefficient_strings(&o.numerator, syms),
-                        rigid: coefficient_strings(&o.rigid, syms),
-                        text: o.numerator.to_text(var, syms),
+                        numerator: coefficient_strings(numerator, shown),
+                        rigid: coefficient_strings(rigid, shown),
+                        text: numerator.to_text(var, shown),
                         real_roots: o.real_roots.as_deref().map(RootReport::list),
                         reversal: o.reversal.as_ref().map(RootReport::new),
                     };
@@ -219,10 +223,11 @@ impl AnalysisReport {
             crossovers: a
                 .crossovers
                 .iter()
-                .map(|c| CrossoverReport {
+                .enumerate()
+                .map(|(i, c)| CrossoverReport {
                     outputs: c.outputs.clone(),
-                    coefficients: coefficient_strings(&c.poly, syms),
-                    text: c.poly.to_text(var, syms),
+                    coefficients: coefficient_strings(a.shown_crossover(i), shown),
+                    text: a.shown_crossover(i).to_text(var, shown),
                     real_roots: c.real_roots.as_deref().map(RootReport::list),
                 })
                 .collect(),
@@ -271,7 +276,10 @@ impl AnalysisReport {
                     .symbolic
                     .outputs
                     .iter()
-                    .map(|(name, cf)| (name.clone(), closed_form(cf, var, syms)))
+                    .map(|(name, cf)| {
+                        let (cf, cf_syms) = a.shown_output_closed_form(name, cf, syms);
+                        (name.clone(), closed_form(cf, var, cf_syms))
+                    })
                     .collect(),
             },
             critical: a.symbolic.critical.iter().map(critical).collect(),

@@ -69,9 +69,10 @@ pub fn text(model: &Model, a: &Analysis) -> String {
         closed_form_lines(&mut o, "Δ", cf, var, closed_syms);
     }
     for (name, cf) in &s.outputs {
+        let (cf, cf_syms) = a.shown_output_closed_form(name, cf, syms);
         if cf.factorization.is_informative() || !cf.roots.is_empty() {
             let _ = writeln!(o, "  output `{name}`:");
-            closed_form_lines(&mut o, "N", cf, var, syms);
+            closed_form_lines(&mut o, "N", cf, var, cf_syms);
         }
     }
     if !s.critical.is_empty() {

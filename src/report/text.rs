@@ -141,30 +141,31 @@ pub fn report(model: &Model, a: &Analysis) -> String {
     let _ = writeln!(o);
     o.push_str(&super::symbolic::text(model, a));
     roots_section(&mut o, &r);
-    for (input, nums) in &a.responses {
+    let shown = a.shown_symbols(syms);
+    for (i, (input, _)) in a.responses.iter().enumerate() {
         let _ = writeln!(o, "Response per unit `{input}` (θ = adj K · rhs / Δ):");
-        for (d, p) in r.dofs.iter().zip(nums) {
-            let _ = writeln!(o, "  {d} = {}", over_delta(p, var, syms));
+        for (d, p) in r.dofs.iter().zip(a.shown_response(i)) {
+            let _ = writeln!(o, "  {d} = {}", over_delta(p, var, shown));
         }
         let _ = writeln!(o);
     }
-    for out in &a.outputs {
+    for (i, out) in a.outputs.iter().enumerate() {
         let typed = &r.outputs[out.name.as_str()];
+        let (numerator, rigid) = a.shown_output(i);
         let _ = writeln!(o, "Output `{}` (input `{}`):", out.name, typed.input);
         let _ = writeln!(o, "  numerator N = {}", typed.text);
-        let _ = writeln!(o, "  rigid value = {}", out.rigid.to_text(var, syms));
-        if !out.rigid.is_zero() {
+        let _ = writeln!(o, "  rigid value = {}", rigid.to_text(var, shown));
+        if !rigid.is_zero() {
             let _ = writeln!(o, "  effectiveness y/y_rigid = N / (rigid · Δ)");
-            if let Some(c) = out
-                .rigid
+            if let Some(c) = rigid
                 .coeffs()
                 .first()
                 .and_then(MPoly::as_constant)
-                .filter(|_| out.rigid.degree() == Some(0))
+                .filter(|_| rigid.degree() == Some(0))
             {
                 let inv = <crate::domain::Q as num_traits::One>::one() / &c;
-                let ratio = out.numerator.map(|x| x.scale(&inv));
-                let _ = writeln!(o, "    = {}", over_delta(&ratio, var, syms));
+                let ratio = numerator.map(|x| x.scale(&inv));
+                let _ = writeln!(o, "    = {}", over_delta(&ratio, var, shown));
             }
         }
         if let Some(rs) = &typed.real_roots {

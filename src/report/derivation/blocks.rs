@@ -76,7 +76,7 @@ impl<'a> Context<'a> {
         Context {
             model,
             analysis,
-            syms: &model.symbols,
+            syms: analysis.shown_symbols(&model.symbols),
             var: model.variable.as_str(),
             v: latex_symbol(&model.variable),
             n,

@@ -21,7 +21,7 @@ pub(super) fn responses(cx: &Context) -> Vec<Block> {
             a.responses.len() * cx.n
         ))]));
     }
-    for (input, nums) in a.responses.iter().filter(|_| cx.small) {
+    for (i, (input, _)) in a.responses.iter().enumerate().filter(|_| cx.small) {
         b.push(Block::Heading(1, format!("Response to input {input}")));
         b.push(Block::Para(vec![
             t("Per unit input, "),
@@ -34,7 +34,7 @@ pub(super) fn responses(cx: &Context) -> Vec<Block> {
         let lines = cx
             .dofs_tex
             .iter()
-            .zip(nums)
+            .zip(a.shown_response(i))
             .map(|(d, p)| format!("{d} &= {}", over_delta(p, cx.var, cx.syms)))
             .collect();
         b.push(Block::Display(lines));
@@ -47,19 +47,20 @@ pub(super) fn responses(cx: &Context) -> Vec<Block> {
 pub(super) fn outputs(cx: &Context) -> Vec<Block> {
     let (syms, var, v) = (cx.syms, cx.var, &cx.v);
     let mut b = Vec::new();
-    for o in &cx.analysis.outputs {
+    for (i, o) in cx.analysis.outputs.iter().enumerate() {
+        let (numerator, rigid) = cx.analysis.shown_output(i);
         b.push(Block::Heading(1, format!("Output {} (input {})", o.name, o.input)));
-        let mut lines = vec![format!("N({v}) &= {}", o.numerator.to_latex(var, syms))];
+        let mut lines = vec![format!("N({v}) &= {}", numerator.to_latex(var, syms))];
         let y = format!("\\mathrm{{{}}}", o.name.replace('_', "\\_"));
         lines.push(format!(
             "{y} &= \\frac{{N}}{{\\Delta}},\\qquad {y}_{{\\text{{rigid}}}} = {}",
-            o.rigid.to_latex(var, syms)
+            rigid.to_latex(var, syms)
         ));
-        if !o.rigid.is_zero() {
-            let ratio = constant_of(&o.rigid).map(|c| o.numerator.map(|x| x.scale(&(Q::one() / &c))));
+        if !rigid.is_zero() {
+            let ratio = constant_of(rigid).map(|c| numerator.map(|x| x.scale(&(Q::one() / &c))));
             let eff = match ratio {
                 Some(rn) => over_delta(&rn, var, syms),
-                None => format!("\\frac{{N}}{{{}\\,\\Delta}}", paren(&o.rigid.to_latex(var, syms))),
+                None => format!("\\frac{{N}}{{{}\\,\\Delta}}", paren(&rigid.to_latex(var, syms))),
             };
             // A fraction cannot be broken across lines: past the wrap width, N above must do.
             let eff = if eff.len() <= WRAP {
@@ -92,14 +93,14 @@ pub(super) fn outputs(cx: &Context) -> Vec<Block> {
 /// One section per crossover: N₁ − N₂ and its real roots.
 pub(super) fn crossovers(cx: &Context) -> Vec<Block> {
     let mut b = Vec::new();
-    for c in &cx.analysis.crossovers {
+    for (i, c) in cx.analysis.crossovers.iter().enumerate() {
         b.push(Block::Heading(
             1,
             format!("Crossover {} vs {}", c.outputs[0], c.outputs[1]),
         ));
         b.push(Block::Display(vec![format!(
             "N_1 - N_2 &= {}",
-            c.poly.to_latex(cx.var, cx.syms)
+            cx.analysis.shown_crossover(i).to_latex(cx.var, cx.syms)
         )]));
         if let Some(rs) = &c.real_roots {
             let mut p = vec![t("Crossover pressures (real roots): ")];
