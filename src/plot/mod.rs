@@ -418,8 +418,10 @@ pub fn locus_chart(
         )));
     }
     let steps = steps.max(2);
+    // Only the roots and the divergence are drawn: no closed forms per sample.
     let analysis_options = AnalysisOptions {
         all_modes_up_to: 0,
+        symbolic: false,
         ..Default::default()
     };
     let mut roots = Vec::new();
