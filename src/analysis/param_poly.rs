@@ -4,6 +4,7 @@
 
 use crate::domain::Q;
 use crate::matrix::Matrix;
+use crate::model::Output;
 use crate::poly::{MPoly, UPoly};
 
 /// A polynomial in the model variable whose coefficients may hold free symbols.
@@ -29,4 +30,14 @@ pub(super) fn constant_matrix(m: &Matrix<MPoly>) -> Option<Matrix<Q>> {
         }
     }
     Some(out)
+}
+
+/// The numerator N = rigid·Δ + Σ wᵢ·Nᵢ of output `o` (y = N/Δ), from Δ and the
+/// response numerators `nums` of its input.
+pub(crate) fn output_numerator(o: &Output, delta: &ParamPoly, nums: &[ParamPoly]) -> ParamPoly {
+    let mut numerator = o.rigid.to_upoly_in(0).mul(delta);
+    for (w, n) in o.weights.iter().zip(nums) {
+        numerator = numerator.add(&w.to_upoly_in(0).mul(n));
+    }
+    numerator
 }

@@ -3,7 +3,7 @@
 //! substituted, and the one place the reports ask which Δ to print.
 
 use super::closed_form::ClosedForm;
-use super::param_poly::ParamPoly;
+use super::param_poly::{ParamPoly, output_numerator};
 use super::params::bounded_closed_form;
 
 /// The kept Δ gets its closed form only up to this degree in the variable and
@@ -30,32 +30,29 @@ pub(super) fn pi_characteristic(form: &PiForm, model: &Model, a: &Analysis) -> O
     } else {
         solve(&form.stiffness, &rhs)?
     };
-    let agrees = |kept: &MPoly, analysed: &ParamPoly| kept.substitute(v, &pi()) == MPoly::from_upoly_in(analysed, 0);
-    if !agrees(&kept, &a.characteristic) {
-        return None;
-    }
+    let agrees = |kept: &ParamPoly, analysed: &ParamPoly| {
+        MPoly::from_upoly_in(kept, 0).substitute(v, &pi()) == MPoly::from_upoly_in(analysed, 0)
+    };
+    let kept = kept.to_upoly_in(0);
     let responses: Vec<Vec<ParamPoly>> = nums
         .iter()
         .map(|v| v.iter().map(|p| p.to_upoly_in(0)).collect())
         .collect();
-    let responses_agree = a.responses.len() == nums.len()
+    let responses_agree = a.responses.len() == responses.len()
         && a.responses
             .iter()
-            .zip(&nums)
+            .zip(&responses)
             .all(|((_, an), kn)| an.len() == kn.len() && kn.iter().zip(an).all(|(k, x)| agrees(k, x)));
+    if !agrees(&kept, &a.characteristic) || !responses_agree || form.outputs.len() != a.outputs.len() {
+        return None;
+    }
     let mut outputs = Vec::new();
     for (o, analysed) in form.outputs.iter().zip(&a.outputs) {
-        let mut numerator = o.rigid.mul(&kept);
-        for (w, n) in o.weights.iter().zip(nums.get(o.input)?) {
-            numerator = numerator.add(&w.mul(n));
-        }
+        let numerator = output_numerator(o, &kept, responses.get(o.input)?);
         if !agrees(&numerator, &analysed.numerator) {
             return None;
         }
-        outputs.push((numerator.to_upoly_in(0), o.rigid.to_upoly_in(0)));
-    }
-    if !responses_agree || outputs.len() != a.outputs.len() {
-        return None;
+        outputs.push((numerator, o.rigid.to_upoly_in(0)));
     }
     let crossovers = model
         .crossovers
@@ -63,7 +60,6 @@ pub(super) fn pi_characteristic(form: &PiForm, model: &Model, a: &Analysis) -> O
         .filter(|_| !outputs.is_empty())
         .map(|c| outputs[c.outputs[0]].0.sub(&outputs[c.outputs[1]].0))
         .collect();
-    let kept = kept.to_upoly_in(0);
     let output_closed_forms = a
         .outputs
         .iter()

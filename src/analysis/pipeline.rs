@@ -12,7 +12,7 @@ use super::constraints::eliminate_constraints;
 use super::diagnostics;
 use super::fast;
 use super::modes;
-use super::param_poly::{ParamPoly, constant_matrix, to_param, to_rational};
+use super::param_poly::{ParamPoly, constant_matrix, output_numerator, to_param, to_rational};
 use super::params::symbolic_analysis;
 use super::pi::pi_characteristic;
 use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_threshold, stability_indices};
@@ -151,16 +151,11 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     let mut outputs = Vec::new();
     if let Some(nums) = &numerators {
         for o in &model.outputs {
-            let nums_i = &nums[o.input];
-            let mut numer = o.rigid.to_upoly_in(0).mul(&characteristic);
-            for (w, ni) in o.weights.iter().zip(nums_i) {
-                numer = numer.add(&w.to_upoly_in(0).mul(ni));
-            }
             outputs.push(OutputAnalysis {
                 name: o.name.clone(),
                 input: model.inputs[o.input].name.clone(),
                 rigid: o.rigid.to_upoly_in(0),
-                numerator: numer,
+                numerator: output_numerator(o, &characteristic, &nums[o.input]),
                 real_roots: None,
                 reversal: None,
             });
