@@ -5,7 +5,8 @@
 //! The rational roots `aᵢ/bᵢ` are exactly the roots that
 //! [`real_roots()`](crate::algo::real_roots()) returns exact (it applies the
 //! rational-root test to every bracket); by Gauss's lemma the primitive
-//! linear factors `bᵢ x − aᵢ` divide the primitive part over ℤ. What is left
+//! linear factors `bᵢ x − aᵢ` divide the primitive part over ℤ, and each is
+//! divided out as often as it divides (that count is `mᵢ`). What is left
 //! is split by Yun's square-free decomposition. A leftover factor has no
 //! rational root, so it is irreducible over ℚ when its degree is 2 or 3; of
 //! degree ≥ 4 it may still split into factors without roots (finding those
@@ -65,12 +66,16 @@ pub fn factor_over_q(p: &UPoly<Q>) -> Option<Factored> {
             Q::from_integer(-x.numer().clone()),
             Q::from_integer(x.denom().clone()),
         ]);
-        for _ in 0..r.multiplicity {
-            rest = rest
-                .exact_div(&linear)
-                .expect("a rational root's primitive factor divides over ℤ");
+        // Divided out as often as it divides: the multiplicity is the
+        // division's, not taken on trust from the isolation.
+        let mut multiplicity = 0;
+        while let Some(q) = rest.exact_div(&linear) {
+            rest = q;
+            multiplicity += 1;
         }
-        factors.push((linear, r.multiplicity));
+        if multiplicity > 0 {
+            factors.push((linear, multiplicity));
+        }
     }
     let mut others: Vec<(UPoly<Q>, usize)> = square_free_decomposition(&rest)
         .into_iter()

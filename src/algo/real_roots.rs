@@ -92,8 +92,10 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
     let da = derivative_ints(&a);
     let factor_ints: Vec<Vec<BigInt>> = factors.iter().map(|f| f.factor.primitive_ints()).collect();
     let rational_possible = may_have_rational_roots(&a);
-    // For f(−x) = ±f(x) the negative roots are the mirrors of the positive
-    // ones, with the same multiplicities (Yun's factors are symmetric too).
+    // For a square-free part with a(−x) = ±a(x) the negative roots are the
+    // mirrors of the positive ones, and so are their certified brackets. Their
+    // multiplicities are not: (x + 1)²(x − 1) has the even square-free part
+    // x² − 1, so each mirrored root gets its own from the factors below.
     let symmetric = [0, 1]
         .iter()
         .any(|&parity| a.iter().skip(parity).step_by(2).all(|c| c.is_zero()));
@@ -140,11 +142,18 @@ pub fn real_roots_with_precision(p: &UPoly<Q>, bits: u32) -> Vec<RealRoot> {
         let mirrored: Vec<RealRoot> = roots
             .iter()
             .filter(|r| r.hi.is_positive())
-            .map(|r| RealRoot {
-                lo: -&r.hi,
-                hi: -&r.lo,
-                exact: r.exact.as_ref().map(|x| -x),
-                multiplicity: r.multiplicity,
+            .map(|r| {
+                let (lo, hi, exact) = (-&r.hi, -&r.lo, r.exact.as_ref().map(|x| -x));
+                let iso = match &exact {
+                    Some(x) => Isolated::Exact(x.clone()),
+                    None => Isolated::Open(lo.clone(), hi.clone()),
+                };
+                RealRoot {
+                    multiplicity: multiplicity_of(&iso, &factors, &factor_ints),
+                    lo,
+                    hi,
+                    exact,
+                }
             })
             .collect();
         roots.extend(mirrored);
