@@ -67,7 +67,9 @@ fn row_2_7_wind_tunnel_section() {
     let alpha_i = 0.05236 - 0.3;
     assert!(prints_as(alpha_i, "-0.2476"));
     // V_D0 = √(2 q_D0/ρ₀) = 290.1 ft/s (sea-level ρ₀ = 0.0023769 slug/ft³).
-    let text = aeropoly::report::physics::text(&m, &a);
+    let text = aeropoly::report::physics::PhysicsReport::of(&m, &a)
+        .map(|p| aeropoly::report::physics::text(&p))
+        .unwrap_or_default();
     assert!(text.contains("EAS = 290.1 ft/s"), "{text}");
     // Eqn. 2.7.6: α_I/V_D0² = −0.29421·10⁻⁵, from the rounded −0.2476 and 290.1
     // (the unrounded −0.24764/290.07² is −0.29431·10⁻⁵).

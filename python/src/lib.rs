@@ -396,17 +396,13 @@ struct NativeAnalysis {
 impl NativeAnalysis {
     /// The report of `aeropoly analyze --format json`, as JSON text.
     fn json(&self) -> String {
-        let (m, a) = (&*self.model, &*self.analysis);
-        let mut value = report::json::report(m, a);
-        if let (Some(obj), Some(p)) = (value.as_object_mut(), report::physics::json(m, a)) {
-            obj.insert("physics".into(), p);
-        }
-        value.to_string()
+        // The report's `physics` key is computed once, in the typed report.
+        report::json::report(&self.model, &self.analysis).to_string()
     }
 
     /// The plain-text report of `aeropoly analyze`.
     fn text(&self) -> String {
-        report::text::report(&self.model, &self.analysis) + &report::physics::text(&self.model, &self.analysis)
+        report::text::report(&self.model, &self.analysis)
     }
 
     /// The derivation as Markdown with LaTeX maths.

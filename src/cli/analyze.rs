@@ -108,7 +108,7 @@ fn report_of(args: AnalyzeArgs) -> Result<String, InputError> {
     analysis.timings.parse = parse_ms;
     analysis.timings.total = started.elapsed().as_secs_f64() * 1e3;
     Ok(match args.format {
-        Format::Text => report::text::report(&model, &analysis) + &report::physics::text(&model, &analysis),
+        Format::Text => report::text::report(&model, &analysis),
         Format::Markdown => report::markdown::report(&model, &analysis),
         Format::Latex => report::latex::report(&model, &analysis, args.fragment),
         Format::Json => report::json::to_string(&model, &analysis),

@@ -6,7 +6,7 @@
 //! density ρ₀, V = √(2q/ρ), M = V/a with ρ and a from the standard
 //! atmosphere at the altitude (or given in `[reference]`).
 
-use super::atmosphere::{self, FT, RHO0, SLUG_PER_FT3};
+use super::atmosphere::{self, AltitudeError, FT, RHO0, SLUG_PER_FT3};
 use super::matchpoint::{MatchPoint, match_point};
 use crate::model::{Reference, Units};
 use crate::numeric::q_to_f64;
@@ -32,9 +32,9 @@ pub fn sea_level_density(units: Units) -> f64 {
 }
 
 /// The flight condition, from the standard atmosphere unless overridden;
-/// `Err` with a message if the altitude is outside the atmosphere model,
-/// `Ok(None)` without an altitude or overrides.
-pub fn flight_condition(r: &Reference) -> Result<Option<FlightCondition>, String> {
+/// `Err` if the altitude is outside the atmosphere model, `Ok(None)` without
+/// an altitude or overrides.
+pub fn flight_condition(r: &Reference) -> Result<Option<FlightCondition>, AltitudeError> {
     let altitude = r.altitude.as_ref().map(q_to_f64);
     let isa = match altitude {
         Some(h) => {
@@ -42,7 +42,7 @@ pub fn flight_condition(r: &Reference) -> Result<Option<FlightCondition>, String
                 Units::Si => h,
                 Units::Us => h * FT,
             };
-            Some(atmosphere::isa(metres).map_err(|e| e.to_string())?)
+            Some(atmosphere::isa(metres)?)
         }
         None => None,
     };

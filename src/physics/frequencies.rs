@@ -16,10 +16,18 @@
 //! negative Ω means an exponentially growing motion (statically unstable).
 //! For the one-dof section, K = 1 − q̄, M = 1: Ω = 1 − q̄ and
 //! ω/ω_θ = √(1 − q̄).
+//!
+//! **At rest** (q̄ = 0, what `analyze` reports), only the univariate
+//! F(0, Ω) = det(K(0) − Ω M) is needed: a linear pencil over ℚ\[Ω\] with
+//! constant matrices, whose determinant `matrix::determinant_auto` takes by
+//! Bareiss for small n and multimodularly (Hessenberg characteristic
+//! polynomials per prime, CRT) beyond, instead of expanding the bivariate F
+//! and substituting q̄ = 0 (`at_rest_polynomial`; `tests/physics.rs` checks
+//! the two agree).
 
 use crate::algo::{RealRoot, real_roots};
 use crate::domain::Q;
-use crate::matrix::{Matrix, determinant};
+use crate::matrix::{Matrix, determinant, determinant_auto};
 use crate::numeric::q_to_f64;
 use crate::poly::{MPoly, UPoly};
 
@@ -45,6 +53,38 @@ pub fn frequency_polynomial(k: &Matrix<MPoly>, m: &Matrix<MPoly>, omega2_var: us
     let w = MPoly::var(omega2_var);
     let a = k.add(&m.map(|e| e.mul(&w).neg()));
     Some(determinant(&a))
+}
+
+/// F(0, Ω) = det(K(0) − Ω M) in ℚ\[Ω\], the squared frequencies' polynomial at
+/// rest, without the bivariate expansion. `None` if the matrices are not
+/// square of one size or an entry of K(0) or M(0) is not a number (free
+/// symbols left).
+///
+/// ```
+/// use aeropoly::domain::{int, rat};
+/// use aeropoly::matrix::Matrix;
+/// use aeropoly::poly::{MPoly, UPoly};
+/// use aeropoly::physics::frequencies::at_rest_polynomial;
+/// let k = Matrix::from_rows(vec![vec![MPoly::constant(int(1)).sub(&MPoly::var(0))]]).unwrap();
+/// let m = Matrix::from_rows(vec![vec![MPoly::constant(rat(1, 4))]]).unwrap();
+/// // 1 − Ω/4
+/// assert_eq!(at_rest_polynomial(&k, &m).unwrap(), UPoly::new(vec![int(1), rat(-1, 4)]));
+/// ```
+pub fn at_rest_polynomial(k: &Matrix<MPoly>, m: &Matrix<MPoly>) -> Option<UPoly<Q>> {
+    if !k.is_square() || k.rows() != m.rows() || !m.is_square() {
+        return None;
+    }
+    let zero = Q::from_integer(0.into());
+    let at_rest = |e: &MPoly| e.substitute(0, &zero).as_constant();
+    let n = k.rows();
+    let rows = (0..n)
+        .map(|i| {
+            (0..n)
+                .map(|j| Some(UPoly::new(vec![at_rest(k.get(i, j))?, -at_rest(m.get(i, j))?])))
+                .collect::<Option<Vec<_>>>()
+        })
+        .collect::<Option<Vec<_>>>()?;
+    Some(determinant_auto(&Matrix::from_rows(rows)?))
 }
 
 /// The squared frequencies at `qbar`: the real roots of F(q̄, Ω) in Ω. `None`

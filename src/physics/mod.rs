@@ -15,4 +15,5 @@ pub mod frequencies;
 pub mod matchpoint;
 pub mod nonlinear;
 pub mod rayleigh_ritz;
+pub mod results;
 pub mod trig;

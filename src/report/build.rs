@@ -64,17 +64,9 @@ fn characteristic_root(c: &CharacteristicRoot) -> CharacteristicRootReport {
         index_above: c.index_above,
         mode: c.mode.as_ref().map(|m| floats(&m.shape)),
         mode_residual: c.mode.as_ref().and_then(|m| m.residual).and_then(finite),
-        mode_exact: c
-            .mode
-            .as_ref()
-            .and_then(|m| m.exact.as_ref())
-            .map(|ex| ex.iter().map(format_rational).collect()),
+        mode_exact: c.mode.as_ref().and_then(|m| m.exact.clone()),
         strain_energy: c.strain_energy.as_ref().and_then(|(e, _)| finite(*e)),
-        strain_energy_exact: c
-            .strain_energy
-            .as_ref()
-            .and_then(|(_, x)| x.as_ref())
-            .map(format_rational),
+        strain_energy_exact: c.strain_energy.as_ref().and_then(|(_, x)| x.clone()),
     }
 }
 
@@ -251,7 +243,7 @@ impl AnalysisReport {
                     .map(|iv| IntervalReport {
                         from: iv.from.and_then(finite),
                         to: iv.to.and_then(finite),
-                        sample: format_rational(&iv.sample),
+                        sample: iv.sample.clone(),
                         index: iv.index,
                         undecidable: iv.undecidable,
                     })
@@ -293,7 +285,7 @@ impl AnalysisReport {
                 modes: t.modes,
                 total: t.total,
             },
-            physics: PhysicsReport::new(model, a),
+            physics: PhysicsReport::of(model, a),
         }
     }
 }

@@ -6,6 +6,7 @@
 
 pub mod build;
 pub mod derivation;
+pub mod exact;
 pub mod format;
 pub mod json;
 pub mod latex;

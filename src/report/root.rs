@@ -1,36 +1,37 @@
-//! The one JSON shape of a real root, wherever a report lists one: the value
+//! The one shape of a real root, wherever a report lists one: the value
 //! rounded from the bracket, the exact rational bracket that proves it, the
-//! exact value when rational, and the multiplicity.
+//! exact value when rational, and the multiplicity. The rationals are kept as
+//! [`Q`] and written as strings only in JSON ([`super::exact`]).
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::algo::RealRoot;
 use crate::analysis::CertifiedRoot;
-use crate::domain::{Q, format_rational};
+use crate::domain::Q;
 
 /// A float as the reports hold it: `None` (JSON `null`) when not finite.
 pub fn finite(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
 }
 
-/// An exact bracket `[lo, hi]` as strings (`lo = hi` when the root is exact).
-pub fn bracket(lo: &Q, hi: &Q) -> [String; 2] {
-    [format_rational(lo), format_rational(hi)]
-}
-
 /// A certified real root: `value` (rounded from the bracket), `bracket`
 /// `[lo, hi]` (exact rationals, lo ≤ root ≤ hi), `exact` (the rational root
 /// or null) and `multiplicity`.
+// The rationals stay exact here; JSON writes them as strings (`super::exact`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RootReport {
     /// The root, correctly rounded from its bracket.
     pub value: Option<f64>,
     /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
-    pub bracket: [String; 2],
+    #[serde(with = "super::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
     /// The root when it is rational.
-    pub exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub exact: Option<Q>,
     /// Multiplicity as a root of its polynomial.
     pub multiplicity: usize,
 }
@@ -40,8 +41,8 @@ impl RootReport {
     pub fn new(r: &CertifiedRoot) -> Self {
         RootReport {
             value: finite(r.value),
-            bracket: bracket(&r.lo, &r.hi),
-            exact: r.exact.as_ref().map(format_rational),
+            bracket: [r.lo.clone(), r.hi.clone()],
+            exact: r.exact.clone(),
             multiplicity: r.multiplicity,
         }
     }
@@ -57,33 +58,20 @@ impl RootReport {
     pub fn list(rs: &[CertifiedRoot]) -> Vec<Self> {
         rs.iter().map(Self::new).collect()
     }
+
+    /// This root as a [`CertifiedRoot`] again (for renderers that take one).
+    pub fn certified(&self) -> CertifiedRoot {
+        certified_from(self.value, &self.bracket, self.exact.as_ref(), self.multiplicity)
+    }
 }
 
-/// The certified root that a report's fields describe, read back from their
-/// exact strings (`None` if one does not parse): renderers that take a
-/// [`CertifiedRoot`] can then read the typed report.
-pub fn certified_from(
-    value: Option<f64>,
-    bracket: &[String; 2],
-    exact: Option<&str>,
-    multiplicity: usize,
-) -> Option<CertifiedRoot> {
-    let q = |s: &str| crate::domain::parse_rational(s).ok();
-    Some(CertifiedRoot {
+/// The certified root that a report's root fields describe.
+pub fn certified_from(value: Option<f64>, bracket: &[Q; 2], exact: Option<&Q>, multiplicity: usize) -> CertifiedRoot {
+    CertifiedRoot {
         value: value.unwrap_or(f64::NAN),
-        lo: q(&bracket[0])?,
-        hi: q(&bracket[1])?,
-        exact: match exact {
-            Some(x) => Some(q(x)?),
-            None => None,
-        },
+        lo: bracket[0].clone(),
+        hi: bracket[1].clone(),
+        exact: exact.cloned(),
         multiplicity,
-    })
-}
-
-impl RootReport {
-    /// This root as a [`CertifiedRoot`] again.
-    pub fn certified(&self) -> Option<CertifiedRoot> {
-        certified_from(self.value, &self.bracket, self.exact.as_deref(), self.multiplicity)
     }
 }

@@ -71,11 +71,11 @@ fn over_delta(p: &ParamPoly, var: &str, syms: &Symbols) -> String {
 
 /// The roots of a report list as [`CertifiedRoot`]s.
 fn certified(rs: &[RootReport]) -> Vec<CertifiedRoot> {
-    rs.iter().filter_map(RootReport::certified).collect()
+    rs.iter().map(RootReport::certified).collect()
 }
 
-fn root_of(c: &CharacteristicRootReport) -> Option<CertifiedRoot> {
-    certified_from(c.value, &c.bracket, c.exact.as_deref(), c.multiplicity)
+fn root_of(c: &CharacteristicRootReport) -> CertifiedRoot {
+    certified_from(c.value, &c.bracket, c.exact.as_ref(), c.multiplicity)
 }
 
 fn floats(v: &[Option<f64>]) -> Vec<f64> {
@@ -170,7 +170,7 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         if let Some(rs) = &typed.real_roots {
             let _ = writeln!(o, "  real roots of N: {}", roots_list(&certified(rs)));
-            match typed.reversal.as_ref().and_then(RootReport::certified) {
+            match typed.reversal.as_ref().map(RootReport::certified) {
                 Some(rv) => {
                     let _ = writeln!(o, "  reversal: {var}_R = {}", root_text(&rv));
                 }
@@ -216,6 +216,9 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         "timings: parse {:.3} ms, determinant {:.3} ms, roots {:.3} ms, total {:.3} ms",
         t.parse, t.determinant, t.roots, t.total
     );
+    if let Some(p) = &r.physics {
+        o.push_str(&super::physics::text(p));
+    }
     o
 }
 
@@ -235,9 +238,9 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
             var, "mult", "class", "index", ""
         );
         for c in real {
-            let Some(root) = root_of(c) else { continue };
+            let root = root_of(c);
             let bracket = match &c.exact {
-                Some(x) => format!("exact {x}"),
+                Some(x) => format!("exact {}", format_rational(x)),
                 None => format!("width {:.1e}", crate::numeric::q_to_f64(&(&root.hi - &root.lo))),
             };
             let _ = writeln!(
@@ -289,9 +292,7 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     let is_divergence = |c: &CharacteristicRootReport| r.divergence.as_ref().is_some_and(|d| d.bracket == c.bracket);
     match (&r.divergence, real.iter().find(|c| is_divergence(c))) {
         (Some(d), Some(c)) => {
-            if let Some(root) = root_of(c) {
-                let _ = writeln!(o, "Divergence: {var}_D = {}", value(&root));
-            }
+            let _ = writeln!(o, "Divergence: {var}_D = {}", value(&root_of(c)));
             if let Some(m) = &d.mode {
                 let _ = writeln!(
                     o,
@@ -308,8 +309,8 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
                     fmt_f(e),
                     c.strain_energy_exact
                         .as_ref()
-                        .filter(|x| x.contains('/'))
-                        .map(|x| format!(" (= {x})"))
+                        .filter(|x| !x.is_integer())
+                        .map(|x| format!(" (= {})", format_rational(x)))
                         .unwrap_or_default()
                 );
             }
@@ -323,9 +324,8 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     if !other_modes.is_empty() {
         let _ = writeln!(o, "Other modes (null vectors of K at the roots):");
         for c in other_modes {
-            let (Some(m), Some(root)) = (&c.mode, root_of(c)) else {
-                continue;
-            };
+            let Some(m) = &c.mode else { continue };
+            let root = root_of(c);
             let energy = c
                 .strain_energy
                 .map(|e| format!(", strain energy {}", fmt_f(e)))

@@ -1,7 +1,9 @@
 //! The typed `analyze` report: one struct tree that the JSON report
 //! serialises, the JSON Schema is generated from (`schemars`), and programs
-//! read back (`Deserialize`). Exact quantities are strings (`"9/10"`,
-//! `"10*t - 3"`), coefficient lists ascend in powers of the variable, floats
+//! read back (`Deserialize`). Exact rationals (brackets, rational roots,
+//! samples) are held as [`Q`] and written as strings (`"9/10"`) only in JSON
+//! ([`super::exact`]); polynomial coefficients are strings (`"10*t - 3"`),
+//! coefficient lists ascend in powers of the variable, floats
 //! are numbers (`null` when not finite) and every root carries its exact
 //! bracket ([`RootReport`]). [`AnalysisReport::new`](crate::report::build)
 //! builds it from a model and its analysis.
@@ -11,6 +13,8 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::root::RootReport;
+use crate::domain::Q;
+use crate::model::Units;
 
 /// The JSON report of one model (`aeropoly analyze --format json`). Exact
 /// quantities are strings ("9/10", "10*t - 3"); coefficient lists ascend in
@@ -135,9 +139,13 @@ pub struct CharacteristicRootReport {
     /// The root, correctly rounded from its bracket.
     pub value: Option<f64>,
     /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
-    pub bracket: [String; 2],
+    #[serde(with = "super::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
     /// The root when it is rational.
-    pub exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub exact: Option<Q>,
     /// Multiplicity as a root of Δ.
     pub multiplicity: usize,
     /// Entry, exit, transition or touch.
@@ -154,13 +162,17 @@ pub struct CharacteristicRootReport {
     pub mode_residual: Option<f64>,
     /// The mode, exact, when the root is rational.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mode_exact: Option<Vec<String>>,
+    #[serde(with = "super::exact::option_list")]
+    #[schemars(with = "Option<Vec<String>>")]
+    pub mode_exact: Option<Vec<Q>>,
     /// ½ vᵀK_S v for the mode, when K_S is known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub strain_energy: Option<f64>,
     /// The same, exact.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub strain_energy_exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub strain_energy_exact: Option<Q>,
 }
 
 /// The divergence root: a root plus `qbar` (= `value`, whatever the variable
@@ -173,9 +185,13 @@ pub struct DivergenceReport {
     /// The same as `value`.
     pub qbar: Option<f64>,
     /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
-    pub bracket: [String; 2],
+    #[serde(with = "super::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
     /// The root when it is rational.
-    pub exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub exact: Option<Q>,
     /// Multiplicity as a root of Δ.
     pub multiplicity: usize,
     /// The divergence mode, when computed.
@@ -222,7 +238,9 @@ pub struct IntervalReport {
     /// Upper end (null = +∞).
     pub to: Option<f64>,
     /// The exact point where the index was counted.
-    pub sample: String,
+    #[serde(with = "super::exact::rational")]
+    #[schemars(with = "String")]
+    pub sample: Q,
     /// The stability index (0 = stable).
     pub index: usize,
     /// A complex pair of eigenvalues with negative real part: statics cannot decide.
@@ -308,9 +326,13 @@ pub struct CriticalRootReport {
     /// The root, correctly rounded from its bracket.
     pub value: Option<f64>,
     /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
-    pub bracket: [String; 2],
+    #[serde(with = "super::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
     /// The root when it is rational.
-    pub exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub exact: Option<Q>,
     /// Multiplicity as a root of `polynomial`.
     pub multiplicity: usize,
     /// `merge` only: the real multiple roots of Δ at this value (`[]` when
@@ -329,9 +351,13 @@ pub struct MergedRootReport {
     /// The root, correctly rounded from its bracket.
     pub value: Option<f64>,
     /// Exact rationals lo ≤ root ≤ hi; lo = hi when the root is rational.
-    pub bracket: [String; 2],
+    #[serde(with = "super::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
     /// The root when it is rational.
-    pub exact: Option<String>,
+    #[serde(with = "super::exact::option")]
+    #[schemars(with = "Option<String>")]
+    pub exact: Option<Q>,
     /// Multiplicity as a root of Δ at the value.
     pub multiplicity: usize,
     /// The rational polynomial in the variable whose root the bracket isolates.
@@ -401,7 +427,13 @@ pub struct PhysicsReport {
     /// Divergence and reversal in physical units (with `[reference]`).
     pub roots: Vec<DimensionalReport>,
     /// The pressure unit, `psf` or `Pa` (with `[reference]`).
-    pub units: Option<String>,
+    #[serde(with = "pressure_unit")]
+    #[schemars(with = "Option<String>")]
+    pub units: Option<Units>,
+    /// Why the speeds at altitude and the match points are missing (the
+    /// reference's altitude is outside the standard atmosphere).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub warning: Option<String>,
     /// A `[continuous]` wing: this chain against the continuous wing.
     pub continuous: Option<ContinuousSection>,
     /// An `[assumed_modes]` model: the estimate against the continuous wing.
@@ -438,4 +470,30 @@ pub struct AssumedModesSection {
     pub estimate_qbar: Option<f64>,
     /// The exact continuous q̄_D, for a uniform wing.
     pub continuous_qbar: Option<f64>,
+}
+
+/// The unit system of `[reference]` as its pressure unit's name (`psf`, `Pa`).
+mod pressure_unit {
+    use serde::de::Error as _;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    use crate::model::Units;
+
+    pub fn serialize<S: Serializer>(u: &Option<Units>, s: S) -> Result<S::Ok, S::Error> {
+        match u {
+            Some(u) => s.serialize_some(u.pressure()),
+            None => s.serialize_none(),
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<Units>, D::Error> {
+        Option::<String>::deserialize(d)?
+            .map(|name| {
+                [Units::Us, Units::Si]
+                    .into_iter()
+                    .find(|u| u.pressure() == name)
+                    .ok_or_else(|| D::Error::custom(format!("unknown pressure unit `{name}` (psf or Pa)")))
+            })
+            .transpose()
+    }
 }

@@ -7,9 +7,9 @@ use std::fmt::Write;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::super::root::{bracket, finite};
+use super::super::root::finite;
 use super::shown;
-use crate::domain::{Q, int, parse_rational};
+use crate::domain::{Q, int};
 use crate::model::{AssumedModes, TipCondition};
 use crate::numeric::q_to_f64;
 use crate::physics::rayleigh_ritz::{estimates, exact_qbar};
@@ -25,7 +25,9 @@ pub struct AssumedModesReport {
     /// The exact continuous q̄_D (uniform wings only).
     pub exact_qbar: Option<f64>,
     /// Its exact rational bracket.
-    pub exact_qbar_bracket: Option<[String; 2]>,
+    #[serde(with = "crate::report::exact::option_pair")]
+    #[schemars(with = "Option<[String; 2]>")]
+    pub exact_qbar_bracket: Option<[Q; 2]>,
 }
 
 /// One assumed shape.
@@ -51,7 +53,9 @@ pub struct EstimateReport {
     /// The lowest positive root of Δ_k.
     pub qbar: Option<f64>,
     /// Its exact bracket.
-    pub qbar_bracket: Option<[String; 2]>,
+    #[serde(with = "crate::report::exact::option_pair")]
+    #[schemars(with = "Option<[String; 2]>")]
+    pub qbar_bracket: Option<[Q; 2]>,
     /// The bracket lies above the exact value's (a certified upper bound).
     pub above_exact: Option<bool>,
 }
@@ -79,14 +83,14 @@ impl AssumedModesReport {
                     shapes: r.shapes,
                     characteristic: r.characteristic.to_text("qbar"),
                     qbar: r.lowest.as_ref().and_then(|x| finite(q_to_f64(&x.midpoint()))),
-                    qbar_bracket: r.lowest.as_ref().map(|x| bracket(&x.lo, &x.hi)),
+                    qbar_bracket: r.lowest.as_ref().map(|x| [x.lo.clone(), x.hi.clone()]),
                     above_exact: r.lowest.as_ref().and_then(|x| above(&x.lo)),
                 })
                 .collect(),
             exact_qbar: exact
                 .as_ref()
                 .and_then(|(lo, hi)| finite(q_to_f64(&((lo + hi) / int(2))))),
-            exact_qbar_bracket: exact.as_ref().map(|(lo, hi)| bracket(lo, hi)),
+            exact_qbar_bracket: exact.as_ref().map(|(lo, hi)| [lo.clone(), hi.clone()]),
         }
     }
 
@@ -147,7 +151,7 @@ impl AssumedModesReport {
                 }
             );
         }
-        let end = |x: &str| parse_rational(x).map_or(f64::NAN, |q| q_to_f64(&q));
+        let end = q_to_f64;
         match (&self.exact_qbar_bracket, self.exact_qbar) {
             (Some([lo, hi]), Some(m)) => {
                 let _ = writeln!(

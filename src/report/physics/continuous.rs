@@ -70,7 +70,9 @@ pub struct TranscendentalReport {
     /// q̄_D = (λL)².
     pub qbar: Option<f64>,
     /// The exact rational bracket on λL.
-    pub lambda_l_bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub lambda_l_bracket: [Q; 2],
 }
 
 /// The lowest root of one chain model Δ_N.
@@ -80,9 +82,13 @@ pub struct ChainRowReport {
     /// N.
     pub elements: usize,
     /// Exact lower end of the root's bracket.
-    pub qbar_lo: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar_lo: Q,
     /// Exact upper end.
-    pub qbar_hi: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar_hi: Q,
     /// The root.
     pub qbar: Option<f64>,
     /// √q̄.
@@ -231,14 +237,14 @@ impl WingReport {
                 lambda_l_lo: finite(lo),
                 lambda_l_hi: finite(hi),
                 qbar: finite(exact_qbar),
-                lambda_l_bracket: [format_rational(&lo_q), format_rational(&hi_q)],
+                lambda_l_bracket: [lo_q.clone(), hi_q.clone()],
             },
             chain: rows
                 .iter()
                 .map(|r| ChainRowReport {
                     elements: r.elements,
-                    qbar_lo: format_rational(&r.root.lo),
-                    qbar_hi: format_rational(&r.root.hi),
+                    qbar_lo: r.root.lo.clone(),
+                    qbar_hi: r.root.hi.clone(),
                     qbar: finite(r.root.value()),
                     lambda_l: finite(r.lambda_l),
                     richardson_qbar: r.richardson.and_then(finite),

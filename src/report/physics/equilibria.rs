@@ -8,7 +8,7 @@ use std::fmt::Write;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::super::root::{bracket, finite};
+use super::super::root::finite;
 use super::{ReportError, shown};
 use crate::algo::RealRoot;
 use crate::domain::{Q, format_rational, int};
@@ -79,9 +79,13 @@ pub struct EquilibriumReport {
     /// θ, from its bracket.
     pub theta: Option<f64>,
     /// Exact lower end of θ's bracket.
-    pub lo: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub lo: Q,
     /// Exact upper end.
-    pub hi: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub hi: Q,
     /// The tangent stiffness there.
     #[serde(rename = "dP_dtheta")]
     pub dp_dtheta: Option<f64>,
@@ -96,7 +100,9 @@ pub struct TangentZeroReport {
     /// θ, the bracket's midpoint.
     pub theta: Option<f64>,
     /// Exact bracket.
-    pub bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
 }
 
 /// A fold load.
@@ -106,7 +112,9 @@ pub struct FoldLoadReport {
     /// P̄, the bracket's midpoint.
     pub load: Option<f64>,
     /// Exact bracket.
-    pub bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub bracket: [Q; 2],
 }
 
 /// A branch of P̄(θ) between tangent zeros.
@@ -145,8 +153,8 @@ impl EquilibriaReport {
                 .iter()
                 .map(|e| EquilibriumReport {
                     theta: finite(e.value),
-                    lo: format_rational(&e.theta.lo),
-                    hi: format_rational(&e.theta.hi),
+                    lo: e.theta.lo.clone(),
+                    hi: e.theta.hi.clone(),
                     dp_dtheta: finite(e.tangent_stiffness),
                     stability: e.stability.into(),
                 })
@@ -159,7 +167,7 @@ impl EquilibriaReport {
                 .iter()
                 .map(|r| TangentZeroReport {
                     theta: mid(r),
-                    bracket: bracket(&r.lo, &r.hi),
+                    bracket: [r.lo.clone(), r.hi.clone()],
                 })
                 .collect(),
             fold_polynomial: fold.fold_polynomial.to_text("P"),
@@ -168,7 +176,7 @@ impl EquilibriaReport {
                 .iter()
                 .map(|r| FoldLoadReport {
                     load: mid(r),
-                    bracket: bracket(&r.lo, &r.hi),
+                    bracket: [r.lo.clone(), r.hi.clone()],
                 })
                 .collect(),
             branches: fold
@@ -220,8 +228,8 @@ impl EquilibriaReport {
                 s,
                 "  zero at θ = {:.10}  (certified in [{}, {}])",
                 shown(r.theta),
-                r.bracket[0],
-                r.bracket[1]
+                format_rational(&r.bracket[0]),
+                format_rational(&r.bracket[1])
             );
         }
         if !self.fold_loads.is_empty() {
@@ -235,8 +243,8 @@ impl EquilibriaReport {
                     s,
                     "  P̄ = {:.10}  (certified in [{}, {}])",
                     shown(r.load),
-                    r.bracket[0],
-                    r.bracket[1]
+                    format_rational(&r.bracket[0]),
+                    format_rational(&r.bracket[1])
                 );
             }
         }

@@ -8,7 +8,7 @@ use std::fmt::Write;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::super::root::{bracket, finite};
+use super::super::root::finite;
 use super::{ReportError, shown};
 use crate::domain::{Q, format_rational, rat};
 use crate::numeric::q_to_f64;
@@ -79,7 +79,9 @@ pub struct FlapDesignReport {
     pub e: Option<f64>,
     /// The exact rational bracket on E.
     #[serde(rename = "E_bracket")]
-    pub e_bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub e_bracket: [Q; 2],
     /// Its lower end as a float.
     #[serde(rename = "E_lo")]
     pub e_lo: Option<f64>,
@@ -102,7 +104,7 @@ impl FlapDesignReport {
         Ok(FlapDesignReport {
             d_over_c: format_rational(&d.d_over_c),
             e: finite(d.e),
-            e_bracket: bracket(&d.e_lo, &d.e_hi),
+            e_bracket: [d.e_lo.clone(), d.e_hi.clone()],
             e_lo: finite(q_to_f64(&d.e_lo)),
             e_hi: finite(q_to_f64(&d.e_hi)),
             d_over_c_at_e: flap(d.e).and_then(|f| finite(f.centre_of_pressure)),

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::super::root::finite;
 use super::{ReportError, shown};
 use crate::analysis::{AnalysisOptions, analyze};
-use crate::domain::{Q, format_rational, int, parse_rational, rat};
+use crate::domain::{Q, int, rat};
 use crate::model::Model;
 use crate::numeric::{f64_to_q, q_to_f64};
 use crate::physics::frequencies::{frequency_polynomial, sweep};
@@ -35,7 +35,9 @@ pub struct FrequenciesReport {
 #[serde(deny_unknown_fields)]
 pub struct FrequencyRowReport {
     /// q̄, exact.
-    pub qbar: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar: Q,
     /// The real squared frequencies ω², ascending.
     pub omega2: Vec<Option<f64>>,
     /// ω/ω_ref for each (null where ω² < 0).
@@ -88,7 +90,7 @@ impl FrequenciesReport {
             sweep: rows
                 .iter()
                 .map(|r| FrequencyRowReport {
-                    qbar: format_rational(&r.qbar),
+                    qbar: r.qbar.clone(),
                     omega2: r.omega2.iter().map(|&x| finite(x)).collect(),
                     ratio: r.ratio.iter().map(|&x| finite(x)).collect(),
                     complex_pairs: r.complex_pairs,
@@ -128,7 +130,7 @@ impl FrequenciesReport {
                 };
                 bar[pos.min(40)] = c;
             }
-            let qbar = parse_rational(&r.qbar).map_or(f64::NAN, |q| q_to_f64(&q));
+            let qbar = q_to_f64(&r.qbar);
             let _ = writeln!(
                 s,
                 "{qbar:>10.5}  {:<40}  |{}",

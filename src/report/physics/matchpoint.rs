@@ -101,7 +101,7 @@ impl MatchpointReport {
                 "--altitudes: at most {MAX_ALTITUDES} values"
             )));
         }
-        let fc = flight_condition(reference).map_err(ReportError::Unsupported)?;
+        let fc = flight_condition(reference).map_err(|e| ReportError::Unsupported(e.to_string()))?;
         let roots = critical(&analyze(model, &AnalysisOptions::default()));
         if roots.is_empty() {
             return Err(ReportError::Unsupported(
