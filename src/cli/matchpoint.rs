@@ -5,6 +5,7 @@
 use super::InputError;
 use super::model_args::{ModelArgs, PhysFormat};
 use aeropoly::report::json::pretty;
+use aeropoly::report::physics::ReportError;
 use aeropoly::report::physics::matchpoint::MatchpointReport;
 
 /// Arguments of `matchpoint`.
@@ -25,7 +26,12 @@ pub fn run(args: MatchpointArgs) -> Result<String, InputError> {
     let limits = args.model.limits.clone();
     limits.run(move || {
         let model = args.model.load()?;
-        let report = MatchpointReport::new(&model, &args.altitudes)?;
+        // The table's altitudes come from `--altitudes`.
+        let report = MatchpointReport::new(&model, &args.altitudes).map_err(|e| match e {
+            ReportError::Altitude { given, source } => InputError(format!("--altitudes {given}: {source}")),
+            ReportError::TooManyAltitudes { max } => InputError(format!("--altitudes: at most {max} values")),
+            e => e.into(),
+        })?;
         Ok(match (args.format, &model.reference) {
             (PhysFormat::Text, Some(r)) => report.text(&model.title, r),
             _ => pretty(&report),

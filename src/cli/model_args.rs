@@ -43,8 +43,34 @@ pub enum PhysFormat {
     Json,
 }
 
+/// The CLI's message for a report error: the argument errors name the flag
+/// that gave the value; the others are the library's message.
+pub fn report_message(e: &ReportError) -> String {
+    use aeropoly::domain::format_rational;
+    use aeropoly::report::physics::{MAX_BITS, MIN_BITS};
+    match e {
+        ReportError::FreeSymbols(names) => format!("bind the free symbols first (--set): {}", names.join(", ")),
+        ReportError::TooManyRatios { max } => format!("--equal-springs: at most {max} values"),
+        ReportError::RatioOutOfRange { ratio } => {
+            format!(
+                "--equal-springs {}: kb/GJ must be in [1e-6, 1e6]",
+                format_rational(ratio)
+            )
+        }
+        ReportError::ChainSizeOutOfRange { n, max } => format!("--elements {n}: N must be from 1 to {max}"),
+        ReportError::TooManyChainSizes { max } => format!("--elements: at most {max} sizes"),
+        ReportError::BitsOutOfRange { .. } => format!("--bits must be from {MIN_BITS} to {MAX_BITS}"),
+        ReportError::StepsOutOfRange { max, .. } => format!("--steps must be from 1 to {max}"),
+        ReportError::QbarMaxNotPositive(_) => "--qbar-max must be positive".into(),
+        ReportError::DigitsOutOfRange { .. } => "--digits must be from 1 to 15".into(),
+        ReportError::EOverCNotFinite => "--e-over-c must be a finite number".into(),
+        ReportError::ReversalRatioNotPositive => "--reversal-ratio and --e-over-c must be positive".into(),
+        e => e.to_string(),
+    }
+}
+
 impl From<ReportError> for InputError {
     fn from(e: ReportError) -> Self {
-        InputError(e.to_string())
+        InputError(report_message(&e))
     }
 }

@@ -91,8 +91,8 @@ pub struct FlapDesign {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum FlapDesignError {
     /// d/c of a plain flap lies strictly between 0 (E → 1) and 1/4 (E → 0).
-    #[error("no flap puts its load at d/c = {0}: d/c of a plain flap is strictly between 0 (E → 1) and 1/4 (E → 0)")]
-    OutOfRange(String),
+    #[error("no flap puts its load at d/c = {}: d/c of a plain flap is strictly between 0 (E → 1) and 1/4 (E → 0)", crate::domain::format_rational(.0))]
+    OutOfRange(Q),
 }
 
 /// The flap-to-chord ratio E whose load acts at `d_over_c` behind the
@@ -121,7 +121,7 @@ pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDe
     let t = d_over_c.clone();
     // Below 2^−40 the root φ is too close to π/2 for the starting end below.
     if t <= Q::new(1.into(), num_bigint::BigInt::from(1u64 << 40)) || t >= rat(1, 4) {
-        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+        return Err(FlapDesignError::OutOfRange(t.clone()));
     }
     let p = bits as usize + 48;
     let two = int(2);
@@ -138,7 +138,7 @@ pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDe
     let mut hi = rat(201, 128); // < π/2, where h < 0 for every t > 2^−40
     let (g, err, _, _) = h(&hi);
     if -g <= err {
-        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+        return Err(FlapDesignError::OutOfRange(t.clone()));
     }
     let width = Q::new(1.into(), num_bigint::BigInt::from(1u8) << bits as usize);
     while &hi - &lo > width {
@@ -153,7 +153,7 @@ pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDe
         }
     }
     if lo == int(0) {
-        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+        return Err(FlapDesignError::OutOfRange(t.clone()));
     }
     // E = sin²φ is increasing on (0, π/2): bound sin at the ends outwards.
     let (_, _, s_lo, e_l) = h(&lo);

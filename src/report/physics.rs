@@ -19,28 +19,124 @@ use std::fmt::Write;
 use super::root::{RootReport, finite};
 pub use super::types::{AssumedModesSection, ContinuousSection, DimensionalReport, MatchPointReport, PhysicsReport};
 use crate::analysis::{Analysis, to_param};
+use crate::domain::{Q, format_rational};
 use crate::model::Model;
+use crate::physics::atmosphere::AltitudeError;
 use crate::physics::dimensional::DimensionalRoot;
+use crate::physics::flap::FlapDesignError;
 use crate::physics::results::{PhysicalResults, physical_results};
 
-/// Why a physics report cannot be built from these inputs (the CLI exits 2
-/// with this message).
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+/// Why a physics report cannot be built from these inputs, with the
+/// offending values as data. The messages name no command-line flag: the CLI
+/// maps the argument errors to its own messages (exit 2).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ReportError {
     /// The model lacks the section or matrix the report needs.
     #[error("the model has no {0}")]
     MissingSection(&'static str),
     /// Free symbols must be bound first.
-    #[error("bind the free symbols first (--set): {}", .0.join(", "))]
+    #[error("bind the free symbols first: {}", .0.join(", "))]
     FreeSymbols(Vec<String>),
-    /// An argument is out of its range or inconsistent.
-    #[error("{0}")]
-    Argument(String),
-    /// The model or the inputs do not give what the report needs.
-    #[error("{0}")]
-    Unsupported(String),
+    /// A requested altitude is outside the standard atmosphere.
+    #[error("altitude {given}: {source}")]
+    Altitude {
+        /// The altitude as given (ft or m).
+        given: f64,
+        /// Why it is refused.
+        source: AltitudeError,
+    },
+    /// The altitude of the model's `[reference]` is outside the standard atmosphere.
+    #[error(transparent)]
+    ReferenceAltitude(AltitudeError),
+    /// More altitudes than one table holds.
+    #[error("at most {max} altitudes")]
+    TooManyAltitudes {
+        /// The most altitudes.
+        max: usize,
+    },
+    /// No divergence and no reversal to put in physical units.
+    #[error("the model has no divergence or reversal root")]
+    NoCriticalRoot,
+    /// More stiffness ratios than one table holds.
+    #[error("at most {max} stiffness ratios kb/GJ")]
+    TooManyRatios {
+        /// The most ratios.
+        max: usize,
+    },
+    /// A stiffness ratio kb/GJ outside [1e-6, 1e6].
+    #[error("kb/GJ = {}: must be in [1e-6, 1e6]", format_rational(.ratio))]
+    RatioOutOfRange {
+        /// The ratio given.
+        ratio: Q,
+    },
+    /// A chain size N outside 1 to `max`.
+    #[error("N = {n}: must be from 1 to {max}")]
+    ChainSizeOutOfRange {
+        /// The size given.
+        n: usize,
+        /// The largest chain.
+        max: usize,
+    },
+    /// More chain sizes than one table holds.
+    #[error("at most {max} chain sizes")]
+    TooManyChainSizes {
+        /// The most sizes.
+        max: usize,
+    },
+    /// A precision in bits outside [`MIN_BITS`] to [`MAX_BITS`].
+    #[error("{bits} bits: the precision must be from {MIN_BITS} to {MAX_BITS} bits")]
+    BitsOutOfRange {
+        /// The precision given.
+        bits: u32,
+    },
+    /// The mass matrix depends on a variable.
+    #[error("the mass matrix must be constant")]
+    MassNotConstant,
+    /// The mass and stiffness matrices differ in size.
+    #[error("mass matrix size")]
+    MassSize,
+    /// A number of sweep steps outside 1 to `max`.
+    #[error("{steps} steps: the sweep takes 1 to {max} steps")]
+    StepsOutOfRange {
+        /// The number given.
+        steps: usize,
+        /// The most steps.
+        max: usize,
+    },
+    /// The sweep's largest q̄ is not positive.
+    #[error("the largest q̄ of the sweep must be positive (got {})", format_rational(.0))]
+    QbarMaxNotPositive(Q),
+    /// No positive squared frequency at rest (M not positive definite?).
+    #[error("no positive squared frequency at q̄ = 0: is M positive definite?")]
+    NoPositiveFrequency,
+    /// The cubic law is a constant at this q̄.
+    #[error("the law degenerates to a constant at this q̄: no isolated equilibria")]
+    DegenerateLaw,
+    /// A flap-to-chord ratio outside (0, 1].
+    #[error("E = {0} is not in (0, 1]")]
+    FlapRatio(f64),
+    /// A number of significant digits outside 1 to 15.
+    #[error("{digits} significant digits: give 1 to 15")]
+    DigitsOutOfRange {
+        /// The number given.
+        digits: usize,
+    },
+    /// e/c is not a finite number.
+    #[error("e/c must be a finite number")]
+    EOverCNotFinite,
+    /// The target reversal ratio or e/c is not positive.
+    #[error("the reversal ratio q_R/q_D and e/c must be positive")]
+    ReversalRatioNotPositive,
+    /// No flap meets the target.
+    #[error(transparent)]
+    FlapDesign(#[from] FlapDesignError),
 }
+
+/// The fewest bits of a certified root's precision.
+pub const MIN_BITS: u32 = 8;
+/// The most bits of a certified root's precision.
+pub const MAX_BITS: u32 = 200;
 
 /// A float that a text table prints (NaN for a missing value, as before).
 pub(crate) fn shown(x: Option<f64>) -> f64 {
@@ -200,5 +296,44 @@ impl PhysicsReport {
     /// The section of `model`'s report, `None` for a model without physical data.
     pub fn of(model: &Model, a: &Analysis) -> Option<Self> {
         physical_results(model, a).as_ref().map(Self::new)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::domain::{int, rat};
+
+    #[test]
+    fn library_messages_name_no_command_line_flag() {
+        let errors = [
+            ReportError::FreeSymbols(vec!["k".into()]),
+            ReportError::Altitude {
+                given: 1e9,
+                source: AltitudeError(1e9),
+            },
+            ReportError::ReferenceAltitude(AltitudeError(1e9)),
+            ReportError::TooManyAltitudes { max: 200 },
+            ReportError::TooManyRatios { max: 50 },
+            ReportError::RatioOutOfRange { ratio: int(0) },
+            ReportError::ChainSizeOutOfRange { n: 0, max: 2000 },
+            ReportError::TooManyChainSizes { max: 64 },
+            ReportError::BitsOutOfRange { bits: 500 },
+            ReportError::StepsOutOfRange { steps: 0, max: 1000 },
+            ReportError::QbarMaxNotPositive(rat(-1, 2)),
+            ReportError::DigitsOutOfRange { digits: 40 },
+            ReportError::EOverCNotFinite,
+            ReportError::ReversalRatioNotPositive,
+            ReportError::FlapDesign(FlapDesignError::OutOfRange(rat(1, 4))),
+        ];
+        for e in &errors {
+            let message = e.to_string();
+            assert!(!message.contains("--"), "{message}");
+        }
+        assert_eq!(
+            errors[6].to_string(),
+            "N = 0: must be from 1 to 2000",
+            "the values are fields, in the message"
+        );
     }
 }

@@ -89,7 +89,7 @@ impl AtmosphereReport {
     /// The atmosphere at `altitudes` (default 0 to 20 km, or 0 to 65 000 ft).
     pub fn new(altitudes: &[f64], units: Units) -> Result<Self, ReportError> {
         if altitudes.len() > MAX_ALTITUDES {
-            return Err(ReportError::Argument(format!("at most {MAX_ALTITUDES} altitudes")));
+            return Err(ReportError::TooManyAltitudes { max: MAX_ALTITUDES });
         }
         let us = units == Units::Us;
         let alts: Vec<f64> = if altitudes.is_empty() {
@@ -104,8 +104,8 @@ impl AtmosphereReport {
         let rows = alts
             .into_iter()
             .map(|h| {
-                let a = isa(if us { h * FT } else { h })
-                    .map_err(|e| ReportError::Argument(format!("altitude {h}: {e}")))?;
+                let a =
+                    isa(if us { h * FT } else { h }).map_err(|source| ReportError::Altitude { given: h, source })?;
                 Ok(if us {
                     AtmosphereRow::Us(UsRow {
                         altitude_ft: finite(h),

@@ -9,7 +9,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::super::root::finite;
-use super::{ReportError, shown};
+use super::{MAX_BITS, MIN_BITS, ReportError, shown};
 use crate::domain::{Q, format_rational, int, rat};
 use crate::model::{ContinuousSpec, MAX_CHAIN, RootCondition, TipCondition};
 use crate::numeric::q_to_f64;
@@ -136,17 +136,12 @@ impl EqualSpringsReport {
     /// λb and q̄_D = (λb)² per stiffness ratio kb/GJ (each in [1e-6, 1e6]).
     pub fn new(ratios: &[Q]) -> Result<Self, ReportError> {
         if ratios.len() > MAX_RATIOS {
-            return Err(ReportError::Argument(format!(
-                "--equal-springs: at most {MAX_RATIOS} values"
-            )));
+            return Err(ReportError::TooManyRatios { max: MAX_RATIOS });
         }
         let mut rows = Vec::new();
         for s in ratios {
             if *s <= int(0) || *s > int(1_000_000) || *s < rat(1, 1_000_000) {
-                return Err(ReportError::Argument(format!(
-                    "--equal-springs {}: kb/GJ must be in [1e-6, 1e6]",
-                    format_rational(s)
-                )));
+                return Err(ReportError::RatioOutOfRange { ratio: s.clone() });
             }
             let beta = int(1) / s;
             let (lo, hi) = certified_root(&beta, &TipCondition::Spring { beta: beta.clone() }, 56);
@@ -199,15 +194,13 @@ impl WingReport {
             elements.to_vec()
         };
         if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_CHAIN) {
-            return Err(ReportError::Argument(format!(
-                "--elements {bad}: N must be from 1 to {MAX_CHAIN}"
-            )));
+            return Err(ReportError::ChainSizeOutOfRange { n: bad, max: MAX_CHAIN });
         }
         if sizes.len() > 64 {
-            return Err(ReportError::Argument("--elements: at most 64 sizes".into()));
+            return Err(ReportError::TooManyChainSizes { max: 64 });
         }
-        if !(8..=200).contains(&bits) {
-            return Err(ReportError::Argument("--bits must be from 8 to 200".into()));
+        if !(MIN_BITS..=MAX_BITS).contains(&bits) {
+            return Err(ReportError::BitsOutOfRange { bits });
         }
         let rows = convergence(&sizes, &spec.root, &spec.tip, bits);
         let (lo_q, hi_q) = certified_root(&root_beta(&spec.root), &spec.tip, 64);

@@ -138,9 +138,7 @@ impl EquilibriaReport {
     pub fn new(law: &CubicLaw, qbar: &Q, load: &Q) -> Result<Self, ReportError> {
         let poly = law.polynomial(qbar, load);
         if poly.degree().is_none_or(|d| d == 0) {
-            return Err(ReportError::Unsupported(
-                "the law degenerates to a constant at this q̄: no isolated equilibria".into(),
-            ));
+            return Err(ReportError::DegenerateLaw);
         }
         let fold = folds(law, qbar);
         Ok(EquilibriaReport {

@@ -36,12 +36,12 @@ impl FlapReport {
     /// The coefficients for E = `ratio` (0 < E ≤ 1), exact decimals to
     /// `digits` (1 to 15) significant digits, and q_R/q_D for `e_over_c`.
     pub fn new(ratio: f64, e_over_c: Option<f64>, digits: usize) -> Result<Self, ReportError> {
-        let f = flap(ratio).ok_or_else(|| ReportError::Argument(format!("E = {ratio} is not in (0, 1]")))?;
+        let f = flap(ratio).ok_or(ReportError::FlapRatio(ratio))?;
         if !(1..=15).contains(&digits) {
-            return Err(ReportError::Argument("--digits must be from 1 to 15".into()));
+            return Err(ReportError::DigitsOutOfRange { digits });
         }
         if e_over_c.is_some_and(|e| !e.is_finite()) {
-            return Err(ReportError::Argument("--e-over-c must be a finite number".into()));
+            return Err(ReportError::EOverCNotFinite);
         }
         let exact = |x: f64| {
             exact_decimal(x, digits)

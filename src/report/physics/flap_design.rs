@@ -9,7 +9,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::super::root::finite;
-use super::{ReportError, shown};
+use super::{MAX_BITS, MIN_BITS, ReportError, shown};
 use crate::domain::{Q, format_rational, rat};
 use crate::numeric::q_to_f64;
 use crate::physics::flap::{design_for_d_over_c, flap};
@@ -45,9 +45,7 @@ impl FlapTarget {
             ),
             FlapTarget::ReversalRatio { ratio: r, e_over_c: e } => {
                 if *r <= rat(0, 1) || *e <= rat(0, 1) {
-                    return Err(ReportError::Argument(
-                        "--reversal-ratio and --e-over-c must be positive".into(),
-                    ));
+                    return Err(ReportError::ReversalRatioNotPositive);
                 }
                 (
                     e / r,
@@ -96,11 +94,11 @@ pub struct FlapDesignReport {
 impl FlapDesignReport {
     /// The E for `target`, with a bracket on φ (E = sin²φ) `bits` (8 to 200) wide.
     pub fn new(target: &FlapTarget, bits: u32) -> Result<Self, ReportError> {
-        if !(8..=200).contains(&bits) {
-            return Err(ReportError::Argument("--bits must be from 8 to 200".into()));
+        if !(MIN_BITS..=MAX_BITS).contains(&bits) {
+            return Err(ReportError::BitsOutOfRange { bits });
         }
         let (d_over_c, _) = target.resolve()?;
-        let d = design_for_d_over_c(&d_over_c, bits).map_err(|e| ReportError::Unsupported(e.to_string()))?;
+        let d = design_for_d_over_c(&d_over_c, bits)?;
         Ok(FlapDesignReport {
             d_over_c: format_rational(&d.d_over_c),
             e: finite(d.e),

@@ -57,20 +57,19 @@ impl FrequenciesReport {
             return Err(ReportError::FreeSymbols(model.free_symbols().to_vec()));
         }
         if (0..mass.rows()).any(|i| mass.row(i).iter().any(|e| e.as_constant().is_none())) {
-            return Err(ReportError::Unsupported("the mass matrix must be constant".into()));
+            return Err(ReportError::MassNotConstant);
         }
         if steps == 0 || steps > MAX_STEPS {
-            return Err(ReportError::Argument(format!("--steps must be from 1 to {MAX_STEPS}")));
+            return Err(ReportError::StepsOutOfRange { steps, max: MAX_STEPS });
         }
         let w = model.symbols.names().len();
         let mut names = model.symbols.names().to_vec();
         names.push("omega2".into());
         let syms = Symbols::new(names);
-        let f = frequency_polynomial(&model.stiffness, &mass, w)
-            .ok_or_else(|| ReportError::Unsupported("mass matrix size".into()))?;
+        let f = frequency_polynomial(&model.stiffness, &mass, w).ok_or(ReportError::MassSize)?;
         let max = match qbar_max {
             Some(m) if m > int(0) => m,
-            Some(_) => return Err(ReportError::Argument("--qbar-max must be positive".into())),
+            Some(m) => return Err(ReportError::QbarMaxNotPositive(m)),
             None => {
                 let a = analyze(model, &AnalysisOptions::default());
                 a.roots
@@ -81,9 +80,7 @@ impl FrequenciesReport {
             }
         };
         let grid: Vec<Q> = (0..=steps).map(|i| &max * int(i as i64) / int(steps as i64)).collect();
-        let (omega_ref, rows) = sweep(&f, w, &grid).ok_or_else(|| {
-            ReportError::Unsupported("no positive squared frequency at q̄ = 0: is M positive definite?".into())
-        })?;
+        let (omega_ref, rows) = sweep(&f, w, &grid).ok_or(ReportError::NoPositiveFrequency)?;
         Ok(FrequenciesReport {
             frequency_polynomial: f.to_text(&syms),
             omega_ref: finite(omega_ref),

@@ -63,7 +63,7 @@ fn condition_at(r: &Reference, h: f64) -> Result<FlightCondition, ReportError> {
         Units::Us => h * FT,
         Units::Si => h,
     })
-    .map_err(|e| ReportError::Argument(format!("--altitudes {h}: {e}")))?;
+    .map_err(|source| ReportError::Altitude { given: h, source })?;
     Ok(match r.units {
         Units::Us => FlightCondition {
             altitude: h,
@@ -97,16 +97,12 @@ impl MatchpointReport {
             ));
         };
         if altitudes.len() > MAX_ALTITUDES {
-            return Err(ReportError::Argument(format!(
-                "--altitudes: at most {MAX_ALTITUDES} values"
-            )));
+            return Err(ReportError::TooManyAltitudes { max: MAX_ALTITUDES });
         }
-        let fc = flight_condition(reference).map_err(|e| ReportError::Unsupported(e.to_string()))?;
+        let fc = flight_condition(reference).map_err(ReportError::ReferenceAltitude)?;
         let roots = critical(&analyze(model, &AnalysisOptions::default()));
         if roots.is_empty() {
-            return Err(ReportError::Unsupported(
-                "the model has no divergence or reversal root".into(),
-            ));
+            return Err(ReportError::NoCriticalRoot);
         }
         let at = |c: Option<&FlightCondition>| -> Vec<DimensionalReport> {
             roots
