@@ -8,6 +8,8 @@
 //!   from a seeded SplitMix64 generator (Steele, Lea & Flood, OOPSLA 2014).
 //!   Three kinds of K_A ([`DenseKind`]): non-symmetric, symmetric indefinite,
 //!   and non-symmetric with every third column zero (K_A singular).
+//! * **Dense with mass**: the dense workload with M = CᵀC + nI
+//!   ([`dense_with_mass_source`]), for the squared frequencies at rest.
 //! * **Quadratic in q̄**: K = K_S − q̄ K_A + q̄² K_F (feedback terms), dense.
 //! * **Single polynomials** as 1-dof models `stiffness = [[p(qbar)]]`: the
 //!   classic families (Chebyshev T, Legendre P, Laguerre L, Wilkinson W),
@@ -82,6 +84,37 @@ pub fn dense(n: usize, seed: u64) -> (Matrix<Q>, Matrix<Q>) {
         }
     }
     (ks, ka)
+}
+
+/// The model file of the dense workload of size `n` with a dense symmetric
+/// positive-definite mass matrix M = CᵀC + nI (C random integers in
+/// [−9, 9], seeded after K_S and K_A): the squared frequencies at rest,
+/// det(K_S − ω²M), are n positive roots.
+///
+/// ```
+/// let src = aeropoly::workloads::dense_with_mass_source(3, 1);
+/// let m = aeropoly::model::parse_model(&src, &Default::default()).unwrap();
+/// assert_eq!(m.mass.unwrap().rows(), 3);
+/// ```
+pub fn dense_with_mass_source(n: usize, seed: u64) -> String {
+    let (ks, ka) = dense(n, seed);
+    let mut rng = SplitMix64(seed ^ 0x6D61_7373);
+    let c: Vec<Vec<i64>> = (0..n).map(|_| (0..n).map(|_| rng.small(9)).collect()).collect();
+    let mass = |i: usize, j: usize| (0..n).map(|k| c[k][i] * c[k][j]).sum::<i64>() + if i == j { n as i64 } else { 0 };
+    let rows = |cell: &dyn Fn(usize, usize) -> String| {
+        let rs: Vec<String> = (0..n)
+            .map(|i| format!("[{}]", (0..n).map(|j| cell(i, j)).collect::<Vec<_>>().join(", ")))
+            .collect();
+        format!("[{}]", rs.join(", "))
+    };
+    let dofs: Vec<String> = (1..=n).map(|i| format!("\"t{i}\"")).collect();
+    format!(
+        "title = \"dense {n} dofs with mass\"\ndofs = [{}]\nstructural = {}\naerodynamic = {}\nmass = {}\n",
+        dofs.join(", "),
+        rows(&|i, j| crate::domain::format_rational(ks.get(i, j))),
+        rows(&|i, j| crate::domain::format_rational(ka.get(i, j))),
+        rows(&|i, j| mass(i, j).to_string())
+    )
 }
 
 /// A model from `(K_S, K_A)` with dofs `t1..tn`.

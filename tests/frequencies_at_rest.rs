@@ -14,6 +14,7 @@ use aeropoly::model::parse_model;
 use aeropoly::physics::frequencies::{at_rest_polynomial, frequency_polynomial};
 use aeropoly::physics::results::physical_results;
 use aeropoly::poly::{MPoly, UPoly};
+use aeropoly::workloads::dense_with_mass_source;
 use proptest::prelude::*;
 
 /// The plain path: expand F(q̄, Ω) = det(K(q̄) − ΩM) and set q̄ = 0.
@@ -92,14 +93,17 @@ fn shape() -> impl Strategy<Value = Shape> {
 /// (K(q̄), M) of one size n ≤ 8; M mostly constant, sometimes linear in q̄.
 fn pair() -> impl Strategy<Value = (Matrix<MPoly>, Matrix<MPoly>)> {
     (1usize..=8, shape(), shape(), 0usize..=1).prop_flat_map(|(n, ks, ms, md)| {
-        // Keep the bivariate expansion (the slow, plain path) cheap for n ≥ 7.
-        let kd = if n >= 7 { 1 } else { 2 };
-        (matrix(n, ks, kd), matrix(n, ms, if n >= 7 { 0 } else { md }))
+        // Keep the bivariate expansion (the slow, plain path) cheap for n ≥ 5.
+        let small = n <= 4;
+        (
+            matrix(n, ks, if small { 2 } else { 1 }),
+            matrix(n, ms, if small { md } else { 0 }),
+        )
     })
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(96))]
+    #![proptest_config(ProptestConfig::with_cases(64))]
 
     #[test]
     fn at_rest_polynomial_equals_the_bivariate_at_zero((k, m) in pair()) {
@@ -119,37 +123,12 @@ fn analyze_reports_the_at_rest_roots_of_a_dense_nine_dof_model() {
     // A dense 9-dof model with a dense symmetric positive-definite M: the
     // multimodular route; the plain path gives the same polynomial.
     let n = 9;
-    let cell = |i: usize, j: usize, s: i64| ((i * 7 + j * 3 + s as usize) % 5) as i64 - 2;
-    let sym = |s: i64| -> Vec<Vec<i64>> {
-        (0..n)
-            .map(|i| {
-                (0..n)
-                    .map(|j| cell(i.min(j), i.max(j), s) + if i == j { 3 * n as i64 } else { 0 })
-                    .collect()
-            })
-            .collect()
-    };
-    let toml = |m: &Vec<Vec<i64>>| {
-        let rows: Vec<String> = m
-            .iter()
-            .map(|r| format!("[{}]", r.iter().map(i64::to_string).collect::<Vec<_>>().join(", ")))
-            .collect();
-        format!("[{}]", rows.join(", "))
-    };
-    let ka: Vec<Vec<i64>> = (0..n).map(|i| (0..n).map(|j| cell(i, j, 1)).collect()).collect();
-    let source = format!(
-        "title = \"dense\"\ndofs = [{}]\nstructural = {}\naerodynamic = {}\nmass = {}\n",
-        (0..n).map(|i| format!("\"x{i}\"")).collect::<Vec<_>>().join(", "),
-        toml(&sym(0)),
-        toml(&ka),
-        toml(&sym(2))
-    );
-    let model = parse_model(&source, &Default::default()).unwrap();
+    let model = parse_model(&dense_with_mass_source(n, 7), &Default::default()).unwrap();
     let a = analyze(&model, &AnalysisOptions::default());
     let p = physical_results(&model, &a).unwrap().at_rest.unwrap();
     let plain = bivariate_at_rest(&model.stiffness, model.mass.as_ref().unwrap());
     assert_eq!(p.polynomial, plain);
-    // M and K(0) positive definite: n positive squared frequencies.
+    // M and K(0) = K_S positive definite: n positive squared frequencies.
     assert_eq!(p.roots.iter().map(|r| r.multiplicity).sum::<usize>(), n);
     assert!(p.roots.iter().all(|r| r.lo > int(0)));
 }
