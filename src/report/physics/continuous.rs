@@ -9,7 +9,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::super::root::finite;
-use super::{ReportError, shown};
+use super::{MAX_BITS, MIN_BITS, ReportError, shown};
 use crate::domain::{Q, format_rational, int, rat};
 use crate::model::{ContinuousSpec, MAX_CHAIN, RootCondition, TipCondition};
 use crate::numeric::q_to_f64;
@@ -70,7 +70,9 @@ pub struct TranscendentalReport {
     /// q̄_D = (λL)².
     pub qbar: Option<f64>,
     /// The exact rational bracket on λL.
-    pub lambda_l_bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub lambda_l_bracket: [Q; 2],
 }
 
 /// The lowest root of one chain model Δ_N.
@@ -80,9 +82,13 @@ pub struct ChainRowReport {
     /// N.
     pub elements: usize,
     /// Exact lower end of the root's bracket.
-    pub qbar_lo: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar_lo: Q,
     /// Exact upper end.
-    pub qbar_hi: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar_hi: Q,
     /// The root.
     pub qbar: Option<f64>,
     /// √q̄.
@@ -130,17 +136,12 @@ impl EqualSpringsReport {
     /// λb and q̄_D = (λb)² per stiffness ratio kb/GJ (each in [1e-6, 1e6]).
     pub fn new(ratios: &[Q]) -> Result<Self, ReportError> {
         if ratios.len() > MAX_RATIOS {
-            return Err(ReportError::Argument(format!(
-                "--equal-springs: at most {MAX_RATIOS} values"
-            )));
+            return Err(ReportError::TooManyRatios { max: MAX_RATIOS });
         }
         let mut rows = Vec::new();
         for s in ratios {
             if *s <= int(0) || *s > int(1_000_000) || *s < rat(1, 1_000_000) {
-                return Err(ReportError::Argument(format!(
-                    "--equal-springs {}: kb/GJ must be in [1e-6, 1e6]",
-                    format_rational(s)
-                )));
+                return Err(ReportError::RatioOutOfRange { ratio: s.clone() });
             }
             let beta = int(1) / s;
             let (lo, hi) = certified_root(&beta, &TipCondition::Spring { beta: beta.clone() }, 56);
@@ -193,15 +194,13 @@ impl WingReport {
             elements.to_vec()
         };
         if let Some(&bad) = sizes.iter().find(|&&n| n == 0 || n > MAX_CHAIN) {
-            return Err(ReportError::Argument(format!(
-                "--elements {bad}: N must be from 1 to {MAX_CHAIN}"
-            )));
+            return Err(ReportError::ChainSizeOutOfRange { n: bad, max: MAX_CHAIN });
         }
         if sizes.len() > 64 {
-            return Err(ReportError::Argument("--elements: at most 64 sizes".into()));
+            return Err(ReportError::TooManyChainSizes { max: 64 });
         }
-        if !(8..=200).contains(&bits) {
-            return Err(ReportError::Argument("--bits must be from 8 to 200".into()));
+        if !(MIN_BITS..=MAX_BITS).contains(&bits) {
+            return Err(ReportError::BitsOutOfRange { bits });
         }
         let rows = convergence(&sizes, &spec.root, &spec.tip, bits);
         let (lo_q, hi_q) = certified_root(&root_beta(&spec.root), &spec.tip, 64);
@@ -231,14 +230,14 @@ impl WingReport {
                 lambda_l_lo: finite(lo),
                 lambda_l_hi: finite(hi),
                 qbar: finite(exact_qbar),
-                lambda_l_bracket: [format_rational(&lo_q), format_rational(&hi_q)],
+                lambda_l_bracket: [lo_q.clone(), hi_q.clone()],
             },
             chain: rows
                 .iter()
                 .map(|r| ChainRowReport {
                     elements: r.elements,
-                    qbar_lo: format_rational(&r.root.lo),
-                    qbar_hi: format_rational(&r.root.hi),
+                    qbar_lo: r.root.lo.clone(),
+                    qbar_hi: r.root.hi.clone(),
                     qbar: finite(r.root.value()),
                     lambda_l: finite(r.lambda_l),
                     richardson_qbar: r.richardson.and_then(finite),

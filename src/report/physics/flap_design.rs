@@ -8,8 +8,8 @@ use std::fmt::Write;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::super::root::{bracket, finite};
-use super::{ReportError, shown};
+use super::super::root::finite;
+use super::{MAX_BITS, MIN_BITS, ReportError, shown};
 use crate::domain::{Q, format_rational, rat};
 use crate::numeric::q_to_f64;
 use crate::physics::flap::{design_for_d_over_c, flap};
@@ -45,9 +45,7 @@ impl FlapTarget {
             ),
             FlapTarget::ReversalRatio { ratio: r, e_over_c: e } => {
                 if *r <= rat(0, 1) || *e <= rat(0, 1) {
-                    return Err(ReportError::Argument(
-                        "--reversal-ratio and --e-over-c must be positive".into(),
-                    ));
+                    return Err(ReportError::ReversalRatioNotPositive);
                 }
                 (
                     e / r,
@@ -79,7 +77,9 @@ pub struct FlapDesignReport {
     pub e: Option<f64>,
     /// The exact rational bracket on E.
     #[serde(rename = "E_bracket")]
-    pub e_bracket: [String; 2],
+    #[serde(with = "crate::report::exact::pair")]
+    #[schemars(with = "[String; 2]")]
+    pub e_bracket: [Q; 2],
     /// Its lower end as a float.
     #[serde(rename = "E_lo")]
     pub e_lo: Option<f64>,
@@ -94,15 +94,15 @@ pub struct FlapDesignReport {
 impl FlapDesignReport {
     /// The E for `target`, with a bracket on φ (E = sin²φ) `bits` (8 to 200) wide.
     pub fn new(target: &FlapTarget, bits: u32) -> Result<Self, ReportError> {
-        if !(8..=200).contains(&bits) {
-            return Err(ReportError::Argument("--bits must be from 8 to 200".into()));
+        if !(MIN_BITS..=MAX_BITS).contains(&bits) {
+            return Err(ReportError::BitsOutOfRange { bits });
         }
         let (d_over_c, _) = target.resolve()?;
-        let d = design_for_d_over_c(&d_over_c, bits).map_err(|e| ReportError::Unsupported(e.to_string()))?;
+        let d = design_for_d_over_c(&d_over_c, bits)?;
         Ok(FlapDesignReport {
             d_over_c: format_rational(&d.d_over_c),
             e: finite(d.e),
-            e_bracket: bracket(&d.e_lo, &d.e_hi),
+            e_bracket: [d.e_lo.clone(), d.e_hi.clone()],
             e_lo: finite(q_to_f64(&d.e_lo)),
             e_hi: finite(q_to_f64(&d.e_hi)),
             d_over_c_at_e: flap(d.e).and_then(|f| finite(f.centre_of_pressure)),

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::super::root::finite;
 use super::{ReportError, shown};
 use crate::analysis::{AnalysisOptions, analyze};
-use crate::domain::{Q, format_rational, int, parse_rational, rat};
+use crate::domain::{Q, int, rat};
 use crate::model::Model;
 use crate::numeric::{f64_to_q, q_to_f64};
 use crate::physics::frequencies::{frequency_polynomial, sweep};
@@ -35,7 +35,9 @@ pub struct FrequenciesReport {
 #[serde(deny_unknown_fields)]
 pub struct FrequencyRowReport {
     /// q̄, exact.
-    pub qbar: String,
+    #[serde(with = "crate::report::exact::rational")]
+    #[schemars(with = "String")]
+    pub qbar: Q,
     /// The real squared frequencies ω², ascending.
     pub omega2: Vec<Option<f64>>,
     /// ω/ω_ref for each (null where ω² < 0).
@@ -55,20 +57,19 @@ impl FrequenciesReport {
             return Err(ReportError::FreeSymbols(model.free_symbols().to_vec()));
         }
         if (0..mass.rows()).any(|i| mass.row(i).iter().any(|e| e.as_constant().is_none())) {
-            return Err(ReportError::Unsupported("the mass matrix must be constant".into()));
+            return Err(ReportError::MassNotConstant);
         }
         if steps == 0 || steps > MAX_STEPS {
-            return Err(ReportError::Argument(format!("--steps must be from 1 to {MAX_STEPS}")));
+            return Err(ReportError::StepsOutOfRange { steps, max: MAX_STEPS });
         }
         let w = model.symbols.names().len();
         let mut names = model.symbols.names().to_vec();
         names.push("omega2".into());
         let syms = Symbols::new(names);
-        let f = frequency_polynomial(&model.stiffness, &mass, w)
-            .ok_or_else(|| ReportError::Unsupported("mass matrix size".into()))?;
+        let f = frequency_polynomial(&model.stiffness, &mass, w).ok_or(ReportError::MassSize)?;
         let max = match qbar_max {
             Some(m) if m > int(0) => m,
-            Some(_) => return Err(ReportError::Argument("--qbar-max must be positive".into())),
+            Some(m) => return Err(ReportError::QbarMaxNotPositive(m)),
             None => {
                 let a = analyze(model, &AnalysisOptions::default());
                 a.roots
@@ -79,16 +80,14 @@ impl FrequenciesReport {
             }
         };
         let grid: Vec<Q> = (0..=steps).map(|i| &max * int(i as i64) / int(steps as i64)).collect();
-        let (omega_ref, rows) = sweep(&f, w, &grid).ok_or_else(|| {
-            ReportError::Unsupported("no positive squared frequency at q̄ = 0: is M positive definite?".into())
-        })?;
+        let (omega_ref, rows) = sweep(&f, w, &grid).ok_or(ReportError::NoPositiveFrequency)?;
         Ok(FrequenciesReport {
             frequency_polynomial: f.to_text(&syms),
             omega_ref: finite(omega_ref),
             sweep: rows
                 .iter()
                 .map(|r| FrequencyRowReport {
-                    qbar: format_rational(&r.qbar),
+                    qbar: r.qbar.clone(),
                     omega2: r.omega2.iter().map(|&x| finite(x)).collect(),
                     ratio: r.ratio.iter().map(|&x| finite(x)).collect(),
                     complex_pairs: r.complex_pairs,
@@ -128,7 +127,7 @@ impl FrequenciesReport {
                 };
                 bar[pos.min(40)] = c;
             }
-            let qbar = parse_rational(&r.qbar).map_or(f64::NAN, |q| q_to_f64(&q));
+            let qbar = q_to_f64(&r.qbar);
             let _ = writeln!(
                 s,
                 "{qbar:>10.5}  {:<40}  |{}",
