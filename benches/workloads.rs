@@ -137,7 +137,7 @@ fn sweep(c: &mut Criterion) {
     let mut g = c.benchmark_group("sweep");
     g.sample_size(10);
     g.bench_function("twist_feedback_100001", |b| {
-        b.iter(|| Sweeper::new(&model, false).run(&values))
+        b.iter(|| Sweeper::new(&model, &["k"], false).and_then(|s| s.run(&values)))
     });
     // Cubic and quartic Δ: the chain with a free tip spring, 10 001 values.
     let ks: Vec<Vec<_>> = linspace(&aeropoly::domain::rat(1, 2), &int(2), 10_001)
@@ -147,7 +147,7 @@ fn sweep(c: &mut Criterion) {
     for n in [3, 4] {
         let m = parse_model(&workloads::chain_free_tip_source(n), &Default::default()).expect("parses");
         g.bench_function(format!("chain{n}_free_tip_10001"), |b| {
-            b.iter(|| Sweeper::new(&m, false).run(&ks))
+            b.iter(|| Sweeper::new(&m, &["k"], false).and_then(|s| s.run(&ks)))
         });
     }
     g.finish();

@@ -623,7 +623,7 @@ fn edges_follow_re_exports_to_the_defining_file() {
     let index = |p: &str| files.iter().position(|f| f.path == p).unwrap();
     // `use super::param_poly::ParamPoly` and `crate::analysis::Analysis` (re-exported by analysis/mod.rs).
     assert!(edges.contains_key(&(index("analysis/pipeline.rs"), index("analysis/param_poly.rs"))));
-    assert!(edges.contains_key(&(index("analysis/check.rs"), index("analysis/types.rs"))));
+    assert!(edges.contains_key(&(index("analysis/expected.rs"), index("analysis/types.rs"))));
     assert!(edges.contains_key(&(index("report/text.rs"), index("analysis/types.rs"))));
     // The binary's `aeropoly::…` paths are edges into the library.
     assert!(edges.contains_key(&(index("cli/mod.rs"), index("model/file.rs"))));

@@ -72,12 +72,12 @@ fn staggered_pair_discriminant_and_critical_sweep_angles() {
         assert_eq!(r.divergence().err(), Some(NoDivergence::AllComplex), "t = {t}");
     }
     let m = load_example("staggered_equilibrium", &[]);
-    let s = Sweeper::new(&m, false);
+    let s = Sweeper::new(&m, &["t"], false).unwrap();
     let pts: Vec<Vec<Q>> = linspace(&rat(1, 10), &rat(1, 2), 401)
         .into_iter()
         .map(|v| vec![v])
         .collect();
-    let res = s.run(&pts);
+    let res = s.run(&pts).unwrap();
     assert!(res[1..400].iter().all(|p| p.roots.is_empty() && p.divergence.is_none()));
     // The merged double root at t = 0.1: both eigenvalues of K(0)⁻¹K(q̄) pass
     // through zero together (index 0 → 2), a divergence at q̄ = 1.
@@ -115,10 +115,10 @@ fn feedback_gain_critical_values_and_closed_form() {
 #[test]
 fn feedback_sweep_of_100001_gains_matches_the_closed_form() {
     let m = load_example("twist_feedback", &[]);
-    let s = Sweeper::new(&m, false);
+    let s = Sweeper::new(&m, &["k"], false).unwrap();
     let ks = linspace(&int(-2), &int(1), 100_001);
     let pts: Vec<Vec<Q>> = ks.iter().map(|k| vec![k.clone()]).collect();
-    let res = s.run(&pts);
+    let res = s.run(&pts).unwrap();
     assert_eq!(res.len(), 100_001);
     let k_merge = (-7.0 + 6f64.sqrt() * 2.0) / 2.0;
     for (k, p) in ks.iter().zip(&res) {
@@ -136,7 +136,7 @@ fn feedback_sweep_of_100001_gains_matches_the_closed_form() {
     }
     // The fast path agrees with the exact path on a subsample.
     for i in (0..100_001).step_by(997) {
-        let exact = s.exact(&pts[i]);
+        let exact = s.exact(&pts[i]).unwrap();
         let fast = &res[i];
         assert_eq!(exact.complex_pairs, fast.complex_pairs);
         assert_eq!(exact.roots.len(), fast.roots.len());
@@ -307,8 +307,8 @@ fn aileron_reversal_is_swept_exactly_as_analysed() {
         expr = "theta1 + theta2 + 0.4"
     "#;
     let m = parse_model(src, &Default::default()).unwrap();
-    let s = Sweeper::new(&m, false);
-    let p = s.point(&[int(1)]);
+    let s = Sweeper::new(&m, &["r"], false).unwrap();
+    let p = s.point(&[int(1)]).unwrap();
     let fixed = analyze(&load_example("two_segment_aileron", &[]), &AnalysisOptions::default());
     let rev = fixed
         .outputs
@@ -352,9 +352,9 @@ proptest! {
             entry(0), entry(1), entry(2), entry(3)
         );
         let m = parse_model(&src, &Default::default()).unwrap();
-        let s = Sweeper::new(&m, false);
+        let s = Sweeper::new(&m, &["p"], false).unwrap();
         let v = vec![rat(p, 4)];
-        let (fast, exact) = (s.point(&v), s.exact(&v));
+        let (fast, exact) = (s.point(&v).unwrap(), s.exact(&v).unwrap());
         prop_assert_eq!(fast.complex_pairs, exact.complex_pairs, "{}", src);
         prop_assert_eq!(fast.roots.len(), exact.roots.len(), "{}", src);
         for ((a, ca), (b, cb)) in fast.roots.iter().zip(&exact.roots) {

@@ -66,16 +66,7 @@ fn every_example_renders_and_plots() {
                 effectiveness_chart(&m, &a, (0.0, 3.0)).expect(ex.name);
             }
         } else if m.free_symbols().len() == 1 {
-            let c = locus_chart(
-                ex.source,
-                &Default::default(),
-                None,
-                (-3.0, 3.0),
-                (0.0, 8.0),
-                12,
-                &mut |_, _| {},
-            )
-            .expect(ex.name);
+            let c = locus_chart(&m, None, (-3.0, 3.0), (0.0, 8.0), 12, &|_, _| {}).expect(ex.name);
             assert!(c.to_svg().contains("Root locus"));
         }
     }

@@ -6,8 +6,9 @@ use aeropoly::report::AnalysisReport;
 use aeropoly::report::physics::{
     assumed_modes::AssumedModesReport, atmosphere::AtmosphereReport, continuous::ContinuousReport,
     equilibria::EquilibriaReport, flap::FlapReport, flap_design::FlapDesignReport, frequencies::FrequenciesReport,
-    matchpoint::MatchpointReport, sweep::SweepReport,
+    matchpoint::MatchpointReport,
 };
+use aeropoly::report::sweep::SweepReport;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 

@@ -4,11 +4,11 @@
 //! fast path against the exact path.
 
 use aeropoly::algo::{Isolated, isolate_real_roots, isolate_real_roots_by_bisection, sturm_count_all};
-use aeropoly::analysis::sweep::Sweeper;
+use aeropoly::analysis::sweep::{SweepPoint, Sweeper};
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::{Q, int};
 use aeropoly::matrix::Matrix;
-use aeropoly::model::parse_model;
+use aeropoly::model::{Model, parse_model};
 use aeropoly::poly::UPoly;
 use aeropoly::workloads;
 use num_bigint::BigInt;
@@ -89,6 +89,71 @@ fn a_zero_double_pivot_still_gives_the_mode() {
     }
 }
 
+/// The plain path a sweep point must equal: the model with the free symbol
+/// `name` bound by [`Model::substitute_free`], analysed in full.
+fn reference_point(model: &Model, name: &str, value: &Q) -> SweepPoint {
+    let m = model.substitute_free(&[(name, value.clone())]).unwrap();
+    let a = analyze(&m, &AnalysisOptions::default());
+    let r = a.roots.as_ref();
+    SweepPoint {
+        values: vec![aeropoly::numeric::q_to_f64(value)],
+        roots: r.map_or(Vec::new(), |r| r.real.iter().map(|c| (c.root.value, c.class)).collect()),
+        complex_pairs: r.map_or(0, |r| r.complex.iter().map(|z| z.multiplicity).sum()),
+        divergence: r.and_then(|r| r.divergence().ok()).map(|c| c.root.value),
+        // Δ ≡ 0 leaves no output numerator, hence no reversal.
+        reversals: (0..m.outputs.len())
+            .map(|i| a.outputs.get(i).and_then(|o| o.reversal.as_ref()).map(|r| r.value))
+            .collect(),
+        exact: true,
+    }
+}
+
+/// A 2-dof model K = K0 + p·K1 − q̄·(A0 + p·A1) with small integer entries,
+/// so that some p make a root double, zero or escaping, or Δ ≡ 0; with a
+/// mass matrix and an output that hold p too.
+fn free_pair_source(e: &[i64]) -> String {
+    let entry = |i: usize| {
+        format!(
+            "\"{} + ({})*p - qbar*({} + ({})*p)\"",
+            e[i],
+            e[4 + i],
+            e[8 + i] + i64::from(i.is_multiple_of(3)),
+            e[12 + i]
+        )
+    };
+    format!(
+        "dofs = [\"a\", \"b\"]\nfree = [\"p\"]\nstiffness = [[{}, {}], [{}, {}]]\n\
+         mass = [[\"1 + p^2\", 0], [0, \"2 + p\"]]\n\
+         [inputs.d]\nrhs = [\"qbar\", \"p*qbar\"]\n\
+         [outputs.y]\ninput = \"d\"\nexpr = \"a + ({})*b + 1\"\n",
+        entry(0),
+        entry(1),
+        entry(2),
+        entry(3),
+        e[16]
+    )
+}
+
+/// The fast path's answer agrees with the reference: the same classes and
+/// counts, roots and reversals to 1e-9.
+fn assert_close(fast: &SweepPoint, exact: &SweepPoint, what: &str) -> Result<(), TestCaseError> {
+    prop_assert_eq!(fast.complex_pairs, exact.complex_pairs, "{}", what);
+    prop_assert_eq!(fast.roots.len(), exact.roots.len(), "{}", what);
+    for ((a, ca), (b, cb)) in fast.roots.iter().zip(&exact.roots) {
+        prop_assert_eq!(ca, cb, "{}", what);
+        prop_assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{}: {} vs {}", what, a, b);
+    }
+    prop_assert_eq!(fast.divergence.is_some(), exact.divergence.is_some(), "{}", what);
+    prop_assert_eq!(fast.reversals.len(), exact.reversals.len(), "{}", what);
+    for (a, b) in fast.reversals.iter().zip(&exact.reversals) {
+        match (a, b) {
+            (Some(a), Some(b)) => prop_assert!((a - b).abs() <= 1e-9 * b.abs().max(1.0), "{}", what),
+            _ => prop_assert_eq!(a, b, "{}", what),
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
@@ -135,16 +200,49 @@ proptest! {
         }
     }
 
+    /// The Sweeper's exact path is the full analysis of `substitute_free` at
+    /// each point (a model with mass, inputs and outputs holding p; p on a
+    /// grid of quarters, which hits degenerate points), and its model there
+    /// is `substitute_free`'s (mass included) and passes `Model::check`. The
+    /// fast path, where it answers, agrees with that reference.
+    #[test]
+    fn sweep_points_are_full_analyses_of_substitute_free(
+        e in prop::collection::vec(-3i64..=3, 17),
+        ps in prop::collection::vec(-12i64..=12, 1..6),
+    ) {
+        let src = free_pair_source(&e);
+        let model = parse_model(&src, &Default::default()).unwrap();
+        let exact_sweeper = Sweeper::new(&model, &["p"], true).unwrap();
+        let sweeper = Sweeper::new(&model, &["p"], false).unwrap();
+        let points: Vec<Vec<Q>> = ps.iter().map(|&p| vec![Q::new(p.into(), 4.into())]).collect();
+        let exact = exact_sweeper.run(&points).unwrap();
+        let mixed = sweeper.run(&points).unwrap();
+        for ((v, ex), mx) in points.iter().zip(&exact).zip(&mixed) {
+            let what = format!("{src}p = {}", v[0]);
+            let reference = reference_point(&model, "p", &v[0]);
+            prop_assert_eq!(ex, &reference, "{}", what);
+            let at = sweeper.model_at(v).unwrap();
+            prop_assert!(at.check().is_ok(), "{}", what);
+            prop_assert_eq!(&at.mass, &model.substitute_free(&[("p", v[0].clone())]).unwrap().mass);
+            if mx.exact {
+                prop_assert_eq!(mx, &reference, "{}", what);
+            } else {
+                assert_close(mx, &reference, &what)?;
+            }
+        }
+    }
+
     /// Cubic and quartic Δ: wherever the fast path answers, it agrees with
     /// the exact path (same roots to 1e-9, same classes, same divergence).
     #[test]
     fn the_sweep_fast_path_agrees_with_exact(n in 3usize..=4, num in 1i64..400) {
         let src = workloads::chain_free_tip_source(n);
         let model = parse_model(&src, &Default::default()).unwrap();
-        let sweeper = Sweeper::new(&model, false);
+        let sweeper = Sweeper::new(&model, &["k"], false).unwrap();
         let k = vec![Q::new(num.into(), 100.into())];
-        let fast = sweeper.point(&k);
-        let exact = sweeper.exact(&k);
+        let fast = sweeper.point(&k).unwrap();
+        let exact = sweeper.exact(&k).unwrap();
+        prop_assert_eq!(&exact, &reference_point(&model, "k", &k[0]));
         prop_assert_eq!(fast.roots.len(), exact.roots.len());
         prop_assert_eq!(fast.complex_pairs, exact.complex_pairs);
         for ((rf, cf), (re, ce)) in fast.roots.iter().zip(&exact.roots) {
@@ -159,9 +257,9 @@ proptest! {
 fn the_sweep_takes_the_fast_path_for_cubics_and_quartics() {
     for n in [3, 4] {
         let model = parse_model(&workloads::chain_free_tip_source(n), &Default::default()).unwrap();
-        let sweeper = Sweeper::new(&model, false);
+        let sweeper = Sweeper::new(&model, &["k"], false).unwrap();
         let points: Vec<Vec<Q>> = (1..=20).map(|i| vec![Q::new((i * 10).into(), 100.into())]).collect();
-        let fast = sweeper.run(&points).iter().filter(|p| !p.exact).count();
+        let fast = sweeper.run(&points).unwrap().iter().filter(|p| !p.exact).count();
         assert!(fast >= 18, "{fast} of 20 on the fast path for n = {n}");
     }
 }

@@ -20,14 +20,15 @@ use std::time::{Duration, Instant};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyTimeoutError, PyValueError};
 use pyo3::prelude::*;
-use serde_json::{Value, json};
+use serde_json::json;
 
-use aeropoly::analysis::sweep::{Sweeper, linspace};
+use aeropoly::analysis::sweep::{self, MAX_SWEEP_POINTS, SweepError, Sweeper};
 use aeropoly::analysis::{Analysis, AnalysisOptions, Normalization, analyze};
 use aeropoly::builtin::EXAMPLES;
 use aeropoly::domain::{Q, format_rational, parse_rational};
 use aeropoly::matrix::{Matrix, determinant};
 use aeropoly::model::{LoadOptions, MAX_DOFS, Model, parse_model};
+use aeropoly::report::sweep::SweepReport;
 use aeropoly::{plot, report};
 
 create_exception!(
@@ -43,15 +44,29 @@ const POLL: Duration = Duration::from_millis(50);
 /// The worker's stack: deep but bounded recursion must not overflow it (as the CLI's).
 const WORKER_STACK: usize = 64 << 20;
 
-/// The most sweep points one call may ask for (as the CLI).
-const MAX_POINTS: usize = 2_000_000;
-
 /// `origin:line:column: entry: message`, as the CLI prints it.
 fn describe(origin: &str, e: &aeropoly::model::ModelError) -> String {
     match e.location {
         Some(l) => format!("{origin}:{}:{}: {}: {}", l.line, l.column, e.entry, e.kind),
         None => format!("{origin}: {}: {}", e.entry, e.kind),
     }
+}
+
+/// A sweep error as a `ValueError`, naming the Python arguments that fix it.
+fn sweep_error(e: &SweepError) -> PyErr {
+    PyValueError::new_err(match e {
+        SweepError::Unbound(names) => format!(
+            "free symbols {} are not swept: bind them with set={{NAME: VALUE}}",
+            names.join(", ")
+        ),
+        SweepError::NoFreeSymbol => format!("{e} with param=NAME"),
+        SweepError::Ambiguous(names) => format!(
+            "the model has free symbols {}: choose one with param=NAME and bind the others with set={{NAME: VALUE}}",
+            names.join(", ")
+        ),
+        SweepError::Points(n) => format!("steps must be between 1 and {MAX_SWEEP_POINTS} (got {n})"),
+        other => other.to_string(),
+    })
 }
 
 fn model_error(py: Python<'_>, origin: &str, e: &aeropoly::model::ModelError) -> PyErr {
@@ -246,15 +261,12 @@ impl NativeModel {
         Ok(NativeAnalysis {
             model: Arc::clone(&self.model),
             analysis: Arc::new(analysis),
-            source: Arc::clone(&self.source),
-            origin: self.origin.clone(),
-            bindings: self.bindings.clone(),
-            derived: self.derived,
         })
     }
 
     /// Sweeps free symbol `param` over `steps` values from `lo` to `hi`
-    /// (exact rationals as text); JSON columns.
+    /// (exact rationals as text): the JSON of `aeropoly sweep --format json`
+    /// (`aeropoly::report::sweep::SweepReport`).
     #[pyo3(signature = (param, lo, hi, steps, exact=false, timeout=None))]
     #[allow(clippy::too_many_arguments)]
     fn sweep(
@@ -268,75 +280,24 @@ impl NativeModel {
         timeout: Option<f64>,
     ) -> PyResult<String> {
         let (from, to) = (parse_exact("lo", lo)?, parse_exact("hi", hi)?);
-        if steps == 0 || steps > MAX_POINTS {
-            return Err(PyValueError::new_err(format!(
-                "steps must be between 1 and {MAX_POINTS} (got {steps})"
-            )));
-        }
-        let free = self.model.free_symbols();
-        if !free.contains(&param) {
-            return Err(PyValueError::new_err(format!(
-                "`{param}` is not a free symbol of the model (free: {})",
-                if free.is_empty() {
-                    "none".into()
-                } else {
-                    free.join(", ")
-                }
-            )));
-        }
-        let others: Vec<&str> = free.iter().filter(|f| **f != param).map(String::as_str).collect();
-        if !others.is_empty() {
-            return Err(PyValueError::new_err(format!(
-                "free symbols {} are not swept: bind them with set={{NAME: VALUE}}",
-                others.join(", ")
-            )));
-        }
+        let points = sweep::line(&from, &to, steps).map_err(|e| sweep_error(&e))?;
         let model = Arc::clone(&self.model);
-        let columns = interruptible(py, timeout, move || {
-            let sweeper = Sweeper::new(&model, exact);
-            let points: Vec<Vec<Q>> = linspace(&from, &to, steps).into_iter().map(|v| vec![v]).collect();
-            let results = sweeper.run(&points);
-            let num = |x: Option<f64>| {
-                x.and_then(serde_json::Number::from_f64)
-                    .map_or(Value::Null, Value::Number)
-            };
-            let mut cols = serde_json::Map::new();
-            cols.insert(param.clone(), results.iter().map(|p| num(Some(p.values[0]))).collect());
-            cols.insert("divergence".into(), results.iter().map(|p| num(p.divergence)).collect());
-            cols.insert(
-                "real_roots".into(),
-                results
-                    .iter()
-                    .map(|p| p.roots.iter().map(|(r, _)| num(Some(*r))).collect::<Value>())
-                    .collect(),
+        let report = interruptible(py, timeout, move || {
+            let started = Instant::now();
+            let sweeper = Sweeper::new(&model, &[&param], exact)?;
+            let results = sweeper.run(&points)?;
+            let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
+            let report = SweepReport::new(
+                &param,
+                (&from, &to),
+                &results,
+                sweeper.output_names(),
+                false,
+                elapsed_ms,
             );
-            cols.insert(
-                "classes".into(),
-                results
-                    .iter()
-                    .map(|p| p.roots.iter().map(|(_, c)| json!(c.name())).collect::<Value>())
-                    .collect(),
-            );
-            cols.insert(
-                "complex_pairs".into(),
-                results.iter().map(|p| json!(p.complex_pairs)).collect(),
-            );
-            for (k, name) in sweeper.output_names().iter().enumerate() {
-                cols.insert(
-                    format!("reversal_{name}"),
-                    results.iter().map(|p| num(p.reversals[k])).collect(),
-                );
-            }
-            cols.insert(
-                "path".into(),
-                results
-                    .iter()
-                    .map(|p| json!(if p.exact { "exact" } else { "fast" }))
-                    .collect(),
-            );
-            Value::Object(cols).to_string()
+            Ok::<_, SweepError>(report::json::pretty(&report))
         })?;
-        Ok(columns)
+        report.map_err(|e| sweep_error(&e))
     }
 
     /// The model in coordinates u with θ = T·u (`aeropoly::testing::transform`);
@@ -386,10 +347,6 @@ fn num_is_zero(q: &Q) -> bool {
 struct NativeAnalysis {
     model: Arc<Model>,
     analysis: Arc<Analysis>,
-    source: Arc<str>,
-    origin: String,
-    bindings: Vec<(String, Q)>,
-    derived: bool,
 }
 
 #[pymethods]
@@ -433,17 +390,7 @@ impl NativeAnalysis {
         steps: usize,
     ) -> PyResult<String> {
         let (model, analysis) = (Arc::clone(&self.model), Arc::clone(&self.analysis));
-        let source = Arc::clone(&self.source);
-        let options = LoadOptions {
-            overrides: self.bindings.clone(),
-            ..Default::default()
-        };
         let what = what.to_string();
-        if what == "locus" && self.derived {
-            return Err(PyValueError::new_err(
-                "a locus re-reads the model text, which a transformed model no longer has",
-            ));
-        }
         if !matches!(what.as_str(), "det" | "effectiveness" | "locus") {
             return Err(PyValueError::new_err(format!(
                 "what must be \"det\", \"effectiveness\" or \"locus\", not {what:?}"
@@ -452,19 +399,11 @@ impl NativeAnalysis {
         let chart = interruptible(py, None, move || match what.as_str() {
             "det" => plot::determinant_chart(&model, &analysis, range),
             "effectiveness" => plot::effectiveness_chart(&model, &analysis, range),
-            _ => plot::locus_chart(
-                &source,
-                &options,
-                param.as_deref(),
-                param_range,
-                range,
-                steps,
-                &mut |_, _| {},
-            ),
+            _ => plot::locus_chart(&model, param.as_deref(), param_range, range, steps, &|_, _| {}),
         })?;
         match chart {
             Ok(c) => Ok(c.to_svg()),
-            Err(plot::PlotError::Model(e)) => Err(model_error(py, &self.origin, &e)),
+            Err(plot::PlotError::Sweep(e)) => Err(sweep_error(&e)),
             Err(e) => Err(PyValueError::new_err(e.to_string())),
         }
     }

@@ -9,26 +9,29 @@
 //!
 //! The files, lowest first: `param_poly` (polynomials with symbolic
 //! coefficients), `warning` (the typed warnings), one algorithm each
-//! (`stability`, `constraints`, `modes`, `fast`, `closed_form` (its
-//! rendering is `report::format`'s), `merged`, `equivalence`), `types` (the
-//! result types), the passes over a result (`check`, `params`,
-//! `diagnostics`, `pi` (Δ with π kept for display)), `pipeline` ([`analyze`]) and `sweep` on top. This file only
-//! declares them and names the public items.
+//! (`stability`, `constraints`, `modes`, `pencil_roots` (the certified
+//! pencil-eigenvalue root path), `closed_form` (its rendering is
+//! `report::format`'s), `merged`, `equivalence`), `types` (the result
+//! types), the passes over a result (`expected` (the `[expected]` check),
+//! `symbolic` (closed forms and critical values of free symbols),
+//! `diagnostics`, `pi` (Δ with π kept for display)), `pipeline`
+//! ([`analyze`]) and `sweep` (the [`Sweeper`](sweep::Sweeper)) on top. This
+//! file only declares them and names the public items.
 
-mod check;
 mod closed_form;
 mod constraints;
 mod diagnostics;
 mod equivalence;
-mod fast;
+mod expected;
 mod merged;
 mod modes;
 mod param_poly;
-mod params;
+mod pencil_roots;
 mod pi;
 mod pipeline;
 mod stability;
 pub mod sweep;
+mod symbolic;
 mod types;
 mod warning;
 

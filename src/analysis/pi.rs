@@ -4,7 +4,7 @@
 
 use super::closed_form::ClosedForm;
 use super::param_poly::{ParamPoly, output_numerator};
-use super::params::bounded_closed_form;
+use super::symbolic::bounded_closed_form;
 
 /// The kept Δ gets its closed form only up to this degree in the variable and
 /// this many terms: factoring with π kept grows fast (a dense 5 × 5 K takes

@@ -7,15 +7,15 @@ use std::time::Instant;
 
 use num_traits::Signed;
 
-use super::check::check_expected;
 use super::constraints::eliminate_constraints;
 use super::diagnostics;
-use super::fast;
+use super::expected::check_expected;
 use super::modes;
 use super::param_poly::{ParamPoly, constant_matrix, output_numerator, to_param, to_rational};
-use super::params::symbolic_analysis;
+use super::pencil_roots;
 use super::pi::pi_characteristic;
 use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_threshold, stability_indices};
+use super::symbolic::symbolic_analysis;
 use super::types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, CrossoverAnalysis, Interval, NoDivergence,
     OutputAnalysis, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
@@ -255,7 +255,7 @@ pub fn certified_roots(
     parts: Option<&(Matrix<Q>, Matrix<Q>)>,
     n: usize,
 ) -> (Vec<RealRoot>, Vec<ComplexRoot>) {
-    let raw = fast::pencil_roots(delta, parts, n).unwrap_or_else(|| real_roots(delta));
+    let raw = pencil_roots::pencil_roots(delta, parts, n).unwrap_or_else(|| real_roots(delta));
     let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {
         Vec::new()
     } else {
@@ -306,7 +306,7 @@ fn characteristic_roots(
     let raw = if reduced.is_some() {
         real_roots(delta)
     } else {
-        fast::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta))
+        pencil_roots::pencil_roots(delta, parts.as_ref(), model.size()).unwrap_or_else(|| real_roots(delta))
     };
     // The exact count says when every root is real: no float search then.
     let complex = if raw.iter().map(|r| r.multiplicity).sum::<usize>() == delta.degree().unwrap_or(0) {

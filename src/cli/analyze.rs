@@ -102,7 +102,7 @@ fn report_of(args: AnalyzeArgs) -> Result<String, InputError> {
         angle_of: args.angle_of.clone(),
         ..Default::default()
     };
-    let spinner = super::plot::progress_spinner(args.quiet, &format!("analysing a {0} × {0} model", model.size()));
+    let spinner = super::progress::progress_spinner(args.quiet, &format!("analysing a {0} × {0} model", model.size()));
     let mut analysis = analyze(&model, &analysis_options);
     spinner.finish_and_clear();
     analysis.timings.parse = parse_ms;

@@ -16,6 +16,7 @@ pub mod guard;
 pub mod matchpoint;
 pub mod model_args;
 pub mod plot;
+pub mod progress;
 pub mod sweep;
 
 use std::path::Path;

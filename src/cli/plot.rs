@@ -1,16 +1,15 @@
 //! `aeropoly plot`: draw Δ(q̄), the effectiveness of the outputs, or the root
 //! locus against a parameter, as SVG.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use clap::ValueEnum;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use super::{InputError, describe, parse_binding, read_source};
+use super::progress::progress_bar;
+use super::sweep::sweep_error;
+use super::{InputError, load_source, parse_binding};
 use aeropoly::analysis::{AnalysisOptions, analyze};
 use aeropoly::domain::Q;
-use aeropoly::model::parse_model;
 use aeropoly::plot::{PlotError, default_range, determinant_chart, effectiveness_chart, locus_chart, relevant_roots};
 
 /// Arguments of `plot`.
@@ -82,35 +81,9 @@ pub fn parse_range(s: &str) -> Result<(f64, f64), String> {
     Ok((lo, hi))
 }
 
-/// A progress bar on stderr when it is a terminal and `--quiet` is not given.
-pub fn progress_bar(len: u64, quiet: bool, what: &str) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::with_draw_target(Some(len), ProgressDrawTarget::hidden());
-    }
-    let bar = ProgressBar::new(len);
-    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta})") {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(what.to_string());
-    bar
-}
-
-/// A spinner on stderr for one long step, under the same rule as [`progress_bar`].
-pub fn progress_spinner(quiet: bool, what: &str) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let s = ProgressBar::new_spinner();
-    s.set_message(what.to_string());
-    s.enable_steady_tick(std::time::Duration::from_millis(120));
-    s
-}
-
 fn plot_error(e: PlotError) -> InputError {
     match e {
-        PlotError::Sample { name, value, error } => {
-            InputError(format!("at {name} = {value}: {}", describe("model", &error)))
-        }
+        PlotError::Sweep(e) => sweep_error(e),
         other => InputError(other.to_string()),
     }
 }
@@ -122,31 +95,24 @@ pub fn run(args: PlotArgs) -> Result<String, InputError> {
 }
 
 fn draw(args: PlotArgs) -> Result<String, InputError> {
-    let (origin, source) = read_source(args.file.as_deref(), args.example.as_deref())?;
     let options = args.limits.load_options(args.set.clone());
+    let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
     let steps = usize::try_from(args.steps).unwrap_or(usize::MAX);
     let chart = match args.what {
         What::Locus => {
             let bar = progress_bar(args.steps + 1, args.quiet, "root locus");
             let chart = locus_chart(
-                &source,
-                &options,
+                &model,
                 args.param.as_deref(),
                 args.param_range,
                 args.range.unwrap_or((0.0, 8.0)),
                 steps,
-                &mut |done, _| bar.set_position(done as u64),
+                &|_, _| bar.inc(1),
             );
             bar.finish_and_clear();
-            chart.map_err(|e| match e {
-                PlotError::Sample {
-                    ref value, ref error, ..
-                } if value == "(as given)" => InputError(describe(&origin, error)),
-                other => plot_error(other),
-            })?
+            chart.map_err(plot_error)?
         }
         what => {
-            let model = parse_model(&source, &options).map_err(|e| InputError(describe(&origin, &e)))?;
             let a = analyze(&model, &AnalysisOptions::default());
             let determinant = matches!(what, What::Det);
             let range = args

@@ -1,7 +1,7 @@
 //! `aeropoly sweep` and `aeropoly map`: the roots, divergence and reversal
 //! of a model over a range of one free parameter, or the divergence over a
 //! grid of two, computed in parallel (the sweep's report is
-//! `aeropoly::report::physics::sweep`).
+//! `aeropoly::report::sweep`).
 
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -9,11 +9,10 @@ use std::time::Instant;
 
 use clap::ValueEnum;
 
-use super::{InputError, load_source, parse_binding};
-use aeropoly::analysis::sweep::{Sweeper, linspace};
+use super::{InputError, describe, load_source, parse_binding};
+use aeropoly::analysis::sweep::{SweepError, Sweeper, grid, line};
 use aeropoly::domain::{Q, parse_rational};
-use aeropoly::model::Model;
-use aeropoly::report::physics::sweep::SweepReport;
+use aeropoly::report::sweep::SweepReport;
 
 /// Parses `NAME=FROM..TO` with exact decimal or fraction ends.
 pub fn parse_range(s: &str) -> Result<(String, Q, Q), String> {
@@ -29,9 +28,6 @@ pub fn parse_range(s: &str) -> Result<(String, Q, Q), String> {
     let to = parse_rational(to).map_err(|e| e.to_string())?;
     Ok((name.to_string(), from, to))
 }
-
-/// The most points one run may ask for.
-const MAX_POINTS: usize = 2_000_000;
 
 /// Sweep output formats.
 #[derive(Clone, Copy, ValueEnum)]
@@ -108,52 +104,25 @@ pub struct MapArgs {
     pub limits: super::guard::Limits,
 }
 
-/// Loads the model and checks that exactly `names` are left free; returns
-/// the position of each name among the model's free symbols.
-fn load(
-    file: Option<&std::path::Path>,
-    example: Option<&str>,
-    set: &[(String, Q)],
-    names: &[&str],
-    limits: &super::guard::Limits,
-) -> Result<(Model, Vec<usize>), InputError> {
-    let options = limits.load_options(set.to_vec());
-    let model = load_source(file, example, &options)?;
-    let free = model.free_symbols();
-    let mut pos = Vec::new();
-    for n in names {
-        match free.iter().position(|f| f == n) {
-            Some(i) => pos.push(i),
-            None => {
-                return Err(InputError(format!(
-                    "`{n}` is not a free symbol of the model (free: {}); declare it in `free = [...]`",
-                    if free.is_empty() {
-                        "none".to_string()
-                    } else {
-                        free.join(", ")
-                    }
-                )));
-            }
-        }
-    }
-    let others: Vec<&String> = free.iter().filter(|f| !names.contains(&f.as_str())).collect();
-    if !others.is_empty() {
-        let list: Vec<&str> = others.iter().map(|s| s.as_str()).collect();
-        return Err(InputError(format!(
+/// The message of a sweep error, naming the flags that fix it.
+pub fn sweep_error(e: SweepError) -> InputError {
+    InputError(match e {
+        SweepError::NotFree { .. } => format!("{e}; declare it in `free = [...]`"),
+        SweepError::Unbound(names) => format!(
             "free symbols {} are not swept: bind them with --set NAME=VALUE",
-            list.join(", ")
-        )));
-    }
-    Ok((model, pos))
-}
-
-fn check_count(n: usize) -> Result<(), InputError> {
-    if n == 0 || n > MAX_POINTS {
-        return Err(InputError(format!(
-            "the number of points must be between 1 and {MAX_POINTS} (got {n})"
-        )));
-    }
-    Ok(())
+            names.join(", ")
+        ),
+        SweepError::Repeated(name) => format!("--x and --y name the same parameter `{name}`"),
+        SweepError::NoFreeSymbol => format!("{e} with --param NAME"),
+        SweepError::Ambiguous(names) => format!(
+            "the model has free symbols {}: choose one with --param NAME and bind the others with --set",
+            names.join(", ")
+        ),
+        SweepError::Sample { name, value, error } => {
+            format!("at {name} = {value}: {}", describe("model", &error))
+        }
+        other => other.to_string(),
+    })
 }
 
 fn opt(x: Option<f64>) -> String {
@@ -169,17 +138,11 @@ pub fn run(args: SweepArgs) -> Result<String, InputError> {
 fn sweep(args: SweepArgs) -> Result<String, InputError> {
     let started = Instant::now();
     let (name, from, to) = &args.param;
-    check_count(args.steps)?;
-    let (model, _) = load(
-        args.file.as_deref(),
-        args.example.as_deref(),
-        &args.set,
-        &[name],
-        &args.limits,
-    )?;
-    let sweeper = Sweeper::new(&model, args.exact);
-    let points: Vec<Vec<Q>> = linspace(from, to, args.steps).into_iter().map(|v| vec![v]).collect();
-    let results = sweeper.run(&points);
+    let points = line(from, to, args.steps).map_err(sweep_error)?;
+    let options = args.limits.load_options(args.set.clone());
+    let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
+    let sweeper = Sweeper::new(&model, &[name], args.exact).map_err(sweep_error)?;
+    let results = sweeper.run(&points).map_err(sweep_error)?;
     let elapsed_ms = started.elapsed().as_secs_f64() * 1e3;
     let angle = args.angle_of.as_deref() == Some(name.as_str());
     let report = SweepReport::new(name, (from, to), &results, sweeper.output_names(), angle, elapsed_ms);
@@ -200,36 +163,21 @@ fn map(args: MapArgs) -> Result<String, InputError> {
     let (xn, x0, x1) = &args.x;
     let (yn, y0, y1) = &args.y;
     if xn == yn {
-        return Err(InputError(format!("--x and --y name the same parameter `{xn}`")));
+        return Err(sweep_error(SweepError::Repeated(xn.clone())));
     }
     let ny = args.steps_y.unwrap_or(args.steps);
-    check_count(args.steps.saturating_mul(ny))?;
-    let (model, pos) = load(
-        args.file.as_deref(),
-        args.example.as_deref(),
-        &args.set,
-        &[xn, yn],
-        &args.limits,
-    )?;
-    let sweeper = Sweeper::new(&model, args.exact);
-    let (xs, ys) = (linspace(x0, x1, args.steps), linspace(y0, y1, ny));
-    let mut points = Vec::with_capacity(xs.len() * ys.len());
-    for y in &ys {
-        for x in &xs {
-            let mut v = vec![Q::default(); 2];
-            v[pos[0]] = x.clone();
-            v[pos[1]] = y.clone();
-            points.push(v);
-        }
-    }
-    let results = sweeper.run(&points);
+    let points = grid((x0, x1, args.steps), (y0, y1, ny)).map_err(sweep_error)?;
+    let options = args.limits.load_options(args.set.clone());
+    let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
+    let sweeper = Sweeper::new(&model, &[xn, yn], args.exact).map_err(sweep_error)?;
+    let results = sweeper.run(&points).map_err(sweep_error)?;
     let mut o = format!("{xn},{yn},divergence,path\n");
     for p in &results {
         let _ = writeln!(
             o,
             "{},{},{},{}",
-            p.values[pos[0]],
-            p.values[pos[1]],
+            p.values[0],
+            p.values[1],
             opt(p.divergence),
             if p.exact { "exact" } else { "fast" }
         );

@@ -434,9 +434,22 @@ impl Model {
         Ok(())
     }
 
-    /// A code-built model with free symbols replaced by exact values (the
-    /// remaining symbols keep their order).
-    pub(crate) fn substitute_free(&self, values: &[(&str, Q)]) -> Result<Model, ModelError> {
+    /// The model with some free symbols replaced by exact values in every
+    /// polynomial it holds (K, K_S and K_A, the mass matrix, the inputs and
+    /// the outputs); the remaining symbols keep their order and the bound
+    /// values join [`Model::parameters`]. Printed reference results and the
+    /// π display form are kept as they are. A name that is not a free symbol
+    /// is an error ([`Model::with_parameters`] re-binds bound parameters too).
+    ///
+    /// ```
+    /// use aeropoly::{domain::int, model::parse_model};
+    /// let src = "dofs = [\"a\"]\nfree = [\"k\"]\nstiffness = [[\"k - qbar\"]]";
+    /// let m = parse_model(src, &Default::default()).unwrap();
+    /// let m2 = m.substitute_free(&[("k", int(2))]).unwrap();
+    /// assert_eq!(m2.stiffness.get(0, 0).to_text(&m2.symbols), "-qbar + 2");
+    /// assert!(m2.free_symbols().is_empty());
+    /// ```
+    pub fn substitute_free(&self, values: &[(&str, Q)]) -> Result<Model, ModelError> {
         let free = self.free_symbols();
         let mut value_of: Vec<Option<Q>> = vec![None; self.symbols.names().len()];
         for (name, value) in values {

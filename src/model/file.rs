@@ -125,6 +125,12 @@ impl Model {
         })));
         Ok(model)
     }
+
+    /// Whether the model was read from text, so that
+    /// [`Model::with_parameters`] can re-bind its bound parameters.
+    pub(crate) fn has_document(&self) -> bool {
+        self.origin.0.is_some()
+    }
 }
 
 /// The parser's message, naming the key when it is a duplicate (the parser

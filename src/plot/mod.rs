@@ -11,9 +11,10 @@ pub mod svg;
 
 use thiserror::Error;
 
-use crate::analysis::{Analysis, AnalysisOptions, CertifiedRoot, ParamPoly, RootClass, analyze};
+use crate::analysis::sweep::{SweepError, Sweeper};
+use crate::analysis::{Analysis, CertifiedRoot, ParamPoly, RootClass};
 use crate::domain::Q;
-use crate::model::{LoadOptions, Model, ModelError, parse_model};
+use crate::model::Model;
 use crate::numeric::{f64_to_q, q_to_f64};
 use svg::{Band, Chart, Markers, Series, Shape, Stroke, VLine, robust_range};
 
@@ -29,9 +30,9 @@ pub enum PlotError {
     /// No output to plot.
     #[error("the model has no outputs with a non-zero rigid value: add [outputs.NAME] to plot effectiveness")]
     NoOutputs,
-    /// The locus needs one parameter.
-    #[error("{0}")]
-    Parameter(String),
+    /// The locus's parameter cannot be swept (or a sample does not load).
+    #[error(transparent)]
+    Sweep(#[from] SweepError),
     /// A bad range.
     #[error(
         "the range {0:?}..{1:?} cannot be drawn: give LO..HI with LO < HI, |LO|, |HI| ≤ 1e15 and HI − LO ≥ 1e-12·max(|LO|, |HI|, 1e-88)"
@@ -40,19 +41,6 @@ pub enum PlotError {
     /// Too many or too few locus steps.
     #[error("--steps {0} is out of range: give 1 to {MAX_LOCUS_STEPS}")]
     Steps(usize),
-    /// The model text itself does not load.
-    #[error("{0}")]
-    Model(Box<ModelError>),
-    /// A sample of the locus failed to load.
-    #[error("at {name} = {value}: {error}")]
-    Sample {
-        /// The parameter.
-        name: String,
-        /// Its value.
-        value: String,
-        /// The error.
-        error: Box<ModelError>,
-    },
 }
 
 /// Number of sample points along q̄ for the curves.
@@ -368,89 +356,50 @@ pub fn effectiveness_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Re
 }
 
 /// The root locus: real roots of Δ in `q_range` against the parameter `name`
-/// swept over `p_range` in `steps` steps, each root coloured by its class.
-/// Each sample is the model with `name` bound exactly ([`Model::with_parameters`],
-/// as `--set name=value` does), so classes come from the full analysis.
-/// `progress(done, total)` is called after each sample.
+/// (the only free symbol when `None`) swept over `p_range` in `steps` steps,
+/// each root coloured by its class. The samples come from a
+/// [`Sweeper::parameter`] on its exact path: each is the full analysis of the
+/// model with `name` bound exactly (as `--set name=value` binds it), so
+/// classes are certified. `progress(done, total)` is called after each sample.
 pub fn locus_chart(
-    source: &str,
-    options: &LoadOptions,
+    base: &Model,
     name: Option<&str>,
     p_range: (f64, f64),
     q_range: (f64, f64),
     steps: usize,
-    progress: &mut dyn FnMut(usize, usize),
+    progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Chart, PlotError> {
     check_range(p_range)?;
     check_range(q_range)?;
     if steps == 0 || steps > MAX_LOCUS_STEPS {
         return Err(PlotError::Steps(steps));
     }
-    let base = parse_model(source, options).map_err(|e| PlotError::Model(Box::new(e)))?;
-    let name = match name {
-        Some(n) => n.to_string(),
-        None => match base.free_symbols() {
-            [one] => one.clone(),
-            [] => {
-                return Err(PlotError::Parameter(
-                    "the model has no free symbol: name a parameter to sweep with --param NAME".into(),
-                ));
-            }
-            many => {
-                return Err(PlotError::Parameter(format!(
-                    "the model has free symbols {}: choose one with --param NAME and bind the others with --set",
-                    many.join(", ")
-                )));
-            }
-        },
-    };
-    let known = base.free_symbols().contains(&name) || base.parameters.iter().any(|(p, _)| *p == name);
-    if !known {
-        return Err(PlotError::Parameter(format!(
-            "`{name}` is neither a free symbol nor a parameter of the model"
-        )));
-    }
-    let others: Vec<&String> = base.free_symbols().iter().filter(|s| **s != name).collect();
-    if !others.is_empty() {
-        return Err(PlotError::Parameter(format!(
-            "bind the other free symbols with --set: {}",
-            others.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
-        )));
-    }
+    let sweeper = Sweeper::parameter(base, name, true)?;
+    let name = &sweeper.names()[0];
     let steps = steps.max(2);
-    // Only the roots and the divergence are drawn: no closed forms per sample.
-    let analysis_options = AnalysisOptions {
-        all_modes_up_to: 0,
-        symbolic: false,
-        ..Default::default()
-    };
+    let xs: Vec<f64> = (0..=steps)
+        .map(|i| p_range.0 + (p_range.1 - p_range.0) * i as f64 / steps as f64)
+        .collect();
+    // An exact short decimal near each grid value (the model stays exact).
+    let values: Vec<Vec<Q>> = xs
+        .iter()
+        .map(|x| vec![f64_to_q((x * 1e6).round() / 1e6).unwrap_or_default()])
+        .collect();
+    let points = sweeper.run_with_progress(&values, progress)?;
     let mut roots = Vec::new();
     let mut divergence = Vec::new();
-    for i in 0..=steps {
-        let x = p_range.0 + (p_range.1 - p_range.0) * i as f64 / steps as f64;
-        // An exact short decimal near the grid value (the model stays exact).
-        let value: Q = f64_to_q((x * 1e6).round() / 1e6).unwrap_or_default();
-        let m = base
-            .with_parameters(&[(&name, value.clone())])
-            .map_err(|e| PlotError::Sample {
-                name: name.clone(),
-                value: crate::domain::format_rational(&value),
-                error: Box::new(e),
-            })?;
-        let a = analyze(&m, &analysis_options);
-        if let Some(r) = &a.roots {
-            for c in &r.real {
-                if c.root.value >= q_range.0 && c.root.value <= q_range.1 {
-                    roots.push((x, c.root.value, c.class));
-                    if r.divergence().is_ok_and(|d| std::ptr::eq(d, c)) {
-                        divergence.push((x, c.root.value));
-                    }
+    for (&x, p) in xs.iter().zip(&points) {
+        let d = p.divergence_index();
+        for (i, &(r, class)) in p.roots.iter().enumerate() {
+            if r >= q_range.0 && r <= q_range.1 {
+                roots.push((x, r, class));
+                if d == Some(i) {
+                    divergence.push((x, r));
                 }
             }
         }
-        progress(i + 1, steps + 1);
     }
-    let v = var_symbol(&base);
+    let v = var_symbol(base);
     let mut chart = Chart {
         title: format!("Root locus: {}", base.title),
         subtitle: format!("real roots of Δ({v}) as {name} varies; colour = stability class"),
@@ -492,7 +441,9 @@ fn split_gaps(points: &[(f64, f64)], step: f64) -> Vec<Vec<(f64, f64)>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::analysis::{AnalysisOptions, analyze};
     use crate::builtin::example;
+    use crate::model::parse_model;
 
     fn load(name: &str) -> (Model, Analysis) {
         let m = parse_model(example(name).unwrap().source, &Default::default()).unwrap();
@@ -540,19 +491,13 @@ mod tests {
 
     #[test]
     fn locus_of_twist_feedback() {
-        let src = example("twist_feedback").unwrap().source;
-        let mut calls = 0;
-        let c = locus_chart(
-            src,
-            &Default::default(),
-            None,
-            (-3.0, 1.0),
-            (0.0, 8.0),
-            40,
-            &mut |_, _| calls += 1,
-        )
+        let (m, _) = load("twist_feedback");
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let c = locus_chart(&m, None, (-3.0, 1.0), (0.0, 8.0), 40, &|_, _| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        })
         .unwrap();
-        assert_eq!(calls, 41);
+        assert_eq!(calls.into_inner(), 41);
         // At k = 0 the roots are 1 (entry) and 6 (transition).
         let entry = c.markers.iter().find(|m| m.label.starts_with("entry")).unwrap();
         assert!(entry.points.iter().any(|&(k, q)| k == 0.0 && (q - 1.0).abs() < 1e-9));

@@ -13,6 +13,7 @@ pub mod markdown;
 pub mod physics;
 pub mod root;
 pub mod schema;
+pub mod sweep;
 pub mod symbolic;
 pub mod text;
 pub mod types;

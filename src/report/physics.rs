@@ -12,7 +12,6 @@ pub mod flap;
 pub mod flap_design;
 pub mod frequencies;
 pub mod matchpoint;
-pub mod sweep;
 
 use std::fmt::Write;
 

@@ -9,8 +9,9 @@ use serde_json::Value;
 use super::physics::{
     assumed_modes::AssumedModesReport, atmosphere::AtmosphereReport, continuous::ContinuousReport,
     equilibria::EquilibriaReport, flap::FlapReport, flap_design::FlapDesignReport, frequencies::FrequenciesReport,
-    matchpoint::MatchpointReport, sweep::SweepReport,
+    matchpoint::MatchpointReport,
 };
+use super::sweep::SweepReport;
 use super::types::AnalysisReport;
 
 /// The subcommands with a typed JSON report, in the order `aeropoly schema --report` lists them.

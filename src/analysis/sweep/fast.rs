@@ -1,53 +1,31 @@
-//! Parameter sweeps and two-parameter maps: the real roots of Δ(q̄) with
-//! their stability classes, the divergence q̄ and each output's reversal, at
-//! many values of the free symbols, in parallel (`rayon`).
-//!
-//! Δ and the output numerators are computed once, symbolically. At each
-//! point a **fast path** evaluates their coefficients in `f64` and, when
-//! the degree in q̄ is at most 2, solves by the cancellation-free quadratic
-//! formula (Press et al., *Numerical Recipes*, §5.6). For a model linear in
-//! q̄ the stability index is, by its definition (module `stability`), the
-//! number of roots of Δ between 0 and q̄, so the classes follow from the
-//! roots alone; other models go to the exact path. The f64 eigenvalue
-//! counts of K below only screen out points that are not clear-cut: the
-//! index of K(s)
-//! just below and just above each root is counted in `f64` twice: in the
-//! limit (K(r) has one zero eigenvalue, of the sign of Δ(q̄)/Π(others)
-//! beside r) and at r ∓ (0.4 and 1)·2⁻²⁰·max(1, |r|), around where the exact
-//! path counts it
+//! The sweep's **fast path**: Δ and the output numerators, computed once
+//! symbolically, have their coefficients evaluated in `f64` at each point;
+//! when the degree in q̄ is at most 2 the roots come from the
+//! cancellation-free quadratic formula (Press et al., *Numerical Recipes*,
+//! §5.6), at degree 3 or 4 from the `roots` crate, polished by Newton steps
+//! and confirmed by an independent count (sign changes of Δ across its
+//! critical points) and a sign change beyond rounding on a small bracket
+//! around each root. For a model linear in q̄ the stability index is, by its
+//! definition (module `stability`), the number of roots of Δ between 0 and
+//! q̄, so the classes follow from the roots alone; other models go to the
+//! exact path. The f64 eigenvalue counts of K below only screen out points
+//! that are not clear-cut: the index of K(s) just below and just above each
+//! root is counted in `f64` twice: in the limit (K(r) has one zero
+//! eigenvalue, of the sign of Δ(q̄)/Π(others) beside r) and at
+//! r ∓ (0.4 and 1)·2⁻²⁰·max(1, |r|), around where the exact path counts it
 //! (negative real eigenvalues of K(s): closed form for n ≤ 2, Schur via
-//! `nalgebra` beyond); the two must agree. Whenever the answer is
-//! not clear-cut — a leading coefficient or discriminant near zero (roots
-//! close together or escaping), a root near q̄ = 0, an eigenvalue near zero
-//! or near the real/complex boundary, a parity mismatch, degree > 2 — the
-//! point falls back to the **exact path**: the values are substituted
-//! exactly and [`analyze`] gives certified roots and classes.
+//! `nalgebra` beyond); the two must agree. Whenever the answer is not
+//! clear-cut — a leading coefficient or discriminant near zero (roots close
+//! together or escaping), a root near q̄ = 0, an eigenvalue near zero or
+//! near the real/complex boundary, a parity mismatch, degree > 4 — this
+//! path answers `None` and the point goes to the exact path (module
+//! `sweep`). Its roots are `f64` candidates without brackets, marked
+//! `path = fast`.
 
-use rayon::prelude::*;
-
-use super::pipeline::analyze;
-use super::types::{AnalysisOptions, RootClass};
-use crate::domain::Q;
+use crate::analysis::{Analysis, RootClass};
 use crate::model::Model;
 use crate::numeric::q_to_f64;
-use crate::poly::{MPoly, Symbols};
-
-/// The result at one point.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SweepPoint {
-    /// The values of the free symbols, in model order.
-    pub values: Vec<f64>,
-    /// Real roots of Δ, ascending, with their classes.
-    pub roots: Vec<(f64, RootClass)>,
-    /// Number of complex-conjugate root pairs.
-    pub complex_pairs: usize,
-    /// The divergence q̄ (lowest entry at q̄ ≥ 0), if any.
-    pub divergence: Option<f64>,
-    /// Per output, the reversal (lowest positive root of its numerator).
-    pub reversals: Vec<Option<f64>>,
-    /// Whether the exact path was used.
-    pub exact: bool,
-}
+use crate::poly::MPoly;
 
 /// A polynomial compiled for fast `f64` evaluation.
 #[derive(Clone, Debug)]
@@ -79,20 +57,28 @@ impl FPoly {
     }
 }
 
-/// A model prepared for sweeping: every free symbol must be given a value
-/// at each point.
-pub struct Sweeper<'m> {
-    model: &'m Model,
+/// Δ, the output numerators and K compiled for `f64` evaluation at values of
+/// the free symbols.
+pub(super) struct FastPath {
     delta: Vec<FPoly>,
     /// Δ(0) is identically zero: always take the exact path.
     delta_zero_root: bool,
     /// Every entry of K has degree ≤ 1 in q̄ and no constraint is declared:
-    /// the index is a root count (see [`super::IndexMethod::RootCount`]).
+    /// the index is a root count (see [`crate::analysis::IndexMethod::RootCount`]).
     linear: bool,
-    numerators: Vec<(usize, Vec<FPoly>)>,
+    /// Per output: the numerator's coefficients above its factor q̄^j.
+    numerators: Vec<Vec<FPoly>>,
+    /// K, row-major.
     k: Vec<FPoly>,
-    output_names: Vec<String>,
-    force_exact: bool,
+    n: usize,
+}
+
+/// What the fast path finds at one point (see [`super::SweepPoint`]).
+pub(super) struct FastPoint {
+    pub roots: Vec<(f64, RootClass)>,
+    pub complex_pairs: usize,
+    pub divergence: Option<f64>,
+    pub reversals: Vec<Option<f64>>,
 }
 
 const TINY: f64 = 1e-9;
@@ -295,53 +281,9 @@ fn negative_real_eigenvalues(n: usize, a: &[f64]) -> Option<usize> {
     }
 }
 
-/// Values of the free symbols at every point of `from..=to` in `steps`
-/// equal steps (exact rationals; one point when `steps` ≤ 1).
-pub fn linspace(from: &Q, to: &Q, steps: usize) -> Vec<Q> {
-    if steps <= 1 {
-        return vec![from.clone()];
-    }
-    let h = (to - from) / Q::from_integer(((steps - 1) as i64).into());
-    (0..steps)
-        .map(|i| from + &h * Q::from_integer((i as i64).into()))
-        .collect()
-}
-
-/// The model with every free symbol replaced by its exact value.
-pub fn substitute_model(model: &Model, values: &[Q]) -> Model {
-    let sub = |p: &MPoly| {
-        values
-            .iter()
-            .enumerate()
-            .fold(p.clone(), |acc, (i, v)| acc.substitute(i + 1, v))
-    };
-    let mut m = model.clone();
-    m.stiffness = model.stiffness.map(sub);
-    m.parts = model.parts.as_ref().map(|(a, b)| (a.map(sub), b.map(sub)));
-    for i in m.inputs.iter_mut() {
-        i.rhs = i.rhs.iter().map(sub).collect();
-    }
-    for o in m.outputs.iter_mut() {
-        o.weights = o.weights.iter().map(sub).collect();
-        o.rigid = sub(&o.rigid);
-    }
-    for (name, v) in model.free_symbols().iter().zip(values) {
-        m.parameters.push((name.clone(), v.clone()));
-    }
-    m.symbols = Symbols::new(vec![model.variable.clone()]);
-    m.expected = None;
-    m
-}
-
-impl<'m> Sweeper<'m> {
-    /// Prepares `model`; `force_exact` disables the fast path.
-    pub fn new(model: &'m Model, force_exact: bool) -> Self {
-        let options = AnalysisOptions {
-            all_modes_up_to: 0,
-            symbolic: false,
-            ..Default::default()
-        };
-        let a = analyze(model, &options);
+impl FastPath {
+    /// Compiles `model` with `a`, its symbolic analysis (free symbols left).
+    pub(super) fn new(model: &Model, a: &Analysis) -> Self {
         let delta: Vec<FPoly> = a.characteristic.coeffs().iter().map(FPoly::new).collect();
         let numerators = a
             .outputs
@@ -349,32 +291,27 @@ impl<'m> Sweeper<'m> {
             .map(|o| {
                 // A factor q̄^j of N is exact and gives no positive root: drop it.
                 let low = o.numerator.coeffs().iter().position(|c| !c.is_zero()).unwrap_or(0);
-                (low, o.numerator.coeffs()[low..].iter().map(FPoly::new).collect())
+                o.numerator.coeffs()[low..].iter().map(FPoly::new).collect()
             })
             .collect();
         let n = model.size();
         let k = (0..n * n)
             .map(|i| FPoly::new(model.stiffness.get(i / n, i % n)))
             .collect();
-        Sweeper {
-            model,
+        FastPath {
             delta_zero_root: a.characteristic.coeff(0).is_zero(),
             linear: model.constraints.is_empty()
                 && (0..n).all(|i| (0..n).all(|j| model.stiffness.get(i, j).degree_in(0) <= 1)),
             delta,
             numerators,
             k,
-            output_names: a.outputs.iter().map(|o| o.name.clone()).collect(),
-            force_exact,
+            n,
         }
     }
 
-    /// The output names, in the order of [`SweepPoint::reversals`].
-    pub fn output_names(&self) -> &[String] {
-        &self.output_names
-    }
-
-    fn fast(&self, x: &[f64]) -> Option<SweepPoint> {
+    /// The point at `x` = (0, free symbols in model order), or `None` when
+    /// it is not clear-cut.
+    pub(super) fn point(&self, x: &[f64]) -> Option<FastPoint> {
         if self.delta_zero_root || !self.linear {
             return None;
         }
@@ -390,7 +327,7 @@ impl<'m> Sweeper<'m> {
         // Indices just below and above each root, in the limit (as the exact
         // path counts them): for a non-symmetric K the index may change
         // inside an interval, so no interval sample point would do.
-        let n = self.model.size();
+        let n = self.n;
         let mut xs = x.to_vec();
         let mut classified = Vec::with_capacity(roots.len());
         for (i, r) in roots.iter().enumerate() {
@@ -430,64 +367,17 @@ impl<'m> Sweeper<'m> {
             .find(|(r, c)| *c == RootClass::Entry && *r >= 0.0)
             .map(|(r, _)| *r);
         let mut reversals = Vec::with_capacity(self.numerators.len());
-        for (_, num) in &self.numerators {
+        for num in &self.numerators {
             let cn: Vec<f64> = num.iter().map(|p| p.eval(x)).collect();
             let (rs, _) = low_degree_roots(&cn)?;
             reversals.push(rs.into_iter().find(|r| *r > 0.0));
         }
-        Some(SweepPoint {
-            values: x[1..].to_vec(),
+        Some(FastPoint {
             roots,
             complex_pairs,
             divergence,
             reversals,
-            exact: false,
         })
-    }
-
-    /// The exact path at one point.
-    pub fn exact(&self, values: &[Q]) -> SweepPoint {
-        let m = substitute_model(self.model, values);
-        let options = AnalysisOptions {
-            all_modes_up_to: 0,
-            symbolic: false,
-            ..Default::default()
-        };
-        let a = analyze(&m, &options);
-        let (roots, complex_pairs, divergence) = match &a.roots {
-            Some(r) => (
-                r.real.iter().map(|c| (c.root.value, c.class)).collect(),
-                r.complex.iter().map(|z| z.multiplicity).sum(),
-                r.divergence().ok().map(|c| c.root.value),
-            ),
-            None => (Vec::new(), 0, None),
-        };
-        SweepPoint {
-            values: values.iter().map(q_to_f64).collect(),
-            roots,
-            complex_pairs,
-            divergence,
-            reversals: a.outputs.iter().map(|o| o.reversal.as_ref().map(|r| r.value)).collect(),
-            exact: true,
-        }
-    }
-
-    /// The result at one point (values of the free symbols in model order).
-    pub fn point(&self, values: &[Q]) -> SweepPoint {
-        if !self.force_exact {
-            let mut x = Vec::with_capacity(values.len() + 1);
-            x.push(0.0);
-            x.extend(values.iter().map(q_to_f64));
-            if let Some(p) = self.fast(&x) {
-                return p;
-            }
-        }
-        self.exact(values)
-    }
-
-    /// Every point, in parallel, in order.
-    pub fn run(&self, points: &[Vec<Q>]) -> Vec<SweepPoint> {
-        points.par_iter().map(|v| self.point(v)).collect()
     }
 }
 

@@ -7,11 +7,15 @@ use indexmap::IndexMap;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-use super::super::root::finite;
-use super::super::types::RootClassName;
-use super::shown;
+use super::root::finite;
+use super::types::RootClassName;
 use crate::analysis::sweep::SweepPoint;
 use crate::domain::{Q, format_rational};
+
+/// A float that the text table prints (NaN for a missing value).
+fn shown(x: Option<f64>) -> f64 {
+    x.unwrap_or(f64::NAN)
+}
 
 /// The JSON report of `aeropoly sweep`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]

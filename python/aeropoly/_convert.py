@@ -1,0 +1,91 @@
+"""From the JSON report (parsed) to the classes of ``_report``: exact numbers
+become ``Fraction``, every real root a ``Root`` with its bracket."""
+
+from __future__ import annotations
+
+from typing import Any, Iterable, List, Mapping, Optional
+
+from ._exact import coefficients, fraction, fraction_or_none
+from ._report import ComplexRoot, Critical, CriticalValue, Crossover, Interval, Output, Root
+
+
+def root(d: Mapping[str, Any]) -> Root:
+    """A ``Root`` from any root object of the report."""
+    lo, hi = d["bracket"]
+    return Root(
+        value=d["value"],
+        bracket=(fraction(lo), fraction(hi)),
+        multiplicity=d["multiplicity"],
+        exact=fraction_or_none(d.get("exact")),
+        kind=d.get("class"),
+        index_below=d.get("index_below"),
+        index_above=d.get("index_above"),
+        mode=d.get("mode"),
+        mode_exact=None if d.get("mode_exact") is None else [fraction(x) for x in d["mode_exact"]],
+        strain_energy=d.get("strain_energy"),
+        strain_energy_exact=None if d.get("strain_energy_exact") is None else fraction(d["strain_energy_exact"]),
+        mode_residual=d.get("mode_residual"),
+        polynomial=None if d.get("polynomial") is None else coefficients(d["polynomial"]),
+    )
+
+
+def roots(ds: Optional[Iterable[Mapping[str, Any]]]) -> Optional[List[Root]]:
+    return None if ds is None else [root(d) for d in ds]
+
+
+def complex_root(z: Mapping[str, Any]) -> ComplexRoot:
+    return ComplexRoot(**z)
+
+
+def output(name: str, o: Mapping[str, Any]) -> Output:
+    return Output(
+        name=name,
+        input=o["input"],
+        numerator=coefficients(o["numerator"]),
+        rigid=coefficients(o["rigid"]),
+        text=o["text"],
+        real_roots=roots(o["real_roots"]),
+        reversal=None if o["reversal"] is None else root(o["reversal"]),
+    )
+
+
+def crossover(c: Mapping[str, Any]) -> Crossover:
+    return Crossover(
+        outputs=list(c["outputs"]),
+        coefficients=coefficients(c["coefficients"]),
+        text=c["text"],
+        real_roots=roots(c["real_roots"]),
+    )
+
+
+def interval(iv: Mapping[str, Any]) -> Interval:
+    return Interval(
+        lo=iv["from"],
+        hi=iv["to"],
+        sample=fraction(iv["sample"]),
+        index=iv["index"],
+        undecidable=iv["undecidable"],
+    )
+
+
+def critical_value(r: Mapping[str, Any]) -> CriticalValue:
+    return CriticalValue(
+        value=r["value"],
+        bracket=(fraction(r["bracket"][0]), fraction(r["bracket"][1])),
+        multiplicity=r["multiplicity"],
+        exact=fraction_or_none(r["exact"]),
+        merged=roots(r["merged"]),
+        merged_note=r["merged_note"],
+        angle_deg=r["angle_deg"],
+    )
+
+
+def critical(c: Mapping[str, Any]) -> Critical:
+    return Critical(
+        parameter=c["parameter"],
+        kind=c["kind"],
+        polynomial=coefficients(c["polynomial"]),
+        text=c["text"],
+        factored=c["factored"],
+        roots=[critical_value(r) for r in c["roots"]],
+    )

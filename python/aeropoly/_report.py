@@ -1,0 +1,170 @@
+"""The typed results of ``Model.analyze()``: Python mirrors of the objects of
+the JSON report (``docs/report.schema.json``), with exact numbers as
+``fractions.Fraction``. ``MIRRORS`` says which report objects each class
+mirrors; a test checks the fields against the schema."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Dict, List, NamedTuple, Optional, Tuple, Union
+
+
+@dataclass(frozen=True)
+class Root:
+    """A certified real root of a polynomial.
+
+    Every real root of the report has this shape: the roots of Δ, an output's
+    roots and reversal, a crossover's roots, the merged roots at a critical
+    value. ``bracket = (lo, hi)`` are rationals with lo < root < hi, proved by
+    opposite non-zero exact signs of the square-free part of the root's
+    polynomial at lo and hi (or lo = hi = root when the root is rational, then
+    also ``exact``); ``value`` is the float rounded from the bracket;
+    ``multiplicity`` is as a root of its polynomial.
+
+    For roots of Δ only: ``kind`` is ``"entry"``, ``"exit"``, ``"transition"`` or
+    ``"touch"``, from the stability index just below and above; ``mode`` is the
+    null vector of K at the root (floats; ``mode_exact`` when rational), with
+    ``mode_residual`` an exact upper bound on the relative residual
+    ‖K(r̃) v‖∞ / (‖K(r̃)‖∞ ‖v‖∞) of a floating mode, and ``strain_energy`` is
+    ½ vᵀ K_S v. For a merged root at a critical value, ``polynomial`` is the
+    rational polynomial (ascending) whose root the bracket isolates.
+    """
+
+    value: float
+    bracket: Tuple[Fraction, Fraction]
+    multiplicity: int = 1
+    exact: Optional[Fraction] = None
+    kind: Optional[str] = None
+    index_below: Optional[int] = None
+    index_above: Optional[int] = None
+    mode: Optional[List[float]] = None
+    mode_exact: Optional[List[Fraction]] = None
+    strain_energy: Optional[float] = None
+    strain_energy_exact: Optional[Fraction] = None
+    mode_residual: Optional[float] = None
+    polynomial: Optional[List[Union[Fraction, str]]] = None
+
+
+@dataclass(frozen=True)
+class ComplexRoot:
+    """A complex root (``re`` ± ``im``·i as floats), checked against the exact count of real roots."""
+
+    re: float
+    im: float
+    multiplicity: int
+    residual: float
+
+    @property
+    def value(self) -> complex:
+        """The root as a Python ``complex``."""
+        return complex(self.re, self.im)
+
+
+@dataclass(frozen=True)
+class Output:
+    """An output (lift, rolling moment, …): its numerator N(q̄) = Δ·output, exact
+    coefficients ascending (expression strings where free symbols are left), its
+    rigid value, the real roots of N and the reversal (the lowest positive root
+    of N), each a certified ``Root`` (None while free symbols are left; the
+    reversal is also None when N has no positive root)."""
+
+    name: str
+    input: str
+    numerator: List[Union[Fraction, str]]
+    rigid: List[Union[Fraction, str]]
+    text: str
+    real_roots: Optional[List[Root]]
+    reversal: Optional[Root]
+
+
+@dataclass(frozen=True)
+class Crossover:
+    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending) and its
+    real roots, each a certified ``Root`` (None while free symbols are left)."""
+
+    outputs: List[str]
+    coefficients: List[Union[Fraction, str]]
+    text: str
+    real_roots: Optional[List[Root]]
+
+
+@dataclass(frozen=True)
+class Interval:
+    """One interval between consecutive real roots of Δ: ``lo``/``hi`` (floats,
+    None for −∞/+∞), the exact ``sample`` point where the stability ``index``
+    was counted, and ``undecidable`` when K there has a complex pair of
+    eigenvalues with negative real part, which statics cannot decide."""
+
+    lo: Optional[float]
+    hi: Optional[float]
+    sample: Fraction
+    index: int
+    undecidable: bool
+
+
+@dataclass(frozen=True)
+class CriticalValue:
+    """A certified real root p of a critical polynomial (the root's ``value``,
+    ``bracket``, ``exact``, ``multiplicity`` as in ``Root``).
+
+    ``merged`` (for ``kind == "merge"``) lists the real multiple roots of Δ at
+    this p as ``Root`` objects, each with its ``polynomial`` and its
+    multiplicity as a root of Δ; it is ``[]`` when they are not real and None
+    when they are not certified, then ``merged_note`` says why. ``angle_deg`` is
+    atan(p) in degrees when the parameter is a tangent (``--angle-of``)."""
+
+    value: float
+    bracket: Tuple[Fraction, Fraction]
+    multiplicity: int
+    exact: Optional[Fraction]
+    merged: Optional[List[Root]]
+    merged_note: Optional[str]
+    angle_deg: Optional[float]
+
+    @property
+    def root(self) -> Root:
+        """The value itself as a ``Root`` of the critical polynomial."""
+        return Root(self.value, self.bracket, self.multiplicity, self.exact)
+
+
+@dataclass(frozen=True)
+class Critical:
+    """Critical values of one free parameter: ``kind`` is ``"merge"`` (two roots
+    of Δ merge: the discriminant vanishes), ``"leading"`` (the leading
+    coefficient vanishes: a root escapes to infinity) or ``"constant"`` (the
+    constant term vanishes: a root passes through q̄ = 0); ``polynomial`` (in
+    the parameter, ascending), ``text``,
+    ``factored`` and its certified real ``roots``."""
+
+    parameter: str
+    kind: str
+    polynomial: List[Union[Fraction, str]]
+    text: str
+    factored: Optional[str]
+    roots: List[CriticalValue]
+
+
+class Mirror(NamedTuple):
+    """The report objects (``$defs`` of the schema) a class mirrors: every
+    property of each is a field (under ``renamed``'s name where renamed), and
+    ``extra`` are fields the report holds elsewhere."""
+
+    objects: Tuple[str, ...]
+    renamed: Dict[str, str] = {}
+    extra: Tuple[str, ...] = ()
+
+
+#: Each dataclass and the report objects it mirrors.
+MIRRORS: Dict[type, Mirror] = {
+    # One shape for every real root: a root of Δ (with class, indices, mode),
+    # a merged root (with its polynomial), any other root.
+    Root: Mirror(("RootReport", "CharacteristicRootReport", "MergedRootReport"), {"class": "kind"}),
+    ComplexRoot: Mirror(("ComplexRootReport",)),
+    # An output's name is its key in the report's ``outputs``.
+    Output: Mirror(("OutputReport",), extra=("name",)),
+    Crossover: Mirror(("CrossoverReport",)),
+    Interval: Mirror(("IntervalReport",), {"from": "lo", "to": "hi"}),
+    CriticalValue: Mirror(("CriticalRootReport",)),
+    Critical: Mirror(("CriticalReport",)),
+}

@@ -1,0 +1,367 @@
+//! Sweeps of a model over values of its parameters: the real roots of Δ(q̄)
+//! with their stability classes, the divergence q̄ and each output's
+//! reversal, at many points, in parallel (`rayon`). `aeropoly sweep`,
+//! `aeropoly map`, the root locus and the Python `Model.sweep` all go
+//! through one [`Sweeper`].
+//!
+//! A [`Sweeper`] is built from a [`Model`] and the names it sweeps, and
+//! checks them once ([`SweepError`]): every swept name is a free symbol
+//! and every other free symbol is bound. At each point there are two paths:
+//!
+//! * the **exact path**: the free symbols are replaced by their exact values
+//!   ([`Model::substitute_free`]) and the full [`analyze`] gives certified
+//!   roots and classes;
+//! * the **fast path** (module `fast`): Δ and the output numerators,
+//!   computed once with the symbols free, are evaluated in `f64`; a point
+//!   that is not clear-cut goes to the exact path. `exact = true` disables it.
+//!
+//! The root locus may also sweep a *bound* parameter
+//! ([`Sweeper::parameter`]): each point is then the model re-read with the
+//! parameter re-bound ([`Model::with_parameters`], as `--set` does), on the
+//! exact path.
+
+mod fast;
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+use thiserror::Error;
+
+use super::pipeline::analyze;
+use super::types::{Analysis, AnalysisOptions, RootClass};
+use crate::domain::{Q, format_rational};
+use crate::model::{Model, ModelError};
+use crate::numeric::q_to_f64;
+use fast::FastPath;
+
+/// The most points one sweep may ask for.
+pub const MAX_SWEEP_POINTS: usize = 2_000_000;
+
+/// Why a sweep cannot be run as asked.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SweepError {
+    /// A swept name is not a free symbol of the model.
+    #[error("`{name}` is not a free symbol of the model (free: {})", list_or_none(.free))]
+    NotFree {
+        /// The name asked for.
+        name: String,
+        /// The model's free symbols.
+        free: Vec<String>,
+    },
+    /// A name is neither a free symbol nor a bound parameter.
+    #[error("`{0}` is neither a free symbol nor a parameter of the model")]
+    Unknown(String),
+    /// The same name is swept twice.
+    #[error("`{0}` is swept twice")]
+    Repeated(String),
+    /// Free symbols that are not swept: they must be bound first.
+    #[error("free symbols {} are not swept: bind them to values", .0.join(", "))]
+    Unbound(Vec<String>),
+    /// No name was given and the model has no free symbol to sweep.
+    #[error("the model has no free symbol: name a parameter to sweep")]
+    NoFreeSymbol,
+    /// No name was given and the model has several free symbols.
+    #[error("the model has free symbols {}: choose one to sweep and bind the others", .0.join(", "))]
+    Ambiguous(Vec<String>),
+    /// A bound parameter of a model built in code, which has no document to
+    /// re-read with a new value.
+    #[error("`{0}` is a bound parameter of a model built in code: only free symbols can be swept")]
+    NoDocument(String),
+    /// The number of points is 0 or above [`MAX_SWEEP_POINTS`].
+    #[error("the number of points must be between 1 and {MAX_SWEEP_POINTS} (got {0})")]
+    Points(usize),
+    /// The model re-read with a bound parameter's new value does not load.
+    #[error("at {name} = {value}: {error}")]
+    Sample {
+        /// The parameter.
+        name: String,
+        /// Its value, exact.
+        value: String,
+        /// Why the model does not load there.
+        error: Box<ModelError>,
+    },
+}
+
+fn list_or_none(names: &[String]) -> String {
+    if names.is_empty() {
+        "none".to_string()
+    } else {
+        names.join(", ")
+    }
+}
+
+/// The result at one point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// The swept values, in the order of [`Sweeper::names`].
+    pub values: Vec<f64>,
+    /// Real roots of Δ, ascending, with their classes.
+    pub roots: Vec<(f64, RootClass)>,
+    /// Number of complex-conjugate root pairs.
+    pub complex_pairs: usize,
+    /// The divergence q̄ (lowest entry at q̄ ≥ 0), if any: one of `roots`.
+    pub divergence: Option<f64>,
+    /// Per output, in the order of [`Sweeper::output_names`], the reversal
+    /// (lowest positive root of its numerator).
+    pub reversals: Vec<Option<f64>>,
+    /// Whether the exact path was used.
+    pub exact: bool,
+}
+
+impl SweepPoint {
+    /// The point of a full analysis at `values`, of a model with `outputs`
+    /// outputs (an analysis with Δ ≡ 0 has none: their reversals are `None`).
+    fn of_analysis(values: &[Q], a: &Analysis, outputs: usize) -> Self {
+        let (roots, complex_pairs, divergence) = match &a.roots {
+            Some(r) => (
+                r.real.iter().map(|c| (c.root.value, c.class)).collect(),
+                r.complex.iter().map(|z| z.multiplicity).sum(),
+                r.divergence().ok().map(|c| c.root.value),
+            ),
+            None => (Vec::new(), 0, None),
+        };
+        SweepPoint {
+            values: values.iter().map(q_to_f64).collect(),
+            roots,
+            complex_pairs,
+            divergence,
+            reversals: (0..outputs)
+                .map(|i| a.outputs.get(i).and_then(|o| o.reversal.as_ref()).map(|r| r.value))
+                .collect(),
+            exact: true,
+        }
+    }
+
+    /// The index in `roots` of the divergence root, if any.
+    pub fn divergence_index(&self) -> Option<usize> {
+        let d = self.divergence?;
+        self.roots.iter().position(|(r, _)| *r == d)
+    }
+}
+
+/// What is swept and how each point is computed.
+enum How {
+    /// Free symbols, at these positions among the model's free symbols; the
+    /// fast path unless every point is to be exact.
+    Free {
+        positions: Vec<usize>,
+        fast: Option<FastPath>,
+    },
+    /// A bound parameter, re-bound at each point (exact path).
+    Rebind,
+}
+
+/// A model prepared for sweeping some of its parameters.
+pub struct Sweeper<'m> {
+    model: &'m Model,
+    names: Vec<String>,
+    how: How,
+    output_names: Vec<String>,
+}
+
+/// The options of every per-point analysis: no modes, no closed forms.
+fn point_options() -> AnalysisOptions {
+    AnalysisOptions {
+        all_modes_up_to: 0,
+        symbolic: false,
+        ..Default::default()
+    }
+}
+
+/// Values from `from` to `to` in `steps` equal steps (exact rationals; one
+/// point when `steps` ≤ 1).
+pub fn linspace(from: &Q, to: &Q, steps: usize) -> Vec<Q> {
+    if steps <= 1 {
+        return vec![from.clone()];
+    }
+    let h = (to - from) / Q::from_integer(((steps - 1) as i64).into());
+    (0..steps)
+        .map(|i| from + &h * Q::from_integer((i as i64).into()))
+        .collect()
+}
+
+fn check_count(n: usize) -> Result<(), SweepError> {
+    if n == 0 || n > MAX_SWEEP_POINTS {
+        return Err(SweepError::Points(n));
+    }
+    Ok(())
+}
+
+/// The points of a one-parameter sweep: `steps` values from `from` to `to`,
+/// ends included, each a one-value point.
+pub fn line(from: &Q, to: &Q, steps: usize) -> Result<Vec<Vec<Q>>, SweepError> {
+    check_count(steps)?;
+    Ok(linspace(from, to, steps).into_iter().map(|v| vec![v]).collect())
+}
+
+/// The points of a two-parameter map, row by row: `y` outer, `x` inner,
+/// each point `[x, y]`; each range is (from, to, steps).
+pub fn grid(x: (&Q, &Q, usize), y: (&Q, &Q, usize)) -> Result<Vec<Vec<Q>>, SweepError> {
+    check_count(x.2.saturating_mul(y.2))?;
+    let (xs, ys) = (linspace(x.0, x.1, x.2), linspace(y.0, y.1, y.2));
+    Ok(ys
+        .iter()
+        .flat_map(|y| xs.iter().map(move |x| vec![x.clone(), y.clone()]))
+        .collect())
+}
+
+impl<'m> Sweeper<'m> {
+    /// Prepares `model` to sweep the free symbols `names` (values are given
+    /// in this order); every other free symbol must be bound. `exact`
+    /// disables the fast path.
+    pub fn new(model: &'m Model, names: &[&str], exact: bool) -> Result<Self, SweepError> {
+        let free = model.free_symbols();
+        let mut positions = Vec::with_capacity(names.len());
+        for (i, name) in names.iter().enumerate() {
+            if names[..i].contains(name) {
+                return Err(SweepError::Repeated(name.to_string()));
+            }
+            match free.iter().position(|f| f == name) {
+                Some(p) => positions.push(p),
+                None => {
+                    return Err(SweepError::NotFree {
+                        name: name.to_string(),
+                        free: free.to_vec(),
+                    });
+                }
+            }
+        }
+        let others: Vec<String> = free.iter().filter(|f| !names.contains(&f.as_str())).cloned().collect();
+        if !others.is_empty() {
+            return Err(SweepError::Unbound(others));
+        }
+        // The fast path needs Δ and the numerators with the symbols free.
+        let fast = (!exact).then(|| FastPath::new(model, &analyze(model, &point_options())));
+        Ok(Sweeper {
+            model,
+            names: names.iter().map(|n| n.to_string()).collect(),
+            how: How::Free { positions, fast },
+            output_names: model.outputs.iter().map(|o| o.name.clone()).collect(),
+        })
+    }
+
+    /// Prepares `model` to sweep one parameter `name` (the model's only free
+    /// symbol when `None`): a free symbol as [`Sweeper::new`] does, or a bound
+    /// parameter of a model read from text, re-bound at each point (exact
+    /// path). Every free symbol but `name` must be bound.
+    pub fn parameter(model: &'m Model, name: Option<&str>, exact: bool) -> Result<Self, SweepError> {
+        let free = model.free_symbols();
+        let name = match (name, free) {
+            (Some(n), _) => n,
+            (None, [one]) => one.as_str(),
+            (None, []) => return Err(SweepError::NoFreeSymbol),
+            (None, many) => return Err(SweepError::Ambiguous(many.to_vec())),
+        };
+        if free.iter().any(|f| f == name) {
+            return Self::new(model, &[name], exact);
+        }
+        if !model.parameters.iter().any(|(p, _)| p == name) {
+            return Err(SweepError::Unknown(name.to_string()));
+        }
+        if !free.is_empty() {
+            return Err(SweepError::Unbound(free.to_vec()));
+        }
+        if !model.has_document() {
+            return Err(SweepError::NoDocument(name.to_string()));
+        }
+        Ok(Sweeper {
+            model,
+            names: vec![name.to_string()],
+            how: How::Rebind,
+            output_names: model.outputs.iter().map(|o| o.name.clone()).collect(),
+        })
+    }
+
+    /// The swept names, in the order of each point's values.
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The output names, in the order of [`SweepPoint::reversals`].
+    pub fn output_names(&self) -> &[String] {
+        &self.output_names
+    }
+
+    /// The model at one point: the free symbols replaced by their exact
+    /// values ([`Model::substitute_free`]), or the bound parameter re-bound
+    /// ([`Model::with_parameters`]). Printed reference results and the π
+    /// display form are dropped: a sweep reports neither.
+    pub fn model_at(&self, values: &[Q]) -> Result<Model, SweepError> {
+        let bindings: Vec<(&str, Q)> = self
+            .names
+            .iter()
+            .map(String::as_str)
+            .zip(values.iter().cloned())
+            .collect();
+        let model = match self.how {
+            How::Free { .. } => self.model.substitute_free(&bindings),
+            How::Rebind => self.model.with_parameters(&bindings),
+        };
+        let mut model = model.map_err(|e| SweepError::Sample {
+            name: self.names.join(", "),
+            value: values.iter().map(format_rational).collect::<Vec<_>>().join(", "),
+            error: Box::new(e),
+        })?;
+        model.expected = None;
+        model.pi = None;
+        Ok(model)
+    }
+
+    /// The exact path at one point (values in the order of [`Sweeper::names`]).
+    pub fn exact(&self, values: &[Q]) -> Result<SweepPoint, SweepError> {
+        let model = self.model_at(values)?;
+        let a = analyze(&model, &point_options());
+        Ok(SweepPoint::of_analysis(values, &a, self.output_names.len()))
+    }
+
+    /// The result at one point: the fast path when it is clear-cut, else
+    /// the exact path.
+    pub fn point(&self, values: &[Q]) -> Result<SweepPoint, SweepError> {
+        if let How::Free {
+            positions,
+            fast: Some(fast),
+        } = &self.how
+        {
+            let mut x = vec![0.0; self.model.symbols.names().len()];
+            for (p, v) in positions.iter().zip(values) {
+                x[p + 1] = q_to_f64(v);
+            }
+            if let Some(p) = fast.point(&x) {
+                return Ok(SweepPoint {
+                    values: values.iter().map(q_to_f64).collect(),
+                    roots: p.roots,
+                    complex_pairs: p.complex_pairs,
+                    divergence: p.divergence,
+                    reversals: p.reversals,
+                    exact: false,
+                });
+            }
+        }
+        self.exact(values)
+    }
+
+    /// Every point, in parallel, in order; the first error in order, if any.
+    pub fn run(&self, points: &[Vec<Q>]) -> Result<Vec<SweepPoint>, SweepError> {
+        self.run_with_progress(points, &|_, _| {})
+    }
+
+    /// As [`Sweeper::run`], calling `progress(done, total)` after each point
+    /// (from the worker threads).
+    pub fn run_with_progress(
+        &self,
+        points: &[Vec<Q>],
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Vec<SweepPoint>, SweepError> {
+        let done = AtomicUsize::new(0);
+        let results: Vec<Result<SweepPoint, SweepError>> = points
+            .par_iter()
+            .map(|v| {
+                let p = self.point(v);
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, points.len());
+                p
+            })
+            .collect();
+        results.into_iter().collect()
+    }
+}
