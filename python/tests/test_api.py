@@ -446,3 +446,27 @@ def test_every_public_name_is_documented():
                         assert inspect.getdoc(member), f"{name}.{attr} has no docstring"
     stub = Path(aeropoly.__file__).with_name("_native.pyi")
     assert stub.exists() and Path(aeropoly.__file__).with_name("py.typed").exists()
+
+
+def test_sweep_columns_come_from_the_sweep_report():
+    # K(k = 0) is singular (Δ ≡ 0): that point still has its reversal column entry.
+    m = aeropoly.loads(
+        'dofs = ["h", "theta"]\nfree = ["k"]\nstructural = [["k", 0], [0, 1]]\n'
+        'aerodynamic = [[0, -1], ["k/4", 1]]\nmass = [["k", 0], [0, "1/4"]]\n'
+        '[inputs.alpha]\nrhs = [0, "qbar"]\n[outputs.lift]\ninput = "alpha"\nexpr = "qbar*(theta + 1)"\n'
+    )
+    s = m.sweep("k", -1, 1, 3)
+    assert list(s) == ["k", "divergence", "real_roots", "classes", "complex_pairs", "reversal_lift", "path"]
+    assert s["real_roots"][1] == [] and s["reversal_lift"][1] is None and s["path"][1] == "exact"
+    assert s.report["parameter"] == "k" and s.report["steps"] == 3
+    assert [p["value"] for p in s.report["points"]] == s["k"]
+    with pytest.raises(ValueError, match="bind them with set="):
+        aeropoly.example("bar_three_springs").sweep("a", 0, 1, 3)
+
+
+def test_a_locus_of_a_transformed_model_sweeps_its_free_symbol():
+    tf = aeropoly.example("twist_feedback")
+    moved = tf.transform([[1, 0], [1, 1]]).analyze().plot("locus", param="k", steps=10)
+    assert "Root locus" in moved.svg
+    with pytest.raises(ValueError, match="param=NAME"):
+        aeropoly.example("two_segment").analyze().plot("locus")
