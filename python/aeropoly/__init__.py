@@ -38,6 +38,7 @@ __all__ = [
     "ComplexRoot",
     "Critical",
     "CriticalValue",
+    "Cancelled",
     "Crossover",
     "Interval",
     "Model",
@@ -177,12 +178,29 @@ class ComplexRoot:
 
 
 @dataclass(frozen=True)
+class Cancelled:
+    """A real root of the factor g that a numerator shares with Δ: no zero of
+    the output there. ``pole`` when Δ vanishes there more often (the output is
+    infinite); otherwise the point is removable and ``limit`` is the output's
+    exact limit (a ``Fraction``, None at an irrational root, where
+    ``limit_value`` is its float), ``effectiveness`` the limit of y/y_rigid."""
+
+    root: Root
+    pole: bool
+    limit: Optional[Fraction]
+    limit_value: Optional[float]
+    effectiveness: Optional[Fraction]
+
+
+@dataclass(frozen=True)
 class Output:
     """An output (lift, rolling moment, …): its numerator N(q̄) = Δ·output, exact
     coefficients ascending (expression strings where free symbols are left), its
-    rigid value, the real roots of N and the reversal (the lowest positive root
-    of N), each a certified ``Root`` (None while free symbols are left; the
-    reversal is also None when N has no positive root)."""
+    rigid value, the real roots of N, the factor ``common_factor`` = gcd(N, Δ)
+    (text, "1" when coprime) with its real roots ``cancelled`` (removable points
+    or poles, never a reversal) and the reversal (the lowest positive zero of
+    N/Δ), each a certified ``Root`` (None while free symbols are left; the
+    reversal is also None when N/Δ has no positive zero)."""
 
     name: str
     input: str
@@ -190,18 +208,38 @@ class Output:
     rigid: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[Root]]
+    common_factor: str
+    cancelled: List[Cancelled]
     reversal: Optional[Root]
 
 
 @dataclass(frozen=True)
 class Crossover:
-    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending) and its
-    real roots, each a certified ``Root`` (None while free symbols are left)."""
+    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending), its
+    real roots, the factor it shares with Δ (``common_factor``, ``cancelled``)
+    and the crossover pressures ``crossings`` (zeros of (N₁ − N₂)/Δ), each a
+    certified ``Root`` (None while free symbols are left)."""
 
     outputs: List[str]
     coefficients: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[Root]]
+    common_factor: str
+    cancelled: List[Cancelled]
+    crossings: Optional[List[Root]]
+
+
+def _cancelled(cs) -> List[Cancelled]:
+    return [
+        Cancelled(
+            root=Root._from_json(c["root"]),
+            pole=c["pole"],
+            limit=None if c["limit"] is None else Fraction(c["limit"]),
+            limit_value=c["limit_value"],
+            effectiveness=None if c.get("effectiveness") is None else Fraction(c["effectiveness"]),
+        )
+        for c in cs
+    ]
 
 
 @dataclass(frozen=True)
@@ -543,6 +581,8 @@ class Analysis:
                 rigid=_coefficients(o["rigid"]),
                 text=o["text"],
                 real_roots=_roots(o["real_roots"]),
+                common_factor=o["common_factor"],
+                cancelled=_cancelled(o["cancelled"]),
                 reversal=None if o["reversal"] is None else Root._from_json(o["reversal"]),
             )
             for name, o in self._json["outputs"].items()
@@ -557,6 +597,9 @@ class Analysis:
                 coefficients=_coefficients(c["coefficients"]),
                 text=c["text"],
                 real_roots=_roots(c["real_roots"]),
+                common_factor=c["common_factor"],
+                cancelled=_cancelled(c["cancelled"]),
+                crossings=_roots(c["crossings"]),
             )
             for c in self._json["crossovers"]
         ]

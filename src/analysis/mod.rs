@@ -15,6 +15,7 @@
 //! `diagnostics`, `pi` (Δ with π kept for display)), `pipeline` ([`analyze`]) and `sweep` on top. This file only
 //! declares them and names the public items.
 
+mod cancel;
 mod check;
 mod closed_form;
 mod constraints;
@@ -32,6 +33,7 @@ pub mod sweep;
 mod types;
 mod warning;
 
+pub use cancel::{Cancelled, cancel};
 pub use closed_form::{
     ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
 };
@@ -43,7 +45,7 @@ pub use param_poly::{ParamPoly, to_param, to_rational};
 pub use pipeline::{analyze, certified_roots};
 pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
-    Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
+    Analysis, AnalysisOptions, CancelledPoint, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
     CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, RootAnalysis,
     RootClass, SymbolicAnalysis, Timings,
 };

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use num_traits::Signed;
 
+use super::cancel::cancel;
 use super::check::check_expected;
 use super::constraints::eliminate_constraints;
 use super::diagnostics;
@@ -151,12 +152,15 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     let mut outputs = Vec::new();
     if let Some(nums) = &numerators {
         for o in &model.outputs {
+            let numerator = output_numerator(o, &characteristic, &nums[o.input]);
             outputs.push(OutputAnalysis {
                 name: o.name.clone(),
                 input: model.inputs[o.input].name.clone(),
                 rigid: o.rigid.to_upoly_in(0),
-                numerator: output_numerator(o, &characteristic, &nums[o.input]),
+                common: cancel(&numerator, &characteristic).common,
+                numerator,
                 real_roots: None,
+                cancelled: Vec::new(),
                 reversal: None,
             });
         }
@@ -167,10 +171,14 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         .filter(|_| !outputs.is_empty())
         .map(|c| {
             let (a, b) = (&outputs[c.outputs[0]], &outputs[c.outputs[1]]);
+            let poly = a.numerator.sub(&b.numerator);
             CrossoverAnalysis {
                 outputs: [a.name.clone(), b.name.clone()],
-                poly: a.numerator.sub(&b.numerator),
+                common: cancel(&poly, &characteristic).common,
+                poly,
                 real_roots: None,
+                cancelled: Vec::new(),
+                crossings: None,
             }
         })
         .collect();
@@ -185,15 +193,21 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         warnings.push(Warning::FreeSymbols(model.free_symbols().to_vec()));
     }
     if let (Some(delta), Some(k)) = (&numeric, &k_numeric) {
+        // Zeros of N/Δ, not of N: gcd(N, Δ) cancelled first (`cancel`).
         for o in outputs.iter_mut() {
             if let Some(nq) = to_rational(&o.numerator) {
+                let reduced = cancel(&o.numerator, &characteristic);
                 let rs = certified(&nq);
-                o.reversal = lowest_positive(&rs);
+                o.reversal = lowest_positive(&reduced.zeros_among(&rs));
+                o.cancelled = reduced.points();
                 o.real_roots = Some(rs);
             }
         }
         for c in crossovers.iter_mut() {
             c.real_roots = to_rational(&c.poly).map(|p| certified(&p));
+            let reduced = cancel(&c.poly, &characteristic);
+            c.crossings = c.real_roots.as_ref().map(|rs| reduced.zeros_among(rs));
+            c.cancelled = reduced.points();
         }
         if !singular {
             roots = Some(characteristic_roots(

@@ -21,7 +21,9 @@
 //! close together or escaping), a root near q̄ = 0, an eigenvalue near zero
 //! or near the real/complex boundary, a parity mismatch, degree > 2 — the
 //! point falls back to the **exact path**: the values are substituted
-//! exactly and [`analyze`] gives certified roots and classes.
+//! exactly and [`analyze`] gives certified roots and classes. A reversal
+//! candidate (a root of N) next to a root of Δ is not clear-cut either: the
+//! exact path cancels gcd(N, Δ) before taking zeros of N/Δ.
 
 use rayon::prelude::*;
 
@@ -43,7 +45,8 @@ pub struct SweepPoint {
     pub complex_pairs: usize,
     /// The divergence q̄ (lowest entry at q̄ ≥ 0), if any.
     pub divergence: Option<f64>,
-    /// Per output, the reversal (lowest positive root of its numerator).
+    /// Per output, the reversal (lowest positive zero of N/Δ: a root of N
+    /// shared with Δ is cancelled first).
     pub reversals: Vec<Option<f64>>,
     /// Whether the exact path was used.
     pub exact: bool,
@@ -433,7 +436,15 @@ impl<'m> Sweeper<'m> {
         for (_, num) in &self.numerators {
             let cn: Vec<f64> = num.iter().map(|p| p.eval(x)).collect();
             let (rs, _) = low_degree_roots(&cn)?;
-            reversals.push(rs.into_iter().find(|r| *r > 0.0));
+            let reversal = rs.into_iter().find(|r| *r > 0.0);
+            // A zero of N at (or near) a root of Δ may cancel: the exact path
+            // decides whether it is a zero of N/Δ (`cancel`).
+            if let Some(v) = reversal
+                && roots.iter().any(|(r, _)| (r - v).abs() <= 1e-6 * v.abs().max(1.0))
+            {
+                return None;
+            }
+            reversals.push(reversal);
         }
         Some(SweepPoint {
             values: x[1..].to_vec(),

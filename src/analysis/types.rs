@@ -217,8 +217,28 @@ pub struct OutputAnalysis {
     pub rigid: ParamPoly,
     /// Real roots of N, when N is numeric.
     pub real_roots: Option<Vec<CertifiedRoot>>,
-    /// The lowest positive root of N: the reversal pressure.
+    /// g = gcd(N, Δ) (1 when coprime): it cancels in y = N/Δ.
+    pub common: ParamPoly,
+    /// The real roots of g: removable points of y (with its limit) or poles,
+    /// none of them a zero of y (numeric models).
+    pub cancelled: Vec<CancelledPoint>,
+    /// The reversal pressure: the lowest positive zero of y = N/Δ, i.e. the
+    /// lowest positive root of N/g (never a root of Δ).
     pub reversal: Option<CertifiedRoot>,
+}
+
+/// What a real root of the cancelled factor g is for y = N/Δ.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CancelledPoint {
+    /// The root of g (multiplicity: as a root of g).
+    pub root: CertifiedRoot,
+    /// Δ vanishes there more often than N: y is infinite (a pole, no zero).
+    pub pole: bool,
+    /// The exact limit of y = N/Δ there, when the root is rational and no pole.
+    pub limit: Option<Q>,
+    /// The limit as a float (no pole), rounded from the exact value or
+    /// evaluated at the root's refined bracket.
+    pub limit_value: Option<f64>,
 }
 
 /// A crossover polynomial N₁ − N₂ and its roots.
@@ -230,6 +250,14 @@ pub struct CrossoverAnalysis {
     pub poly: ParamPoly,
     /// Its real roots, when numeric.
     pub real_roots: Option<Vec<CertifiedRoot>>,
+    /// g = gcd(N₁ − N₂, Δ) (1 when coprime): it cancels in y₁ − y₂.
+    pub common: ParamPoly,
+    /// The real roots of g: removable points of y₁ − y₂ (with its limit) or
+    /// poles, none of them a crossover (numeric models).
+    pub cancelled: Vec<CancelledPoint>,
+    /// The crossover pressures: the real zeros of y₁ − y₂ = (N₁ − N₂)/Δ,
+    /// i.e. the real roots of (N₁ − N₂)/g, when numeric.
+    pub crossings: Option<Vec<CertifiedRoot>>,
 }
 
 /// Wall-clock time of each stage, in milliseconds.

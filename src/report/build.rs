@@ -9,6 +9,7 @@ use super::root::{RootReport, finite};
 use super::types::*;
 use super::{coefficient_strings, primitive};
 use crate::analysis::{
+    CancelledPoint, to_rational,
     Analysis, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass, to_param,
 };
 use crate::domain::format_rational;
@@ -45,6 +46,22 @@ impl RootClassName {
             RootClassName::Transition => "transition",
             RootClassName::Touch => "touch",
         }
+    }
+}
+
+/// A root of the cancelled factor; `rigid` (numeric) gives the effectiveness limit.
+fn cancelled(c: &CancelledPoint, rigid: Option<&crate::poly::UPoly<crate::domain::Q>>) -> CancelledReport {
+    use num_traits::Zero;
+    let effectiveness = match (&c.limit, &c.root.exact, rigid) {
+        (Some(l), Some(x), Some(r)) if !r.eval(x).is_zero() => Some(format_rational(&(l / r.eval(x)))),
+        _ => None,
+    };
+    CancelledReport {
+        root: RootReport::new(&c.root),
+        pole: c.pole,
+        limit: c.limit.as_ref().map(format_rational),
+        limit_value: c.limit_value.and_then(finite),
+        effectiveness,
     }
 }
 
@@ -215,6 +232,12 @@ impl AnalysisReport {
                         rigid: coefficient_strings(rigid, shown),
                         text: numerator.to_text(var, shown),
                         real_roots: o.real_roots.as_deref().map(RootReport::list),
+                        common_factor: o.common.to_text(var, syms),
+                        cancelled: o
+                            .cancelled
+                            .iter()
+                            .map(|c| cancelled(c, to_rational(&o.rigid).as_ref()))
+                            .collect(),
                         reversal: o.reversal.as_ref().map(RootReport::new),
                     };
                     (o.name.clone(), report)
@@ -229,6 +252,9 @@ impl AnalysisReport {
                     coefficients: coefficient_strings(a.shown_crossover(i), shown),
                     text: a.shown_crossover(i).to_text(var, shown),
                     real_roots: c.real_roots.as_deref().map(RootReport::list),
+                    common_factor: c.common.to_text(var, syms),
+                    cancelled: c.cancelled.iter().map(|p| cancelled(p, None)).collect(),
+                    crossings: c.crossings.as_deref().map(RootReport::list),
                 })
                 .collect(),
             real_roots: roots.map(|r| r.real.iter().map(characteristic_root).collect()),

@@ -6,7 +6,7 @@ use std::fmt::Write;
 use super::format::{fmt_f, interval_text, root_text};
 use super::primitive;
 use super::root::{RootReport, certified_from};
-use super::types::{AnalysisReport, CharacteristicRootReport};
+use super::types::{AnalysisReport, CancelledReport, CharacteristicRootReport};
 use crate::analysis::{Analysis, CertifiedRoot, ParamPoly};
 use crate::domain::format_rational;
 use crate::matrix::Matrix;
@@ -84,6 +84,33 @@ fn floats(v: &[Option<f64>]) -> Vec<f64> {
 
 fn residual_text(r: Option<f64>) -> String {
     r.map(|r| format!(" (residual ≤ {r:.1e})")).unwrap_or_default()
+}
+
+/// The factor a numerator shares with Δ and what each of its real roots is.
+fn cancelled_lines(o: &mut String, var: &str, common: &str, points: &[CancelledReport], what: &str) {
+    if common == "1" {
+        return;
+    }
+    let _ = writeln!(o, "  common factor with Δ (cancels in {what}): {common}");
+    for p in points {
+        let Some(root) = p.root.certified() else { continue };
+        let at = root_text(&root);
+        if p.pole {
+            let _ = writeln!(o, "    {var} = {at}: a pole (Δ vanishes there more often), not a zero of {what}");
+        } else {
+            let limit = match (&p.limit, p.limit_value) {
+                (Some(l), _) => l.clone(),
+                (None, Some(v)) => format!("≈ {}", fmt_f(v)),
+                (None, None) => "?".into(),
+            };
+            let eff = p
+                .effectiveness
+                .as_ref()
+                .map(|e| format!(", effectiveness → {e}"))
+                .unwrap_or_default();
+            let _ = writeln!(o, "    {var} = {at}: removable, {what} → {limit}{eff} (not a zero)");
+        }
+    }
 }
 
 /// The text report of an analysis. Everything the JSON holds is read from
@@ -170,9 +197,15 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         }
         if let Some(rs) = &typed.real_roots {
             let _ = writeln!(o, "  real roots of N: {}", roots_list(&certified(rs)));
+        }
+        cancelled_lines(&mut o, var, &typed.common_factor, &typed.cancelled, "y");
+        if typed.real_roots.is_some() {
             match typed.reversal.as_ref().and_then(RootReport::certified) {
                 Some(rv) => {
                     let _ = writeln!(o, "  reversal: {var}_R = {}", root_text(&rv));
+                }
+                None if typed.common_factor != "1" => {
+                    let _ = writeln!(o, "  reversal: none (N/Δ in lowest terms has no positive zero)");
                 }
                 None => {
                     let _ = writeln!(o, "  reversal: none (N has no positive root)");
@@ -188,7 +221,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
             c.outputs[0], c.outputs[1], c.text
         );
         if let Some(rs) = &c.real_roots {
-            let _ = writeln!(o, "  real roots: {}", roots_list(&certified(rs)));
+            let _ = writeln!(o, "  real roots of N₁ − N₂: {}", roots_list(&certified(rs)));
+        }
+        cancelled_lines(&mut o, var, &c.common_factor, &c.cancelled, "y₁ − y₂");
+        if let Some(rs) = &c.crossings {
+            let _ = writeln!(o, "  crossovers (zeros of y₁ − y₂): {}", roots_list(&certified(rs)));
         }
         let _ = writeln!(o);
     }

@@ -96,8 +96,33 @@ pub struct OutputReport {
     pub text: String,
     /// Real roots of N; null while a symbol is free.
     pub real_roots: Option<Vec<RootReport>>,
-    /// The lowest positive root of N.
+    /// g = gcd(N, Δ), printed ("1" when N and Δ are coprime): it cancels in y = N/Δ.
+    pub common_factor: String,
+    /// The real roots of g: no zero of y there, but a removable point (with
+    /// y's limit) or a pole.
+    pub cancelled: Vec<CancelledReport>,
+    /// The lowest positive zero of y = N/Δ (a root of N/g, never a root of Δ).
     pub reversal: Option<RootReport>,
+}
+
+/// A real root of the factor g that N (or N₁ − N₂) shares with Δ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CancelledReport {
+    /// The root of g.
+    pub root: RootReport,
+    /// Δ vanishes there more often than the numerator: y is infinite (a
+    /// pole, not a zero); otherwise the point is removable.
+    pub pole: bool,
+    /// The exact limit of y (the output, or y₁ − y₂) there, when the root is
+    /// rational and not a pole.
+    pub limit: Option<String>,
+    /// The limit as a float (null at a pole).
+    pub limit_value: Option<f64>,
+    /// For an output: the exact limit of the effectiveness y/y_rigid there,
+    /// when the limit is exact and the rigid value is not zero there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effectiveness: Option<String>,
 }
 
 /// A crossover of two outputs.
@@ -112,6 +137,13 @@ pub struct CrossoverReport {
     pub text: String,
     /// Its real roots; null while a symbol is free.
     pub real_roots: Option<Vec<RootReport>>,
+    /// g = gcd(N₁ − N₂, Δ), printed ("1" when coprime): it cancels in y₁ − y₂.
+    pub common_factor: String,
+    /// The real roots of g: removable points of y₁ − y₂ or poles, no crossover.
+    pub cancelled: Vec<CancelledReport>,
+    /// The crossover pressures: real zeros of y₁ − y₂ = (N₁ − N₂)/Δ (roots of
+    /// (N₁ − N₂)/g); null while a symbol is free.
+    pub crossings: Option<Vec<RootReport>>,
 }
 
 /// The class of a root of Δ (see docs/theory.md).

@@ -5,9 +5,10 @@
 use num_traits::One;
 
 use super::blocks::{Block, Context, Inline, MAX_PRINTED, m, t};
-use crate::analysis::{CertifiedRoot, ParamPoly};
+use crate::analysis::{CancelledPoint, CertifiedRoot, ParamPoly};
+use crate::poly::latex_rational;
 use crate::domain::Q;
-use crate::report::format::{WRAP, latex_certified, over_delta, paren};
+use crate::report::format::{WRAP, fmt_f, latex_certified, over_delta, paren};
 
 /// One section per input: each dof's response over Δ (for large models a
 /// note that the JSON report has them, since they would fill pages).
@@ -77,14 +78,23 @@ pub(super) fn outputs(cx: &Context) -> Vec<Block> {
             let mut p = vec![t("Real roots of N: ")];
             p.extend(roots_inline(rs));
             b.push(Block::Para(p));
+            b.extend(cancelled_blocks(cx, &o.common, &o.cancelled, rs, &y));
+            let cancelled = !o.cancelled.is_empty();
             b.push(Block::Para(match &o.reversal {
                 Some(r) => vec![
-                    t("Reversal (lowest positive root of N): "),
+                    t(if cancelled {
+                        "Reversal (lowest positive zero of N/Δ in lowest terms): "
+                    } else {
+                        "Reversal (lowest positive root of N): "
+                    }),
                     m(latex_certified(Some(&format!("{v}_R")), r, rs)),
                     t("."),
                 ],
+                None if cancelled => vec![t("No reversal: N/Δ in lowest terms has no positive zero.")],
                 None => vec![t("No reversal: N has no positive root.")],
             }));
+        } else if !o.common.degree().is_none_or(|d| d == 0) {
+            b.extend(cancelled_blocks(cx, &o.common, &o.cancelled, &[], &y));
         }
     }
     b
@@ -102,13 +112,86 @@ pub(super) fn crossovers(cx: &Context) -> Vec<Block> {
             "N_1 - N_2 &= {}",
             cx.analysis.shown_crossover(i).to_latex(cx.var, cx.syms)
         )]));
-        if let Some(rs) = &c.real_roots {
-            let mut p = vec![t("Crossover pressures (real roots): ")];
-            p.extend(roots_inline(rs));
-            b.push(Block::Para(p));
+        let y = "y_1 - y_2";
+        match (&c.real_roots, &c.crossings) {
+            (Some(rs), Some(zs)) if !c.cancelled.is_empty() => {
+                let mut p = vec![t("Real roots of N₁ − N₂: ")];
+                p.extend(roots_inline(rs));
+                b.push(Block::Para(p));
+                b.extend(cancelled_blocks(cx, &c.common, &c.cancelled, rs, y));
+                let mut p = vec![t("Crossover pressures (zeros of y₁ − y₂): ")];
+                p.extend(roots_among(zs, rs));
+                b.push(Block::Para(p));
+            }
+            (Some(rs), _) => {
+                let mut p = vec![t("Crossover pressures (real roots): ")];
+                p.extend(roots_inline(rs));
+                b.push(Block::Para(p));
+            }
+            _ if !c.common.degree().is_none_or(|d| d == 0) => {
+                b.extend(cancelled_blocks(cx, &c.common, &c.cancelled, &[], y));
+            }
+            _ => {}
         }
     }
     b
+}
+
+/// The factor g a numerator shares with Δ and each real root of it: a
+/// removable point (with the limit of `y` there) or a pole, no zero of `y`.
+/// `rs` are the numerator's roots (for the brackets).
+fn cancelled_blocks(cx: &Context, common: &ParamPoly, points: &[CancelledPoint], rs: &[CertifiedRoot], y: &str) -> Vec<Block> {
+    if common.degree().is_none_or(|d| d == 0) {
+        return Vec::new();
+    }
+    let mut p = vec![
+        t("The factor "),
+        m(format!("g({}) = {}", cx.v, common.to_latex(cx.var, cx.syms))),
+        t(" is common to the numerator and Δ and cancels in "),
+        m(y.to_string()),
+        t(if points.is_empty() { "." } else { ": " }),
+    ];
+    for (i, c) in points.iter().enumerate() {
+        if i > 0 {
+            p.push(t("; "));
+        }
+        let shown = rs
+            .iter()
+            .find(|r| r.lo <= c.root.hi && c.root.lo <= r.hi)
+            .unwrap_or(&c.root);
+        p.push(m(latex_certified(None, shown, rs)));
+        if c.pole {
+            p.push(t(" is a pole (Δ vanishes there more often), not a zero"));
+        } else {
+            p.push(t(" is removable, "));
+            p.push(m(match (&c.limit, c.limit_value) {
+                (Some(l), _) => format!("{y} \\to {}", latex_rational(l)),
+                (None, Some(v)) => format!("{y} \\to \\approx {}", fmt_f(v)),
+                (None, None) => format!("{y} \\text{{ finite}}"),
+            }));
+            p.push(t(", not a zero"));
+        }
+    }
+    if !points.is_empty() {
+        p.push(t("."));
+    }
+    vec![Block::Para(p)]
+}
+
+/// The roots `zs` (a subset of `rs`) with brackets separated from all of `rs`.
+fn roots_among(zs: &[CertifiedRoot], rs: &[CertifiedRoot]) -> Vec<Inline> {
+    if zs.is_empty() {
+        return vec![t("none.")];
+    }
+    let mut out = Vec::new();
+    for (i, r) in zs.iter().enumerate() {
+        if i > 0 {
+            out.push(t(", "));
+        }
+        out.push(m(latex_certified(None, r, rs)));
+    }
+    out.push(t("."));
+    out
 }
 
 /// All the real roots of a polynomial as separate inline maths (each with
