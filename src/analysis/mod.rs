@@ -46,7 +46,7 @@ pub use pipeline::{analyze, certified_roots};
 pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
     Analysis, AnalysisOptions, CancelledPoint, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
-    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, RootAnalysis,
+    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, ReducedRoots, RootAnalysis,
     RootClass, SymbolicAnalysis, Timings,
 };
 pub use warning::{Dependence, Warning};

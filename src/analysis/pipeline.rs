@@ -19,7 +19,7 @@ use super::pi::pi_characteristic;
 use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_threshold, stability_indices};
 use super::types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, CrossoverAnalysis, Interval, NoDivergence,
-    OutputAnalysis, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
+    OutputAnalysis, ReducedRoots, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
 };
 use super::warning::Warning;
 use crate::algo::{RealRoot, real_roots};
@@ -316,6 +316,13 @@ fn characteristic_roots(
         }
         None => (k.clone(), delta.clone()),
     };
+    let reduced_roots = reduced.as_ref().map(|r| ReducedRoots {
+        constrained: diagnostics::named(model, &model.constraints),
+        determinant: delta_stab.clone(),
+        block_determinant: r.block_det.clone(),
+        delta_roots: certified(delta),
+        singularities: certified(&r.block_det),
+    });
     let delta = &delta_stab;
     let raw = if reduced.is_some() {
         real_roots(delta)
@@ -417,6 +424,7 @@ fn characteristic_roots(
         complex,
         intervals,
         index_method,
+        reduced: reduced_roots,
         divergence,
     }
 }

@@ -192,9 +192,29 @@ pub struct RootAnalysis {
     pub intervals: Vec<Interval>,
     /// How the indices were counted.
     pub index_method: IndexMethod,
+    /// With declared constraints eliminated: `real`, `complex` and the
+    /// intervals are those of det K_r, not of Δ (see [`ReducedRoots`]).
+    pub reduced: Option<ReducedRoots>,
     /// Index into `real` of the divergence root, or why there is none
     /// (read it through [`RootAnalysis::divergence`]).
     pub(crate) divergence: Result<usize, NoDivergence>,
+}
+
+/// What the roots of a model with declared constraints are of: stability is
+/// judged on K_r (the Schur complement), and Δ = det D · det K_r.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReducedRoots {
+    /// The constrained dofs.
+    pub constrained: Vec<String>,
+    /// det K_r, whose roots [`RootAnalysis::real`] lists.
+    pub determinant: UPoly<Q>,
+    /// det D, the constraint block's determinant.
+    pub block_determinant: UPoly<Q>,
+    /// The real roots of Δ itself, ascending.
+    pub delta_roots: Vec<CertifiedRoot>,
+    /// The real roots of det D: roots of Δ where the constraints cannot be
+    /// solved for their dofs (constraint singularities, not stability roots).
+    pub singularities: Vec<CertifiedRoot>,
 }
 
 impl RootAnalysis {

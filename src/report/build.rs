@@ -183,7 +183,13 @@ impl AnalysisReport {
         let (content, prim) = primitive(delta);
         let roots = a.roots.as_ref();
         let divergence_note = match roots {
-            Some(r) => r.divergence().err().map(|why| why.describe_for(var)),
+            Some(r) => r.divergence().err().map(|why| match (&r.reduced, why) {
+                (Some(_), NoDivergence::ConstantDeterminant) => NoDivergence::ConstantDeterminant
+                    .describe_for(var)
+                    .replacen("the determinant", "det K_r (the stiffness once the constraints hold)", 1),
+                (Some(_), _) => format!("{} (of det K_r, the constraints eliminated)", why.describe_for(var)),
+                _ => why.describe_for(var),
+            }),
             None if a.characteristic.is_zero() => Some(NoDivergence::Singular.describe_for(var)),
             None => Some("roots are not computed while symbols are free".to_string()),
         };
@@ -258,6 +264,13 @@ impl AnalysisReport {
                 })
                 .collect(),
             real_roots: roots.map(|r| r.real.iter().map(characteristic_root).collect()),
+            constraints: roots.and_then(|r| r.reduced.as_ref()).map(|c| ConstraintsReport {
+                constrained: c.constrained.clone(),
+                reduced_determinant: c.determinant.to_text(var),
+                block_determinant: c.block_determinant.to_text(var),
+                delta_roots: RootReport::list(&c.delta_roots),
+                singularities: RootReport::list(&c.singularities),
+            }),
             complex_roots: roots.map(|r| {
                 r.complex
                     .iter()

@@ -262,7 +262,31 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     let (Some(real), Some(stability)) = (&r.real_roots, &r.stability) else {
         return;
     };
-    let _ = writeln!(o, "Real roots of Δ (certified by exact brackets):");
+    match &r.constraints {
+        Some(c) => {
+            let _ = writeln!(
+                o,
+                "Real roots of Δ = det D · det K_r: {}",
+                roots_list(&certified(&c.delta_roots))
+            );
+            let _ = writeln!(
+                o,
+                "  of det D = {} (constraint singularities: {} cannot be solved for there; no stability roots): {}",
+                c.block_determinant,
+                c.constrained.join(", "),
+                roots_list(&certified(&c.singularities))
+            );
+            let _ = writeln!(
+                o,
+                "Real roots of det K_r = {} (the stiffness once the constraints on {} hold; stability is judged on it, certified by exact brackets):",
+                c.reduced_determinant,
+                c.constrained.join(", ")
+            );
+        }
+        None => {
+            let _ = writeln!(o, "Real roots of Δ (certified by exact brackets):");
+        }
+    }
     if real.is_empty() {
         let _ = writeln!(o, "  none");
     } else {

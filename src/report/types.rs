@@ -38,8 +38,14 @@ pub struct AnalysisReport {
     pub outputs: IndexMap<String, OutputReport>,
     /// Crossovers of two outputs (N₁ − N₂).
     pub crossovers: Vec<CrossoverReport>,
-    /// Each real root of Δ, ascending; null while a symbol is free.
+    /// Each real root of Δ, ascending; null while a symbol is free. With
+    /// declared constraints (`constraints` present) these and the stability
+    /// intervals are the roots of det K_r, on which stability is judged.
     pub real_roots: Option<Vec<CharacteristicRootReport>>,
+    /// With declared constraints eliminated: what `real_roots` are of, and
+    /// the roots of Δ itself.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constraints: Option<ConstraintsReport>,
     /// One per conjugate pair; null while a symbol is free.
     pub complex_roots: Option<Vec<ComplexRootReport>>,
     /// The stability index per interval; null while a symbol is free.
@@ -62,6 +68,24 @@ pub struct AnalysisReport {
     /// `[assumed_modes]` or a mass matrix.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub physics: Option<PhysicsReport>,
+}
+
+/// Declared constraints, eliminated before stability is judged: Δ = det D ·
+/// det K_r.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintsReport {
+    /// The constrained dofs.
+    pub constrained: Vec<String>,
+    /// det K_r printed: `real_roots`, `stability` and `divergence` are of it.
+    pub reduced_determinant: String,
+    /// det D (the constraint block) printed.
+    pub block_determinant: String,
+    /// The real roots of Δ itself.
+    pub delta_roots: Vec<RootReport>,
+    /// The real roots of det D: roots of Δ where the constraints cannot be
+    /// solved for their dofs (constraint singularities, no stability roots).
+    pub singularities: Vec<RootReport>,
 }
 
 /// The characteristic polynomial.

@@ -13,12 +13,46 @@ use crate::report::format::{eq_root, fmt_f, interval_latex, latex_bracket, latex
 pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
     let v = &cx.v;
     let mut b = vec![Block::Heading(1, "Roots and stability".into())];
+    // With constraints eliminated the table is of det K_r, not of Δ.
+    let of = if let Some(c) = &r.reduced {
+        let list = |rs: &[CertifiedRoot]| {
+            if rs.is_empty() {
+                "none".to_string()
+            } else {
+                rs.iter().map(|x| latex_certified(None, x, rs)).collect::<Vec<_>>().join(",\\ ")
+            }
+        };
+        b.push(Block::Para(vec![
+            t(format!("Constraints on {} are eliminated: ", c.constrained.join(", "))),
+            m(format!(
+                "\\Delta = \\det D \\cdot \\det K_r,\\quad \\det D = {},\\quad \\det K_r = {}",
+                c.block_determinant.to_latex(&cx.model.variable),
+                c.determinant.to_latex(&cx.model.variable)
+            )),
+            t(". Real roots of "),
+            m("\\Delta"),
+            t(": "),
+            m(list(&c.delta_roots)),
+            t("; of "),
+            m("\\det D"),
+            t(" (constraint singularities, where the constraints cannot be solved; no stability roots): "),
+            m(list(&c.singularities)),
+            t(". Stability is judged on "),
+            m("K_r"),
+            t(": the roots below are those of "),
+            m("\\det K_r"),
+            t("."),
+        ]));
+        "\\det K_r"
+    } else {
+        "\\Delta"
+    };
     if r.real.is_empty() {
-        b.push(Block::Para(vec![m("\\Delta"), t(" has no real root.")]));
+        b.push(Block::Para(vec![m(of), t(" has no real root.")]));
     } else {
         b.push(Block::Para(vec![
             t("Real roots of "),
-            m("\\Delta"),
+            m(of),
             t(", each certified by an exact rational bracket (rounded outward here to short decimals that still hold \
                this root and no other, so the square-free part of "),
             m("\\Delta"),
