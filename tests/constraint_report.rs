@@ -39,12 +39,18 @@ fn steady_roll_lists_the_roots_of_delta_and_of_the_reduced_determinant_apart() {
     assert!(text.contains("  Δ = -qbar\n"), "{text}");
     assert!(text.contains("Real roots of Δ = det D · det K_r: 0\n"), "{text}");
     assert!(text.contains("of det D = -qbar (constraint singularities: w"), "{text}");
-    assert!(text.contains("Real roots of det K_r = 1 (the stiffness once the constraints on w hold"), "{text}");
+    assert!(
+        text.contains("Real roots of det K_r = 1 (the stiffness once the constraints on w hold"),
+        "{text}"
+    );
     // The old contradictions: Δ = −q̄ next to "Real roots of Δ: none" and
     // "the determinant does not depend on the variable".
     assert!(!text.contains("Real roots of Δ (certified"), "{text}");
     assert!(!text.contains("the determinant does not depend"), "{text}");
-    assert!(text.contains("det K_r (the stiffness once the constraints hold) does not depend"), "{text}");
+    assert!(
+        text.contains("det K_r (the stiffness once the constraints hold) does not depend"),
+        "{text}"
+    );
 
     let json = report::json::report(&m, &a);
     assert_eq!(json["real_roots"].as_array().unwrap().len(), 0);
@@ -62,7 +68,11 @@ fn steady_roll_lists_the_roots_of_delta_and_of_the_reduced_determinant_apart() {
 
 #[test]
 fn models_without_constraints_have_no_constraints_section() {
-    let m = parse_model(&STEADY_ROLL.replace("constraints = [\"w\"]", ""), &LoadOptions::default()).unwrap();
+    let m = parse_model(
+        &STEADY_ROLL.replace("constraints = [\"w\"]", ""),
+        &LoadOptions::default(),
+    )
+    .unwrap();
     let a = analyze(&m, &AnalysisOptions::default());
     assert!(a.roots.as_ref().unwrap().reduced.is_none());
     let json = report::json::report(&m, &a);

@@ -73,7 +73,10 @@ fn an_effectiveness_identically_one_has_no_reversal() {
     assert_eq!(out["cancelled"][0]["effectiveness"], "1");
     assert_eq!(out["cancelled"][0]["pole"], false);
     let md = report::markdown::report(&m, &a);
-    assert!(md.contains("No reversal: N/Δ in lowest terms has no positive zero."), "{md}");
+    assert!(
+        md.contains("No reversal: N/Δ in lowest terms has no positive zero."),
+        "{md}"
+    );
     assert!(md.contains("is removable"), "{md}");
     let tex = report::latex::report(&m, &a, true);
     assert!(tex.contains("is removable"), "{tex}");

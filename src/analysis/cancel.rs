@@ -118,7 +118,9 @@ impl Cancelled {
                     Some(x) => d.eval(x).is_zero(),
                     None => h.degree().is_some_and(|k| k > 0) && count_real_roots_in(&h, &r.lo, &r.hi) > 0,
                 };
-                let limit = (!pole).then(|| r.exact.as_ref().map(|x| n.eval(x) / d.eval(x))).flatten();
+                let limit = (!pole)
+                    .then(|| r.exact.as_ref().map(|x| n.eval(x) / d.eval(x)))
+                    .flatten();
                 let limit_value = (!pole).then(|| match &limit {
                     Some(l) => q_to_f64(l),
                     None => {

@@ -175,8 +175,49 @@ pub fn criterion(model: &Model, k: &Matrix<UPoly<Q>>, method: IndexMethod, reduc
         }),
         IndexMethod::EnergyNegated => Some(Warning::IndexEnergyNegated),
         IndexMethod::Energy if k.map(|p| p.coeff(0)).is_zero() && !k.is_zero() => Some(Warning::IndexUnoriented),
+        IndexMethod::Energy => {
+            let dofs: Vec<usize> = unoriented_blocks(k).into_iter().flatten().collect();
+            (!dofs.is_empty() && !reduced).then(|| Warning::IndexUnorientedBlock {
+                dofs: named(model, &dofs),
+            })
+        }
         _ => None,
     }
+}
+
+/// The blocks of K (connected components of its coupling graph: i ~ j when
+/// K_ij or K_ji is not identically zero) on which K(0) vanishes. Negating
+/// the equations of such a block keeps K symmetric and K(0) semi-definite,
+/// so the energy criterion cannot orient them (docs/theory.md).
+pub fn unoriented_blocks(k: &Matrix<UPoly<Q>>) -> Vec<Vec<usize>> {
+    let n = k.rows();
+    let mut component = vec![usize::MAX; n];
+    let mut blocks = Vec::new();
+    for start in 0..n {
+        if component[start] != usize::MAX {
+            continue;
+        }
+        let id = blocks.len();
+        let mut block = vec![start];
+        component[start] = id;
+        let mut i = 0;
+        while i < block.len() {
+            let a = block[i];
+            for b in 0..n {
+                if component[b] == usize::MAX && (!k.get(a, b).is_zero() || !k.get(b, a).is_zero()) {
+                    component[b] = id;
+                    block.push(b);
+                }
+            }
+            i += 1;
+        }
+        block.sort_unstable();
+        blocks.push(block);
+    }
+    blocks
+        .into_iter()
+        .filter(|b| b.len() < n && b.iter().all(|&i| b.iter().all(|&j| k.get(i, j).coeff(0).is_zero())))
+        .collect()
 }
 
 #[cfg(test)]

@@ -45,8 +45,8 @@ pub use param_poly::{ParamPoly, to_param, to_rational};
 pub use pipeline::{analyze, certified_roots};
 pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
-    Analysis, AnalysisOptions, CancelledPoint, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
-    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, ReducedRoots, RootAnalysis,
-    RootClass, SymbolicAnalysis, Timings,
+    Analysis, AnalysisOptions, CancelledPoint, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical,
+    CriticalKind, CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic,
+    ReducedRoots, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
 };
 pub use warning::{Dependence, Warning};

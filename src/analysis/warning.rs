@@ -111,6 +111,13 @@ pub enum Warning {
     IndexEnergyNegated,
     /// K(0) = 0: the energy criterion takes K as written.
     IndexUnoriented,
+    /// Some dofs form a block of K that couples to no other dof and has no
+    /// structural stiffness (K(0) vanishes on it): nothing orients their
+    /// equations, so their verdict is taken as written.
+    IndexUnorientedBlock {
+        /// The dofs of the unoriented blocks.
+        dofs: Vec<String>,
+    },
     /// The index changes inside an interval between roots.
     IndexVariesInside {
         /// The interval's ends (`None`: infinite).
@@ -302,6 +309,11 @@ impl fmt::Display for Warning {
             ),
             Warning::IndexUnoriented => f.write_str(
                 "K(0) = 0: there is no structural stiffness to orient the equations, so the energy criterion takes K as written (symmetric); multiplying every equation by −1 would reverse the verdict",
+            ),
+            Warning::IndexUnorientedBlock { dofs } => write!(
+                f,
+                "the equations of {} have no structural stiffness (K(0) vanishes on them) and couple to no other dof, so nothing orients them: the energy criterion takes them as written, and multiplying them by −1 would reverse their verdict — a static analysis of K alone cannot decide the stability of these freedoms (write them as the gradient of an energy, or add their structural stiffness)",
+                dofs.join(", ")
             ),
             Warning::IndexVariesInside {
                 interval,

@@ -9,8 +9,8 @@ use super::root::{RootReport, finite};
 use super::types::*;
 use super::{coefficient_strings, primitive};
 use crate::analysis::{
-    CancelledPoint, to_rational,
-    Analysis, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass, to_param,
+    Analysis, CancelledPoint, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass,
+    to_param, to_rational,
 };
 use crate::domain::format_rational;
 use crate::model::Model;
@@ -184,9 +184,13 @@ impl AnalysisReport {
         let roots = a.roots.as_ref();
         let divergence_note = match roots {
             Some(r) => r.divergence().err().map(|why| match (&r.reduced, why) {
-                (Some(_), NoDivergence::ConstantDeterminant) => NoDivergence::ConstantDeterminant
-                    .describe_for(var)
-                    .replacen("the determinant", "det K_r (the stiffness once the constraints hold)", 1),
+                (Some(_), NoDivergence::ConstantDeterminant) => {
+                    NoDivergence::ConstantDeterminant.describe_for(var).replacen(
+                        "the determinant",
+                        "det K_r (the stiffness once the constraints hold)",
+                        1,
+                    )
+                }
                 (Some(_), _) => format!("{} (of det K_r, the constraints eliminated)", why.describe_for(var)),
                 _ => why.describe_for(var),
             }),

@@ -96,7 +96,10 @@ fn cancelled_lines(o: &mut String, var: &str, common: &str, points: &[CancelledR
         let Some(root) = p.root.certified() else { continue };
         let at = root_text(&root);
         if p.pole {
-            let _ = writeln!(o, "    {var} = {at}: a pole (Δ vanishes there more often), not a zero of {what}");
+            let _ = writeln!(
+                o,
+                "    {var} = {at}: a pole (Δ vanishes there more often), not a zero of {what}"
+            );
         } else {
             let limit = match (&p.limit, p.limit_value) {
                 (Some(l), _) => l.clone(),

@@ -6,8 +6,8 @@ use num_traits::One;
 
 use super::blocks::{Block, Context, Inline, MAX_PRINTED, m, t};
 use crate::analysis::{CancelledPoint, CertifiedRoot, ParamPoly};
-use crate::poly::latex_rational;
 use crate::domain::Q;
+use crate::poly::latex_rational;
 use crate::report::format::{WRAP, fmt_f, latex_certified, over_delta, paren};
 
 /// One section per input: each dof's response over Δ (for large models a
@@ -140,7 +140,13 @@ pub(super) fn crossovers(cx: &Context) -> Vec<Block> {
 /// The factor g a numerator shares with Δ and each real root of it: a
 /// removable point (with the limit of `y` there) or a pole, no zero of `y`.
 /// `rs` are the numerator's roots (for the brackets).
-fn cancelled_blocks(cx: &Context, common: &ParamPoly, points: &[CancelledPoint], rs: &[CertifiedRoot], y: &str) -> Vec<Block> {
+fn cancelled_blocks(
+    cx: &Context,
+    common: &ParamPoly,
+    points: &[CancelledPoint],
+    rs: &[CertifiedRoot],
+    y: &str,
+) -> Vec<Block> {
     if common.degree().is_none_or(|d| d == 0) {
         return Vec::new();
     }

@@ -19,7 +19,10 @@ pub(super) fn roots(cx: &Context, r: &RootAnalysis) -> Vec<Block> {
             if rs.is_empty() {
                 "none".to_string()
             } else {
-                rs.iter().map(|x| latex_certified(None, x, rs)).collect::<Vec<_>>().join(",\\ ")
+                rs.iter()
+                    .map(|x| latex_certified(None, x, rs))
+                    .collect::<Vec<_>>()
+                    .join(",\\ ")
             }
         };
         b.push(Block::Para(vec![
