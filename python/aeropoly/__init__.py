@@ -30,13 +30,14 @@ from ._analysis import Analysis, Plot
 from ._exact import Exact  # noqa: F401 - the type of set= values, aeropoly.Exact
 from ._model import Model
 from ._native import ModelError
-from ._report import ComplexRoot, Critical, CriticalValue, Crossover, Interval, Output, Root
+from ._report import Cancelled, ComplexRoot, Critical, CriticalValue, Crossover, Interval, Output, Root
 from ._sweep import Sweep
 
 __all__ = [
     "Analysis",
     "ComplexRoot",
     "Critical",
+    "Cancelled",
     "CriticalValue",
     "Crossover",
     "Interval",

@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import Any, Iterable, List, Mapping, Optional
 
 from ._exact import coefficients, fraction, fraction_or_none
-from ._report import ComplexRoot, Critical, CriticalValue, Crossover, Interval, Output, Root
+from ._report import Cancelled, ComplexRoot, Critical, CriticalValue, Crossover, Interval, Output, Root
 
 
 def root(d: Mapping[str, Any]) -> Root:
@@ -45,6 +45,8 @@ def output(name: str, o: Mapping[str, Any]) -> Output:
         rigid=coefficients(o["rigid"]),
         text=o["text"],
         real_roots=roots(o["real_roots"]),
+        common_factor=o["common_factor"],
+        cancelled=cancelled(o["cancelled"]),
         reversal=None if o["reversal"] is None else root(o["reversal"]),
     )
 
@@ -55,7 +57,23 @@ def crossover(c: Mapping[str, Any]) -> Crossover:
         coefficients=coefficients(c["coefficients"]),
         text=c["text"],
         real_roots=roots(c["real_roots"]),
+        common_factor=c["common_factor"],
+        cancelled=cancelled(c["cancelled"]),
+        crossings=roots(c["crossings"]),
     )
+
+
+def cancelled(cs: Iterable[Mapping[str, Any]]) -> List[Cancelled]:
+    return [
+        Cancelled(
+            root=root(c["root"]),
+            pole=c["pole"],
+            limit=fraction_or_none(c["limit"]),
+            limit_value=c["limit_value"],
+            effectiveness=fraction_or_none(c.get("effectiveness")),
+        )
+        for c in cs
+    ]
 
 
 def interval(iv: Mapping[str, Any]) -> Interval:

@@ -62,12 +62,29 @@ class ComplexRoot:
 
 
 @dataclass(frozen=True)
+class Cancelled:
+    """A real root of the factor g that a numerator shares with Δ: no zero of
+    the output there. ``pole`` when Δ vanishes there more often (the output is
+    infinite); otherwise the point is removable and ``limit`` is the output's
+    exact limit (a ``Fraction``, None at an irrational root, where
+    ``limit_value`` is its float), ``effectiveness`` the limit of y/y_rigid."""
+
+    root: Root
+    pole: bool
+    limit: Optional[Fraction]
+    limit_value: Optional[float]
+    effectiveness: Optional[Fraction]
+
+
+@dataclass(frozen=True)
 class Output:
     """An output (lift, rolling moment, …): its numerator N(q̄) = Δ·output, exact
     coefficients ascending (expression strings where free symbols are left), its
-    rigid value, the real roots of N and the reversal (the lowest positive root
-    of N), each a certified ``Root`` (None while free symbols are left; the
-    reversal is also None when N has no positive root)."""
+    rigid value, the real roots of N, the factor ``common_factor`` = gcd(N, Δ)
+    (text, "1" when coprime) with its real roots ``cancelled`` (removable points
+    or poles, never a reversal) and the reversal (the lowest positive zero of
+    N/Δ), each a certified ``Root`` (None while free symbols are left; the
+    reversal is also None when N/Δ has no positive zero)."""
 
     name: str
     input: str
@@ -75,18 +92,25 @@ class Output:
     rigid: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[Root]]
+    common_factor: str
+    cancelled: List[Cancelled]
     reversal: Optional[Root]
 
 
 @dataclass(frozen=True)
 class Crossover:
-    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending) and its
-    real roots, each a certified ``Root`` (None while free symbols are left)."""
+    """Where two outputs are equal: the polynomial N₁ − N₂ (ascending), its
+    real roots, the factor it shares with Δ (``common_factor``, ``cancelled``)
+    and the crossover pressures ``crossings`` (zeros of (N₁ − N₂)/Δ), each a
+    certified ``Root`` (None while free symbols are left)."""
 
     outputs: List[str]
     coefficients: List[Union[Fraction, str]]
     text: str
     real_roots: Optional[List[Root]]
+    common_factor: str
+    cancelled: List[Cancelled]
+    crossings: Optional[List[Root]]
 
 
 @dataclass(frozen=True)
@@ -164,6 +188,7 @@ MIRRORS: Dict[type, Mirror] = {
     # An output's name is its key in the report's ``outputs``.
     Output: Mirror(("OutputReport",), extra=("name",)),
     Crossover: Mirror(("CrossoverReport",)),
+    Cancelled: Mirror(("CancelledReport",)),
     Interval: Mirror(("IntervalReport",), {"from": "lo", "to": "hi"}),
     CriticalValue: Mirror(("CriticalRootReport",)),
     Critical: Mirror(("CriticalReport",)),

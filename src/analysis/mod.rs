@@ -18,6 +18,7 @@
 //! ([`analyze`]) and `sweep` (the [`Sweeper`](sweep::Sweeper)) on top. This
 //! file only declares them and names the public items.
 
+mod cancel;
 mod closed_form;
 mod constraints;
 mod diagnostics;
@@ -35,6 +36,7 @@ mod symbolic;
 mod types;
 mod warning;
 
+pub use cancel::{Cancelled, cancel};
 pub use closed_form::{
     ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
 };
@@ -46,8 +48,8 @@ pub use param_poly::{ParamPoly, to_param, to_rational};
 pub use pipeline::{analyze, certified_roots};
 pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
 pub use types::{
-    Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
-    CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, RootAnalysis,
-    RootClass, SymbolicAnalysis, Timings,
+    Analysis, AnalysisOptions, CancelledPoint, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical,
+    CriticalKind, CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic,
+    ReducedRoots, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
 };
 pub use warning::{Dependence, Warning};

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use num_traits::Signed;
 
+use super::cancel::cancel;
 use super::constraints::eliminate_constraints;
 use super::diagnostics;
 use super::expected::check_expected;
@@ -18,7 +19,7 @@ use super::stability::{self, IndexMethod, StabilityIndices, complex_pair_thresho
 use super::symbolic::symbolic_analysis;
 use super::types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, CrossoverAnalysis, Interval, NoDivergence,
-    OutputAnalysis, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
+    OutputAnalysis, ReducedRoots, RootAnalysis, RootClass, SymbolicAnalysis, Timings,
 };
 use super::warning::Warning;
 use crate::algo::{RealRoot, real_roots};
@@ -151,12 +152,15 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
     let mut outputs = Vec::new();
     if let Some(nums) = &numerators {
         for o in &model.outputs {
+            let numerator = output_numerator(o, &characteristic, &nums[o.input]);
             outputs.push(OutputAnalysis {
                 name: o.name.clone(),
                 input: model.inputs[o.input].name.clone(),
                 rigid: o.rigid.to_upoly_in(0),
-                numerator: output_numerator(o, &characteristic, &nums[o.input]),
+                common: cancel(&numerator, &characteristic).common,
+                numerator,
                 real_roots: None,
+                cancelled: Vec::new(),
                 reversal: None,
             });
         }
@@ -167,10 +171,14 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         .filter(|_| !outputs.is_empty())
         .map(|c| {
             let (a, b) = (&outputs[c.outputs[0]], &outputs[c.outputs[1]]);
+            let poly = a.numerator.sub(&b.numerator);
             CrossoverAnalysis {
                 outputs: [a.name.clone(), b.name.clone()],
-                poly: a.numerator.sub(&b.numerator),
+                common: cancel(&poly, &characteristic).common,
+                poly,
                 real_roots: None,
+                cancelled: Vec::new(),
+                crossings: None,
             }
         })
         .collect();
@@ -185,15 +193,21 @@ pub fn analyze(model: &Model, options: &AnalysisOptions) -> Analysis {
         warnings.push(Warning::FreeSymbols(model.free_symbols().to_vec()));
     }
     if let (Some(delta), Some(k)) = (&numeric, &k_numeric) {
+        // Zeros of N/Δ, not of N: gcd(N, Δ) cancelled first (`cancel`).
         for o in outputs.iter_mut() {
             if let Some(nq) = to_rational(&o.numerator) {
+                let reduced = cancel(&o.numerator, &characteristic);
                 let rs = certified(&nq);
-                o.reversal = lowest_positive(&rs);
+                o.reversal = lowest_positive(&reduced.zeros_among(&rs));
+                o.cancelled = reduced.points();
                 o.real_roots = Some(rs);
             }
         }
         for c in crossovers.iter_mut() {
             c.real_roots = to_rational(&c.poly).map(|p| certified(&p));
+            let reduced = cancel(&c.poly, &characteristic);
+            c.crossings = c.real_roots.as_ref().map(|rs| reduced.zeros_among(rs));
+            c.cancelled = reduced.points();
         }
         if !singular {
             roots = Some(characteristic_roots(
@@ -302,6 +316,13 @@ fn characteristic_roots(
         }
         None => (k.clone(), delta.clone()),
     };
+    let reduced_roots = reduced.as_ref().map(|r| ReducedRoots {
+        constrained: diagnostics::named(model, &model.constraints),
+        determinant: delta_stab.clone(),
+        block_determinant: r.block_det.clone(),
+        delta_roots: certified(delta),
+        singularities: certified(&r.block_det),
+    });
     let delta = &delta_stab;
     let raw = if reduced.is_some() {
         real_roots(delta)
@@ -403,6 +424,7 @@ fn characteristic_roots(
         complex,
         intervals,
         index_method,
+        reduced: reduced_roots,
         divergence,
     }
 }

@@ -9,7 +9,8 @@ use super::root::{RootReport, finite};
 use super::types::*;
 use super::{coefficient_strings, primitive};
 use crate::analysis::{
-    Analysis, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass, to_param,
+    Analysis, CancelledPoint, CharacteristicRoot, ClosedForm, Critical, CriticalKind, Merged, NoDivergence, RootClass,
+    to_param, to_rational,
 };
 use crate::domain::format_rational;
 use crate::model::Model;
@@ -45,6 +46,22 @@ impl RootClassName {
             RootClassName::Transition => "transition",
             RootClassName::Touch => "touch",
         }
+    }
+}
+
+/// A root of the cancelled factor; `rigid` (numeric) gives the effectiveness limit.
+fn cancelled(c: &CancelledPoint, rigid: Option<&crate::poly::UPoly<crate::domain::Q>>) -> CancelledReport {
+    use num_traits::Zero;
+    let effectiveness = match (&c.limit, &c.root.exact, rigid) {
+        (Some(l), Some(x), Some(r)) if !r.eval(x).is_zero() => Some(format_rational(&(l / r.eval(x)))),
+        _ => None,
+    };
+    CancelledReport {
+        root: RootReport::new(&c.root),
+        pole: c.pole,
+        limit: c.limit.as_ref().map(format_rational),
+        limit_value: c.limit_value.and_then(finite),
+        effectiveness,
     }
 }
 
@@ -158,7 +175,17 @@ impl AnalysisReport {
         let (content, prim) = primitive(delta);
         let roots = a.roots.as_ref();
         let divergence_note = match roots {
-            Some(r) => r.divergence().err().map(|why| why.describe_for(var)),
+            Some(r) => r.divergence().err().map(|why| match (&r.reduced, why) {
+                (Some(_), NoDivergence::ConstantDeterminant) => {
+                    NoDivergence::ConstantDeterminant.describe_for(var).replacen(
+                        "the determinant",
+                        "det K_r (the stiffness once the constraints hold)",
+                        1,
+                    )
+                }
+                (Some(_), _) => format!("{} (of det K_r, the constraints eliminated)", why.describe_for(var)),
+                _ => why.describe_for(var),
+            }),
             None if a.characteristic.is_zero() => Some(NoDivergence::Singular.describe_for(var)),
             None => Some("roots are not computed while symbols are free".to_string()),
         };
@@ -207,6 +234,12 @@ impl AnalysisReport {
                         rigid: coefficient_strings(rigid, shown),
                         text: numerator.to_text(var, shown),
                         real_roots: o.real_roots.as_deref().map(RootReport::list),
+                        common_factor: o.common.to_text(var, syms),
+                        cancelled: o
+                            .cancelled
+                            .iter()
+                            .map(|c| cancelled(c, to_rational(&o.rigid).as_ref()))
+                            .collect(),
                         reversal: o.reversal.as_ref().map(RootReport::new),
                     };
                     (o.name.clone(), report)
@@ -221,9 +254,19 @@ impl AnalysisReport {
                     coefficients: coefficient_strings(a.shown_crossover(i), shown),
                     text: a.shown_crossover(i).to_text(var, shown),
                     real_roots: c.real_roots.as_deref().map(RootReport::list),
+                    common_factor: c.common.to_text(var, syms),
+                    cancelled: c.cancelled.iter().map(|p| cancelled(p, None)).collect(),
+                    crossings: c.crossings.as_deref().map(RootReport::list),
                 })
                 .collect(),
             real_roots: roots.map(|r| r.real.iter().map(characteristic_root).collect()),
+            constraints: roots.and_then(|r| r.reduced.as_ref()).map(|c| ConstraintsReport {
+                constrained: c.constrained.clone(),
+                reduced_determinant: c.determinant.to_text(var),
+                block_determinant: c.block_determinant.to_text(var),
+                delta_roots: RootReport::list(&c.delta_roots),
+                singularities: RootReport::list(&c.singularities),
+            }),
             complex_roots: roots.map(|r| {
                 r.complex
                     .iter()

@@ -42,8 +42,14 @@ pub struct AnalysisReport {
     pub outputs: IndexMap<String, OutputReport>,
     /// Crossovers of two outputs (N₁ − N₂).
     pub crossovers: Vec<CrossoverReport>,
-    /// Each real root of Δ, ascending; null while a symbol is free.
+    /// Each real root of Δ, ascending; null while a symbol is free. With
+    /// declared constraints (`constraints` present) these and the stability
+    /// intervals are the roots of det K_r, on which stability is judged.
     pub real_roots: Option<Vec<CharacteristicRootReport>>,
+    /// With declared constraints eliminated: what `real_roots` are of, and
+    /// the roots of Δ itself.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constraints: Option<ConstraintsReport>,
     /// One per conjugate pair; null while a symbol is free.
     pub complex_roots: Option<Vec<ComplexRootReport>>,
     /// The stability index per interval; null while a symbol is free.
@@ -66,6 +72,24 @@ pub struct AnalysisReport {
     /// `[assumed_modes]` or a mass matrix.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub physics: Option<PhysicsReport>,
+}
+
+/// Declared constraints, eliminated before stability is judged: Δ = det D ·
+/// det K_r.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintsReport {
+    /// The constrained dofs.
+    pub constrained: Vec<String>,
+    /// det K_r printed: `real_roots`, `stability` and `divergence` are of it.
+    pub reduced_determinant: String,
+    /// det D (the constraint block) printed.
+    pub block_determinant: String,
+    /// The real roots of Δ itself.
+    pub delta_roots: Vec<RootReport>,
+    /// The real roots of det D: roots of Δ where the constraints cannot be
+    /// solved for their dofs (constraint singularities, no stability roots).
+    pub singularities: Vec<RootReport>,
 }
 
 /// The characteristic polynomial.
@@ -100,8 +124,33 @@ pub struct OutputReport {
     pub text: String,
     /// Real roots of N; null while a symbol is free.
     pub real_roots: Option<Vec<RootReport>>,
-    /// The lowest positive root of N.
+    /// g = gcd(N, Δ), printed ("1" when N and Δ are coprime): it cancels in y = N/Δ.
+    pub common_factor: String,
+    /// The real roots of g: no zero of y there, but a removable point (with
+    /// y's limit) or a pole.
+    pub cancelled: Vec<CancelledReport>,
+    /// The lowest positive zero of y = N/Δ (a root of N/g, never a root of Δ).
     pub reversal: Option<RootReport>,
+}
+
+/// A real root of the factor g that N (or N₁ − N₂) shares with Δ.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CancelledReport {
+    /// The root of g.
+    pub root: RootReport,
+    /// Δ vanishes there more often than the numerator: y is infinite (a
+    /// pole, not a zero); otherwise the point is removable.
+    pub pole: bool,
+    /// The exact limit of y (the output, or y₁ − y₂) there, when the root is
+    /// rational and not a pole.
+    pub limit: Option<String>,
+    /// The limit as a float (null at a pole).
+    pub limit_value: Option<f64>,
+    /// For an output: the exact limit of the effectiveness y/y_rigid there,
+    /// when the limit is exact and the rigid value is not zero there.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effectiveness: Option<String>,
 }
 
 /// A crossover of two outputs.
@@ -116,6 +165,13 @@ pub struct CrossoverReport {
     pub text: String,
     /// Its real roots; null while a symbol is free.
     pub real_roots: Option<Vec<RootReport>>,
+    /// g = gcd(N₁ − N₂, Δ), printed ("1" when coprime): it cancels in y₁ − y₂.
+    pub common_factor: String,
+    /// The real roots of g: removable points of y₁ − y₂ or poles, no crossover.
+    pub cancelled: Vec<CancelledReport>,
+    /// The crossover pressures: real zeros of y₁ − y₂ = (N₁ − N₂)/Δ (roots of
+    /// (N₁ − N₂)/g); null while a symbol is free.
+    pub crossings: Option<Vec<RootReport>>,
 }
 
 /// The class of a root of Δ (see docs/theory.md).

@@ -21,6 +21,8 @@
 //! path answers `None` and the point goes to the exact path (module
 //! `sweep`). Its roots are `f64` candidates without brackets, marked
 //! `path = fast`.
+//! A reversal candidate (a root of N) next to a root of Δ is not clear-cut
+//! either: the exact path cancels gcd(N, Δ) before taking zeros of N/Δ.
 
 use crate::analysis::{Analysis, RootClass};
 use crate::model::Model;
@@ -370,7 +372,15 @@ impl FastPath {
         for num in &self.numerators {
             let cn: Vec<f64> = num.iter().map(|p| p.eval(x)).collect();
             let (rs, _) = low_degree_roots(&cn)?;
-            reversals.push(rs.into_iter().find(|r| *r > 0.0));
+            let reversal = rs.into_iter().find(|r| *r > 0.0);
+            // A zero of N at (or near) a root of Δ may cancel: the exact path
+            // decides whether it is a zero of N/Δ (`cancel`).
+            if let Some(v) = reversal
+                && roots.iter().any(|(r, _)| (r - v).abs() <= 1e-6 * v.abs().max(1.0))
+            {
+                return None;
+            }
+            reversals.push(reversal);
         }
         Some(FastPoint {
             roots,
