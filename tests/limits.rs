@@ -328,3 +328,69 @@ fn bench_stops_at_its_timeout() {
     assert!(e.contains("did not finish within 0.05 s"), "{e}");
     refused(&["bench", "--no-peers", "--timeout=-1"], "--timeout");
 }
+
+#[test]
+fn model_files_over_the_size_limit_are_refused() {
+    // Issue 19: a 600 MB model aborted with an allocation failure (exit 134).
+    let dir = std::env::temp_dir().join(format!("aeropoly-limits-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("huge.toml");
+    let mut text = String::from("dofs = [\"x\"]\nstiffness = [[\"1 - qbar\"]]\n");
+    let comment = format!("# {}\n", "x".repeat(1000));
+    while text.len() as u64 <= aeropoly_max_model_bytes() {
+        text.push_str(&comment);
+    }
+    std::fs::write(&path, &text).unwrap();
+    refused(&["analyze", path.to_str().unwrap()], "larger than 16 MiB");
+    // Standard input too.
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
+        .args(["analyze", "-"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    {
+        use std::io::Write;
+        let mut stdin = child.stdin.take().unwrap();
+        // The reader stops at the limit: ignore the broken pipe after it.
+        let _ = stdin.write_all(text.as_bytes());
+    }
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("<stdin>: the model is larger than 16 MiB"), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn aeropoly_max_model_bytes() -> u64 {
+    16 << 20
+}
+
+#[test]
+fn costly_expressions_are_refused_quickly() {
+    // Issue 19: these ran for 10–60 s at up to 3.7 GB within the old limits.
+    let dir = std::env::temp_dir().join(format!("aeropoly-cost-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: String| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let pow = write(
+        "pow.toml",
+        "dofs = [\"x\"]\nstiffness = [[\"(123456789012345678901234567890*qbar+98765432109876543210)^1000\"]]\n".into(),
+    );
+    refused(&["analyze", &pow], "too costly");
+    let syms: Vec<String> = (0..1400).map(|i| format!("s{i}")).collect();
+    let sum = syms.join("+");
+    let quoted: Vec<String> = syms.iter().map(|s| format!("\"{s}\"")).collect();
+    let wide = write(
+        "wide.toml",
+        format!(
+            "dofs = [\"x\"]\nfree = [{}]\nstiffness = [[\"({sum})*({sum}) - qbar\"]]\n",
+            quoted.join(", ")
+        ),
+    );
+    refused(&["analyze", &wide], "term products");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

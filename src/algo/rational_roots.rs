@@ -23,7 +23,7 @@ use num_traits::{One, Signed, Zero};
 
 use super::isolated::Isolated;
 use super::refine::{Stop, refine_ints, sign_at_ints};
-use crate::domain::Q;
+use crate::domain::{Q, cmp_q};
 
 /// The simplest rational in the closed interval between `lo` and `hi` (in
 /// either order): least denominator, and among those least absolute value.
@@ -137,7 +137,7 @@ pub(crate) fn exact_if_rational(a: &[BigInt], lo: &Q, hi: &Q) -> Isolated {
     // A rational root u/v has v | aₙ, so it is k/|aₙ| for an integer k; once the
     // width is below 1/|aₙ| (|aₙ| < 2^ℓ: width ≤ 2^{−ℓ−1}) only k = ⌈lo·|aₙ|⌉ can be.
     let t = lead.bits() as i64 + 1;
-    let narrow = (hi - lo) * Q::from_integer(BigInt::one() << t as usize) <= Q::one();
+    let narrow = cmp_q(&((hi - lo) * Q::from_integer(BigInt::one() << t as usize)), &Q::one()).is_le();
     let narrowed = if narrow {
         Isolated::Open(lo.clone(), hi.clone())
     } else {
@@ -147,7 +147,7 @@ pub(crate) fn exact_if_rational(a: &[BigInt], lo: &Q, hi: &Q) -> Isolated {
         Isolated::Open(l, h) => {
             let an = Q::from_integer(lead.abs());
             let r = (&l * &an).ceil() / &an;
-            if r > l && r < h && is_rational_root(a, &r) {
+            if cmp_q(&r, &l).is_gt() && cmp_q(&r, &h).is_lt() && is_rational_root(a, &r) {
                 Isolated::Exact(r)
             } else {
                 Isolated::Open(l, h)

@@ -46,19 +46,38 @@ pub fn describe(origin: &str, e: &ModelError) -> String {
     }
 }
 
+/// The largest model file (or standard input) read, in bytes: a model is
+/// text of a few kilobytes, and parsing a file costs memory many times its
+/// size, so a larger file is refused before it is read whole.
+pub const MAX_MODEL_BYTES: u64 = 16 << 20;
+
+/// Reads at most [`MAX_MODEL_BYTES`] of UTF-8 text from `r`; `origin` names it in messages.
+fn read_limited(r: impl std::io::Read, origin: &str, what: &str) -> Result<String, InputError> {
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut std::io::Read::take(r, MAX_MODEL_BYTES + 1), &mut bytes)
+        .map_err(|e| InputError(format!("{origin}: cannot read {what}: {e}")))?;
+    if bytes.len() as u64 > MAX_MODEL_BYTES {
+        return Err(InputError(format!(
+            "{origin}: the model is larger than {} MiB (the limit for a model file); refused",
+            MAX_MODEL_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| InputError(format!("{origin}: cannot read {what}: stream did not contain valid UTF-8")))
+}
+
 /// The text of a model file (`-`: standard input) or built-in example, and how to name it in messages.
 pub fn read_source(file: Option<&Path>, example_name: Option<&str>) -> Result<(String, String), InputError> {
     match (file, example_name) {
         (Some(path), _) if path.as_os_str() == "-" => {
-            let mut text = String::new();
-            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
-                .map_err(|e| InputError(format!("<stdin>: cannot read the model: {e}")))?;
+            let text = read_limited(std::io::stdin(), "<stdin>", "the model")?;
             Ok(("<stdin>".to_string(), text))
         }
         (Some(path), _) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| InputError(format!("{}: cannot read the model file: {e}", path.display())))?;
-            Ok((path.display().to_string(), text))
+            let origin = path.display().to_string();
+            let f = std::fs::File::open(path)
+                .map_err(|e| InputError(format!("{origin}: cannot read the model file: {e}")))?;
+            let text = read_limited(f, &origin, "the model file")?;
+            Ok((origin, text))
         }
         (None, Some(name)) => {
             let ex = example(name).ok_or_else(|| {

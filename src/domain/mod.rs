@@ -9,6 +9,6 @@ mod rational;
 mod ring;
 mod zp;
 
-pub use rational::{Q, RationalError, format_rational, int, parse_rational, rat};
+pub use rational::{Q, RationalError, cmp_q, format_rational, int, parse_rational, rat};
 pub use ring::Ring;
 pub(crate) use zp::{Zp, primes};

@@ -24,6 +24,22 @@ pub fn int(n: i64) -> Q {
     Q::from_integer(BigInt::from(n))
 }
 
+/// `a` against `b` by one cross multiplication, `a.n·b.d` against `b.n·a.d`
+/// (denominators are positive). `Ord` on `BigRational` compares continued
+/// fractions, one big division per partial quotient: for two close rationals
+/// of 60 000 bits that is thousands of divisions, where this is one product.
+///
+/// ```
+/// use aeropoly::domain::{cmp_q, rat};
+/// assert_eq!(cmp_q(&rat(1, 3), &rat(2, 5)), std::cmp::Ordering::Less);
+/// ```
+pub fn cmp_q(a: &Q, b: &Q) -> std::cmp::Ordering {
+    if a.denom() == b.denom() {
+        return a.numer().cmp(b.numer());
+    }
+    (a.numer() * b.denom()).cmp(&(b.numer() * a.denom()))
+}
+
 /// Why a number could not be read.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[non_exhaustive]
@@ -134,6 +150,21 @@ pub fn format_rational(q: &Q) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cross_multiplied_comparison_agrees_with_ord() {
+        let xs = [rat(-7, 3), rat(-1, 1), rat(0, 1), rat(1, 3), rat(2, 6), rat(22, 7), rat(355, 113)];
+        for a in &xs {
+            for b in &xs {
+                assert_eq!(cmp_q(a, b), a.cmp(b), "{a} vs {b}");
+            }
+        }
+        // Two close rationals of thousands of digits.
+        let big = Q::from_integer(BigInt::from(10).pow(3000u32));
+        let (a, b) = (&big / (&big + Q::one()), (&big + Q::one()) / (&big + int(2)));
+        assert_eq!(cmp_q(&a, &b), std::cmp::Ordering::Less);
+        assert_eq!(cmp_q(&b, &a), std::cmp::Ordering::Greater);
+    }
 
     #[test]
     fn decimals_are_exact() {

@@ -19,7 +19,14 @@ pub const MAX_NESTING: usize = 200;
 pub const MAX_COEFFICIENT_BITS: u64 = 100_000;
 /// Largest number of term-by-term products in one expression, summed over
 /// its multiplications and powers (bounds the work an expression can ask).
+/// A product of monomials in `v` symbols counts ⌈v/8⌉ times: a monomial
+/// stores one exponent per symbol, so time and memory grow with `v`.
 pub const MAX_TERM_PRODUCT: usize = 2_000_000;
+/// Largest number of 64-bit word multiplications the coefficient products of
+/// one expression may take, summed over its multiplications and powers: a
+/// product `a·b` costs (Σ words of a's coefficients)·(Σ words of b's), the
+/// schoolbook count, which bounds the real cost from above.
+pub const MAX_WORD_PRODUCTS: u64 = 300_000_000;
 
 /// Why an expression was rejected.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -122,6 +129,11 @@ pub enum ExprErrorKind {
     /// Products with too many terms ([`MAX_TERM_PRODUCT`]).
     #[error("the products in this expression are too large (more than {MAX_TERM_PRODUCT} term products)")]
     TooManyTerms,
+    /// Coefficient products too costly ([`MAX_WORD_PRODUCTS`]).
+    #[error(
+        "the products in this expression are too costly (their coefficients need more than {MAX_WORD_PRODUCTS} word multiplications)"
+    )]
+    TooMuchWork,
     /// Parentheses or signs nested deeper than [`MAX_NESTING`].
     #[error("parentheses or signs are nested more than {MAX_NESTING} deep")]
     TooDeep,

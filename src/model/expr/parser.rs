@@ -8,7 +8,7 @@ use num_traits::{ToPrimitive, Zero};
 use super::constants::{is_pi, pi};
 use super::error::{
     ExprError, ExprErrorKind, MAX_COEFFICIENT_BITS, MAX_DEGREE, MAX_EXPONENT, MAX_EXPRESSION_LEN, MAX_NESTING,
-    MAX_TERM_PRODUCT,
+    MAX_TERM_PRODUCT, MAX_WORD_PRODUCTS,
 };
 use super::lexer::{Tok, tokenize};
 use super::scope::{Binding, Scope, closest};
@@ -28,24 +28,54 @@ fn coefficient_bits(p: &MPoly) -> u64 {
         .unwrap_or(0)
 }
 
+/// The 64-bit words of all coefficients (numerators and denominators).
+fn coefficient_words(p: &MPoly) -> u64 {
+    p.terms()
+        .map(|(_, c)| c.numer().bits().div_ceil(64).max(1) + c.denom().bits().div_ceil(64))
+        .sum()
+}
+
+/// The number of exponent slots of the widest monomial (one per symbol up to
+/// the last one used).
+fn monomial_width(p: &MPoly) -> usize {
+    p.terms().map(|(m, _)| m.exps().len()).max().unwrap_or(0)
+}
+
+/// The work an expression has spent so far: term products (weighted by the
+/// monomials' width) and coefficient word multiplications.
+#[derive(Clone, Copy, Debug, Default)]
+struct Work {
+    terms: usize,
+    words: u64,
+}
+
 /// `a·b`, refused before any work when it would break a limit; `work` counts
-/// the term products spent so far in the expression.
-fn checked_mul(a: &MPoly, b: &MPoly, work: &mut usize) -> Result<MPoly, ExprErrorKind> {
+/// what the expression has spent so far.
+fn checked_mul(a: &MPoly, b: &MPoly, work: &mut Work) -> Result<MPoly, ExprErrorKind> {
     if a.total_degree() as u64 + b.total_degree() as u64 > MAX_DEGREE as u64 {
         return Err(ExprErrorKind::DegreeTooLarge);
     }
     if coefficient_bits(a) + coefficient_bits(b) > MAX_COEFFICIENT_BITS {
         return Err(ExprErrorKind::CoefficientTooLarge);
     }
-    *work = work.saturating_add(a.len().saturating_mul(b.len()));
-    if *work > MAX_TERM_PRODUCT {
+    let width = monomial_width(a).max(monomial_width(b)).div_ceil(8).max(1);
+    work.terms = work
+        .terms
+        .saturating_add(a.len().saturating_mul(b.len()).saturating_mul(width));
+    if work.terms > MAX_TERM_PRODUCT {
         return Err(ExprErrorKind::TooManyTerms);
+    }
+    work.words = work
+        .words
+        .saturating_add(coefficient_words(a).saturating_mul(coefficient_words(b)));
+    if work.words > MAX_WORD_PRODUCTS {
+        return Err(ExprErrorKind::TooMuchWork);
     }
     Ok(a.mul(b))
 }
 
 /// `base^e` by repeated squaring, every step through [`checked_mul`].
-fn checked_pow(base: &MPoly, mut e: u32, work: &mut usize) -> Result<MPoly, ExprErrorKind> {
+fn checked_pow(base: &MPoly, mut e: u32, work: &mut Work) -> Result<MPoly, ExprErrorKind> {
     let mut acc = MPoly::constant(Q::from_integer(1.into()));
     let mut sq = base.clone();
     loop {
@@ -66,7 +96,7 @@ struct Parser<'a> {
     pos: usize,
     scope: &'a dyn Scope,
     depth: usize,
-    work: usize,
+    work: Work,
     /// Whether division by a non-constant (variable-free) expression is allowed.
     fractions: bool,
 }
@@ -419,7 +449,7 @@ fn parse(src: &str, scope: &dyn Scope, fractions: bool) -> Result<Frac, ExprErro
         pos: 0,
         scope,
         depth: 0,
-        work: 0,
+        work: Work::default(),
         fractions,
     };
     let value = p.expr()?;

@@ -29,6 +29,28 @@ fn kind(s: &str) -> ExprErrorKind {
     parse(s).unwrap_err().kind
 }
 
+/// A scope of the variable and these symbols (variables 1, 2, …).
+struct Names<'a>(&'a [&'a str]);
+impl Scope for Names<'_> {
+    fn resolve(&self, n: &str) -> Option<Binding> {
+        if n == "qbar" {
+            return Some(Binding::Var(0));
+        }
+        self.0.iter().position(|s| *s == n).map(|i| Binding::Var(i + 1))
+    }
+    fn known_names(&self) -> Vec<String> {
+        self.0.iter().map(|s| s.to_string()).collect()
+    }
+}
+
+fn parse_in(s: &str, names: &[&str]) -> Result<MPoly, ExprError> {
+    parse_expression(s, &Names(names))
+}
+
+fn kind_in(s: &str, names: &[&str]) -> ExprErrorKind {
+    parse_in(s, names).unwrap_err().kind
+}
+
 #[test]
 fn pi_is_an_exact_rational_constant() {
     assert_eq!(parse("pi").unwrap(), MPoly::constant(pi()));
@@ -190,4 +212,28 @@ fn limits_refuse_before_the_work() {
     // The work budget is per expression: many affordable products add up.
     let many = vec!["(qbar + 1)^700"; 24].join(" + ");
     assert_eq!(kind(&many), ExprErrorKind::TooManyTerms);
+}
+
+#[test]
+fn limits_bound_the_real_cost() {
+    // 1 000 terms in a coefficient of 30 digits: fine as a term count, but the
+    // last squarings multiply 500 coefficients of 50 000 bits by 500 others.
+    let big = "(123456789012345678901234567890*qbar + 98765432109876543210)^1000";
+    assert_eq!(kind(big), ExprErrorKind::TooMuchWork);
+    assert!(parse("(123456789012345678901234567890*qbar + 98765432109876543210)^100").is_ok());
+    // A product of two 1 400-term sums in 1 400 symbols is 1.96 M term
+    // products, each monomial 1 400 exponents wide: weighted by the width.
+    let names: Vec<String> = (0..1400).map(|i| format!("s{i}")).collect();
+    let scope = names.iter().map(|n| n.as_str()).collect::<Vec<_>>();
+    let sum = scope.join(" + ");
+    assert_eq!(
+        kind_in(&format!("({sum}) * ({sum})"), &scope),
+        ExprErrorKind::TooManyTerms
+    );
+    // Few symbols: the same count of term products is within the limit.
+    let small = (0..35)
+        .flat_map(|i| (0..40).map(move |j| format!("a^{i}*b^{j}")))
+        .collect::<Vec<_>>()
+        .join(" + ");
+    assert!(parse_in(&format!("({small}) * ({small})"), &["a", "b"]).is_ok());
 }
