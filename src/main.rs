@@ -119,12 +119,21 @@ fn main() -> ExitCode {
     }));
     match std::panic::catch_unwind(|| run(cli)) {
         Ok(Ok((out, code))) => {
-            // A closed pipe (`| head`) is the reader's choice, not an error.
-            let _ = std::io::Write::write_all(&mut std::io::stdout(), out.as_bytes());
-            ExitCode::from(code)
+            let mut stdout = std::io::stdout().lock();
+            let written = std::io::Write::write_all(&mut stdout, out.as_bytes())
+                .and_then(|()| std::io::Write::flush(&mut stdout));
+            match written {
+                // A closed pipe (`| head`) is the reader's choice, not an error.
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write the output to standard output: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::from(code),
+            }
         }
         Ok(Err(InputError(msg))) => {
-            eprintln!("error: {msg}");
+            // Messages may span lines; any other control character came from the user.
+            eprintln!("error: {}", cli::escape_keeping(&msg, &['\n']));
             ExitCode::from(2)
         }
         Err(_) => ExitCode::from(1),

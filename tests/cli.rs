@@ -313,3 +313,63 @@ fn the_error_table_in_docs_lists_every_broken_model() {
         assert!(table.contains(&message), "docs/errors.md has an old message for {name}");
     }
 }
+
+#[test]
+fn a_full_standard_output_is_an_error() {
+    // Issue 19: `> /dev/full` exited 0 with nothing written.
+    for args in [
+        &["analyze", "--example", "two_segment"][..],
+        &["atmosphere"],
+        &["examples"],
+        &["flap", "0.2"],
+        &["sweep", "--example", "twist_feedback", "--param", "k=0..1", "--steps", "3"],
+    ] {
+        let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
+            .args(args)
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr(&o).contains("cannot write the output to standard output"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
+}
+
+#[test]
+fn flags_that_name_nothing_or_look_negative() {
+    // --angle-of must name a free symbol (analyze) or the swept one (sweep).
+    let o = aeropoly(&["analyze", "--example", "twist_feedback", "--angle-of", "z"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("`z` is not a free symbol of the model (free: k)"), "{}", stderr(&o));
+    let o = aeropoly(&["sweep", "--example", "twist_feedback", "--param", "k=0..1", "--angle-of", "z"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--angle-of z"), "{}", stderr(&o));
+    // Negative numbers are values, as the help documents (κ < 0 softening).
+    let o = aeropoly(&["equilibria", "--qbar", "1/2", "--kappa", "-1", "--load", "-1/100"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+#[test]
+fn flap_numbers_keep_their_digits() {
+    // acos(1 − 2E) cancelled for small E: d/c came out 0.5 instead of 1/4.
+    let o = aeropoly(&["flap", "1e-17", "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let text = v.to_string();
+    let (cl, cm) = aeropoly::model::flap_coefficients(1e-17);
+    // c_lδ/c_lα ≈ 4√E/π, c_mδ/c_lα ≈ −√E/π for small E.
+    let root = 1e-17f64.sqrt();
+    assert!((cl / (4.0 * root / std::f64::consts::PI) - 1.0).abs() < 1e-12, "{cl}");
+    assert!((cm / (-root / std::f64::consts::PI) - 1.0).abs() < 1e-12, "{cm}");
+    assert!(text.contains("0.25"), "{text}");
+    // A small d/c inside (0, 1/4) is solved, not refused as out of range.
+    let o = aeropoly(&["flap-design", "--d-over-c", "1e-11"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = aeropoly(&["flap-design", "--d-over-c", "1e-13"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!stderr(&o).contains("strictly between"), "{}", stderr(&o));
+}

@@ -94,6 +94,21 @@ fn report_of(args: AnalyzeArgs) -> Result<String, InputError> {
     let options = args.limits.load_options(args.set.clone());
     let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
     let parse_ms = started.elapsed().as_secs_f64() * 1e3;
+    if let Some(name) = &args.angle_of {
+        let free = model.free_symbols();
+        if !free.iter().any(|f| f == name) {
+            return Err(InputError(format!(
+                "--angle-of {}: `{}` is not a free symbol of the model ({})",
+                super::escape(name),
+                super::escape(name),
+                if free.is_empty() {
+                    "it has none".to_string()
+                } else {
+                    format!("free: {}", free.join(", "))
+                }
+            )));
+        }
+    }
     let analysis_options = AnalysisOptions {
         normalization: match args.normalize {
             Norm::Largest => Normalization::Largest,

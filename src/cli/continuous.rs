@@ -22,7 +22,7 @@ pub struct ContinuousArgs {
     bits: u32,
     /// Instead: a table of the divergence of a wing between two equal springs for these
     /// stiffness ratios kb/GJ (homework 2.9's β; aeropoly's β = GJ/(kb) is the inverse).
-    #[arg(long, value_delimiter = ',', value_parser = parse_rational)]
+    #[arg(long, value_delimiter = ',', value_parser = parse_rational, allow_hyphen_values = true)]
     equal_springs: Vec<Q>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = PhysFormat::Text)]

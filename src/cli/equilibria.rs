@@ -20,22 +20,22 @@ use aeropoly::report::physics::equilibria::EquilibriaReport;
 #[derive(clap::Args)]
 pub struct EquilibriaArgs {
     /// q̄ (exact decimal or fraction).
-    #[arg(long, value_parser = parse_rational)]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true)]
     qbar: Q,
     /// The load P̄ (exact decimal or fraction).
-    #[arg(long, default_value = "0", value_parser = parse_rational)]
+    #[arg(long, default_value = "0", value_parser = parse_rational, allow_hyphen_values = true)]
     load: Q,
     /// Aerodynamic cubic coefficient σ (16/3: lift C_Lα(θ − 16/3 θ³)).
-    #[arg(long, default_value = "16/3", value_parser = parse_rational)]
+    #[arg(long, default_value = "16/3", value_parser = parse_rational, allow_hyphen_values = true)]
     sigma: Q,
     /// Structural cubic coefficient κ = K_T1/K_T (> 0 hardening, < 0 softening).
-    #[arg(long, default_value = "0", value_parser = parse_rational)]
+    #[arg(long, default_value = "0", value_parser = parse_rational, allow_hyphen_values = true)]
     kappa: Q,
     /// Write the equilibrium curves P̄(θ) (stable solid, unstable dashed, folds marked) to this SVG file.
     #[arg(long, value_name = "FILE")]
     plot: Option<std::path::PathBuf>,
     /// The q̄ values of the plotted curves (default 0, 0.5, 1, 1.5 and --qbar).
-    #[arg(long, value_delimiter = ',', value_parser = parse_rational)]
+    #[arg(long, value_delimiter = ',', value_parser = parse_rational, allow_hyphen_values = true)]
     plot_qbar: Vec<Q>,
     /// The plotted θ range is −X..X.
     #[arg(long, default_value_t = 0.3)]

@@ -14,17 +14,17 @@ use aeropoly::report::physics::flap_design::{FlapDesignReport, FlapTarget};
 #[command(group(clap::ArgGroup::new("target").required(true).args(["d_over_c", "centre_of_pressure", "reversal_ratio"])))]
 pub struct FlapDesignArgs {
     /// Target d/c: the flap load's distance behind the aerodynamic centre, per chord.
-    #[arg(long, value_parser = parse_rational)]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true)]
     d_over_c: Option<Q>,
     /// Target centre of pressure of the flap load, as a fraction of chord from the
     /// leading edge (d/c = x/c − 1/4); e.g. a shear centre at 0.35.
-    #[arg(long, value_parser = parse_rational)]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true)]
     centre_of_pressure: Option<Q>,
     /// Target q_R/q_D = e/d of the typical section (needs --e-over-c).
-    #[arg(long, value_parser = parse_rational, requires = "e_over_c")]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true, requires = "e_over_c")]
     reversal_ratio: Option<Q>,
     /// e/c, the aerodynamic centre's offset ahead of the shear centre.
-    #[arg(long, value_parser = parse_rational)]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true)]
     e_over_c: Option<Q>,
     /// Width of the certified bracket on φ (E = sin²φ), in bits (8 to 200).
     #[arg(long, default_value_t = 50)]

@@ -13,7 +13,7 @@ pub struct FrequenciesArgs {
     #[command(flatten)]
     model: ModelArgs,
     /// Largest q̄ of the sweep (exact decimal or fraction); default 1.25 × divergence, or 1.
-    #[arg(long, value_parser = parse_rational)]
+    #[arg(long, value_parser = parse_rational, allow_hyphen_values = true)]
     qbar_max: Option<Q>,
     /// Number of steps of the sweep (1 to 1000).
     #[arg(long, default_value_t = 10)]

@@ -38,12 +38,32 @@ pub fn parse_binding(s: &str) -> Result<(String, Q), String> {
     Ok((name.to_string(), q))
 }
 
-/// `origin:line:column: entry: message`.
+/// `origin:line:column: entry: message`, on one line: control characters
+/// from the model (a NUL or a newline in a quoted key) are escaped.
 pub fn describe(origin: &str, e: &ModelError) -> String {
-    match e.location {
+    escape(&match e.location {
         Some(l) => format!("{origin}:{}:{}: {}: {}", l.line, l.column, e.entry, e.kind),
         None => format!("{origin}: {}: {}", e.entry, e.kind),
-    }
+    })
+}
+
+/// `s` with its control characters escaped as in Rust source (`\0`, `\n`,
+/// `\u{1b}`), so that user input cannot write raw bytes into a message.
+pub fn escape(s: &str) -> String {
+    escape_keeping(s, &[])
+}
+
+/// [`escape`], leaving the characters in `keep` as they are.
+pub fn escape_keeping(s: &str, keep: &[char]) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() && !keep.contains(&c) {
+                c.escape_debug().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// The largest model file (or standard input) read, in bytes: a model is

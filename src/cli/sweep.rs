@@ -170,6 +170,12 @@ fn sweep(args: SweepArgs) -> Result<String, InputError> {
     let started = Instant::now();
     let (name, from, to) = &args.param;
     check_count(args.steps)?;
+    if let Some(a) = args.angle_of.as_deref().filter(|a| a != name) {
+        return Err(InputError(format!(
+            "--angle-of {}: the swept parameter is `{name}`; --angle-of names it or is left out",
+            super::escape(a)
+        )));
+    }
     let (model, _) = load(
         args.file.as_deref(),
         args.example.as_deref(),

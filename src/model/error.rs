@@ -137,6 +137,9 @@ pub enum ModelErrorKind {
         /// The closest existing one.
         suggestion: Option<String>,
     },
+    /// An output of a model that has no input.
+    #[error("an output needs a load case, and the model has no input: add an `[inputs.NAME]` table")]
+    NoInput,
     /// An output whose input is ambiguous.
     #[error("the model has several inputs: say which one with `input = \"...\"`")]
     AmbiguousInput,
@@ -153,6 +156,16 @@ pub enum ModelErrorKind {
         name: String,
         /// The closest parameter or free symbol.
         suggestion: Option<String>,
+    },
+    /// `--set` naming the same symbol twice.
+    #[error("`{name}` is set twice (to {first} and to {second}): give one value")]
+    RepeatedOverride {
+        /// The name.
+        name: String,
+        /// The first value.
+        first: String,
+        /// The second value.
+        second: String,
     },
     /// A symbol declared free and also given a value.
     #[error("`{0}` is declared free and also given a value in [parameters]")]

@@ -12,7 +12,7 @@ use toml_edit::Table;
 use super::assemble::{clear_rows, constraints, read_stiffness};
 use super::error::{ModelError, ModelErrorKind};
 use super::expected::read_expected;
-use super::expr::{PI_DIGITS, PI_SYMBOL, pi};
+use super::expr::{Binding, PI_DIGITS, PI_SYMBOL, pi};
 use super::io::{read_crossovers, read_inputs, read_outputs};
 use super::model::{Model, PiForm};
 use super::names::{ModelScope, NameTable, dofs, free, header, scopes};
@@ -195,9 +195,16 @@ fn load(top: &Table, src: &str, options: &LoadOptions, keep_pi: bool) -> Result<
         Some(item) => constraints(&r, item, &dofs)?,
         None => Vec::new(),
     };
+    // M multiplies ω²: it may not depend on the variable (the loader says
+    // where, rather than `frequencies` refusing the model later).
+    let mut mass_names = scopes.names.clone();
+    mass_names.insert(
+        variable.clone(),
+        Binding::Forbidden("the mass matrix M is constant in the variable".into()),
+    );
     let mass = top
         .get("mass")
-        .map(|item| r.matrix(item, "mass", n, &scope))
+        .map(|item| r.matrix(item, "mass", n, &ModelScope { names: &mass_names }))
         .transpose()?;
     let reference = super::reference::parse_reference(top, src)?;
 

@@ -36,7 +36,9 @@ pub const FLAP_PARAMETERS: [&str; 2] = ["cl_delta", "cm_delta"];
 pub fn flap_coefficients(e: f64) -> (f64, f64) {
     let s = (e * (1.0 - e)).sqrt();
     let pi = std::f64::consts::PI;
-    (((1.0 - 2.0 * e).acos() + 2.0 * s) / pi, -(1.0 - e) * s / pi)
+    // acos(1 − 2E) = 2·asin(√E): the left side cancels for small E (1 − 2E
+    // rounds to 1 and E's digits are lost), the right side does not.
+    ((2.0 * e.sqrt().asin() + 2.0 * s) / pi, -(1.0 - e) * s / pi)
 }
 
 /// `x` rounded to `digits` significant digits, as an exact decimal.

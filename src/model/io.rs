@@ -90,15 +90,7 @@ pub(crate) fn read_outputs(
                 }
                 None if inputs.len() == 1 => 0,
                 None if inputs.is_empty() => {
-                    return Err(r.err(
-                        ModelErrorKind::UnknownReference {
-                            what: "input",
-                            name: "(none)".into(),
-                            suggestion: None,
-                        },
-                        format!("{entry}.input"),
-                        spec.span(),
-                    ));
+                    return Err(r.err(ModelErrorKind::NoInput, entry.clone(), spec.span()));
                 }
                 None => {
                     return Err(r.err(ModelErrorKind::AmbiguousInput, format!("{entry}.input"), spec.span()));

@@ -59,7 +59,18 @@ pub(crate) fn parameters(
         }
     }
     let mut parameters: Vec<(String, MPoly)> = Vec::new();
-    for (name, value) in overrides {
+    for (i, (name, value)) in overrides.iter().enumerate() {
+        if let Some((_, first)) = overrides[..i].iter().find(|(k, _)| k == name) {
+            return Err(ModelError {
+                kind: ModelErrorKind::RepeatedOverride {
+                    name: name.clone(),
+                    first: crate::domain::format_rational(first),
+                    second: crate::domain::format_rational(value),
+                },
+                entry: format!("--set {name}"),
+                location: None,
+            });
+        }
         if let Some(i) = pending.iter().position(|(k, _, _)| k == name) {
             pending.remove(i);
             parameters.push((name.clone(), MPoly::constant(value.clone())));

@@ -133,6 +133,20 @@ pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, Mode
         .get("speed_of_sound")
         .map(|i| positive("speed_of_sound", i))
         .transpose()?;
+    // The overrides replace the standard atmosphere *at the altitude*: without
+    // one there is no flight condition for them to describe.
+    if altitude.is_none() {
+        for key in ["density", "speed_of_sound"] {
+            if let Some(i) = table.get(key) {
+                return Err(invalid(
+                    src,
+                    format!("`{key}` overrides the standard atmosphere at `altitude`: give `altitude` too"),
+                    &format!("reference.{key}"),
+                    i,
+                ));
+            }
+        }
+    }
     Ok(Some(Reference {
         qbar_to_q,
         units,

@@ -93,6 +93,11 @@ pub enum FlapDesignError {
     /// d/c of a plain flap lies strictly between 0 (E → 1) and 1/4 (E → 0).
     #[error("no flap puts its load at d/c = {0}: d/c of a plain flap is strictly between 0 (E → 1) and 1/4 (E → 0)")]
     OutOfRange(String),
+    /// d/c so small that E is within about 10⁻⁸ of 1: below the solver's floor.
+    #[error(
+        "d/c = {0} is below 2^-40 ≈ 9.1e-13, where E is within about 1e-8 of 1 (a flap of almost the whole chord): the certified solver stops there"
+    )]
+    TooSmall(String),
 }
 
 /// The flap-to-chord ratio E whose load acts at `d_over_c` behind the
@@ -120,8 +125,11 @@ pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDe
     use crate::domain::{int, rat};
     let t = d_over_c.clone();
     // Below 2^−40 the root φ is too close to π/2 for the starting end below.
-    if t <= Q::new(1.into(), num_bigint::BigInt::from(1u64 << 40)) || t >= rat(1, 4) {
+    if t <= int(0) || t >= rat(1, 4) {
         return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+    }
+    if t <= Q::new(1.into(), num_bigint::BigInt::from(1u64 << 40)) {
+        return Err(FlapDesignError::TooSmall(crate::domain::format_rational(&t)));
     }
     let p = bits as usize + 48;
     let two = int(2);
@@ -135,10 +143,26 @@ pub fn design_for_d_over_c(d_over_c: &Q, bits: u32) -> Result<FlapDesign, FlapDe
         (value, err, s, e)
     };
     let mut lo = int(0);
-    let mut hi = rat(201, 128); // < π/2, where h < 0 for every t > 2^−40
+    // A start below π/2 where h < 0: 201/128 (π/2 − 4.8·10⁻⁴) for t above
+    // about 4·10⁻¹¹; nearer π/2 for smaller t. h(π/2 − δ) ≈ δ³ − πt, and
+    // δ = 2^−14 + (π − π₂₀)/2 (π₂₀ the 20-digit rational below π) gives
+    // δ³ < 2.3·10⁻¹³ < π·2^−40.
+    let pi_below = Q::new(
+        num_bigint::BigInt::from(314_159_265_358_979_323_846u128),
+        num_bigint::BigInt::from(10u128.pow(20)),
+    );
+    let near = &pi_below / &two - Q::new(1.into(), num_bigint::BigInt::from(1u32 << 14));
+    let mut hi = rat(201, 128);
+    for start in [rat(201, 128), near] {
+        hi = start;
+        let (g, err, _, _) = h(&hi);
+        if -g > err {
+            break;
+        }
+    }
     let (g, err, _, _) = h(&hi);
     if -g <= err {
-        return Err(FlapDesignError::OutOfRange(crate::domain::format_rational(&t)));
+        return Err(FlapDesignError::TooSmall(crate::domain::format_rational(&t)));
     }
     let width = Q::new(1.into(), num_bigint::BigInt::from(1u8) << bits as usize);
     while &hi - &lo > width {
