@@ -139,6 +139,12 @@ fn sweep(args: SweepArgs) -> Result<String, InputError> {
     let started = Instant::now();
     let (name, from, to) = &args.param;
     let points = line(from, to, args.steps).map_err(sweep_error)?;
+    if let Some(a) = args.angle_of.as_deref().filter(|a| a != name) {
+        return Err(InputError(format!(
+            "--angle-of {}: the swept parameter is `{name}`; --angle-of names it or is left out",
+            super::escape(a)
+        )));
+    }
     let options = args.limits.load_options(args.set.clone());
     let model = load_source(args.file.as_deref(), args.example.as_deref(), &options)?;
     let sweeper = Sweeper::new(&model, &[name], args.exact).map_err(sweep_error)?;
