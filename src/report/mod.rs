@@ -1,7 +1,7 @@
 //! Reports: the analysis written for people (text, Markdown, LaTeX) and for
 //! programs (JSON). The JSON is the serialisation of typed report structs
-//! ([`AnalysisReport`] for `analyze`, one per physics subcommand in
-//! [`physics`]), whose JSON Schema is generated from the same types
+//! ([`AnalysisReport`] for `analyze`, [`sweep::SweepReport`] for `sweep`, one
+//! per physics subcommand in [`physics`]), whose JSON Schema is generated from the same types
 //! ([`schema`]). Reports build values and strings; only the CLI writes them.
 
 pub mod build;
