@@ -166,9 +166,9 @@ fn the_sweep_fast_path_defers_a_shared_zero_to_the_exact_path() {
         expr = "theta + 0.5"
     "#,
     );
-    let s = Sweeper::new(&m, false);
+    let s = Sweeper::new(&m, &["k"], false).expect("k is free");
     for k in 1..=3 {
-        let p = s.point(&[int(k)]);
+        let p = s.point(&[int(k)]).expect("a point");
         assert_eq!(p.reversals, vec![None], "k = {k}");
         assert_eq!(p.divergence, Some(k as f64));
     }

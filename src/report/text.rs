@@ -93,7 +93,7 @@ fn cancelled_lines(o: &mut String, var: &str, common: &str, points: &[CancelledR
     }
     let _ = writeln!(o, "  common factor with Δ (cancels in {what}): {common}");
     for p in points {
-        let Some(root) = p.root.certified() else { continue };
+        let root = p.root.certified();
         let at = root_text(&root);
         if p.pole {
             let _ = writeln!(
