@@ -168,11 +168,7 @@ impl AnalysisReport {
             variable: model.variable.clone(),
             dofs: model.dofs.clone(),
             free: model.free_symbols().to_vec(),
-            parameters: model
-                .parameters
-                .iter()
-                .map(|(k, v)| (k.clone(), format_rational(v)))
-                .collect(),
+            parameters: model.parameters.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
             characteristic: Characteristic {
                 coefficients: coefficient_strings(delta, delta_syms),
                 primitive: coefficient_strings(&prim, delta_syms),

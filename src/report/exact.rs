@@ -123,6 +123,26 @@ pub mod option_list {
     }
 }
 
+/// A map of names to rationals, the rationals as strings, in order.
+pub mod map {
+    use indexmap::IndexMap;
+
+    use super::*;
+
+    /// Writes each value as a string.
+    pub fn serialize<S: Serializer>(m: &IndexMap<String, Q>, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_map(m.iter().map(|(k, v)| (k, format_rational(v))))
+    }
+
+    /// Reads a map of rational strings.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<IndexMap<String, Q>, D::Error> {
+        IndexMap::<String, String>::deserialize(d)?
+            .into_iter()
+            .map(|(k, v)| Ok((k, read::<D>(&v)?)))
+            .collect()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use serde::{Deserialize, Serialize};

@@ -106,7 +106,11 @@ pub fn report(model: &Model, a: &Analysis) -> String {
         let _ = writeln!(o, "free symbols: {}", r.free.join(", "));
     }
     if !r.parameters.is_empty() {
-        let ps: Vec<String> = r.parameters.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+        let ps: Vec<String> = r
+            .parameters
+            .iter()
+            .map(|(k, v)| format!("{k} = {}", format_rational(v)))
+            .collect();
         let _ = writeln!(o, "parameters: {}", ps.join(", "));
     }
     let _ = writeln!(o);

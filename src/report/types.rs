@@ -33,7 +33,9 @@ pub struct AnalysisReport {
     /// Free symbols still symbolic.
     pub free: Vec<String>,
     /// Bound parameters and their exact values (after `--set`).
-    pub parameters: IndexMap<String, String>,
+    #[serde(with = "super::exact::map")]
+    #[schemars(with = "IndexMap<String, String>")]
+    pub parameters: IndexMap<String, Q>,
     /// Δ(q̄) = det K(q̄).
     pub characteristic: Characteristic,
     /// Per input, per dof: the numerator of the response θ = numerator/Δ.
