@@ -203,9 +203,9 @@ pub fn unoriented_blocks(k: &Matrix<UPoly<Q>>) -> Vec<Vec<usize>> {
         let mut i = 0;
         while i < block.len() {
             let a = block[i];
-            for b in 0..n {
-                if component[b] == usize::MAX && (!k.get(a, b).is_zero() || !k.get(b, a).is_zero()) {
-                    component[b] = id;
+            for (b, c) in component.iter_mut().enumerate() {
+                if *c == usize::MAX && (!k.get(a, b).is_zero() || !k.get(b, a).is_zero()) {
+                    *c = id;
                     block.push(b);
                 }
             }

@@ -93,7 +93,7 @@ pub(super) fn outputs(cx: &Context) -> Vec<Block> {
                 None if cancelled => vec![t("No reversal: N/Δ in lowest terms has no positive zero.")],
                 None => vec![t("No reversal: N has no positive root.")],
             }));
-        } else if !o.common.degree().is_none_or(|d| d == 0) {
+        } else if o.common.degree().is_some_and(|d| d != 0) {
             b.extend(cancelled_blocks(cx, &o.common, &o.cancelled, &[], &y));
         }
     }
@@ -128,7 +128,7 @@ pub(super) fn crossovers(cx: &Context) -> Vec<Block> {
                 p.extend(roots_inline(rs));
                 b.push(Block::Para(p));
             }
-            _ if !c.common.degree().is_none_or(|d| d == 0) => {
+            _ if c.common.degree().is_some_and(|d| d != 0) => {
                 b.extend(cancelled_blocks(cx, &c.common, &c.cancelled, &[], y));
             }
             _ => {}
