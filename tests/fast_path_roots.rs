@@ -246,7 +246,7 @@ fn plain_roots(p: &UPoly<Q>) -> Vec<PlainRoot> {
                     || isign(&s, &(&m + &d)).is_eq()
                     || sturm_count(&seq, &(&m - &d), &(&m + &d)) != 1
                 {
-                    d = d / two();
+                    d /= two();
                 }
                 stack.push((lo, &m - &d));
                 stack.push((&m + &d, hi));
@@ -297,7 +297,7 @@ fn exhaustive_rational_roots(p: &UPoly<Q>) -> Option<Vec<(Q, usize)>> {
         let mut d = Vec::new();
         let mut i = 1u64;
         while i * i <= n {
-            if n % i == 0 {
+            if n.is_multiple_of(i) {
                 d.push(BigInt::from(i));
                 d.push(BigInt::from(n / i));
             }
@@ -989,7 +989,8 @@ fn is_criterion_note(w: &Warning) -> bool {
 
 #[test]
 fn issue_models_have_the_right_multiplicities_and_indices() {
-    let cases: [(&str, &[(Q, usize, RootClass)]); 6] = [
+    type Expected<'a> = &'a [(Q, usize, RootClass)];
+    let cases: [(&str, Expected); 6] = [
         (
             "(qbar+1)^2*(qbar-1)",
             &[(int(-1), 2, RootClass::Touch), (int(1), 1, RootClass::Entry)],
