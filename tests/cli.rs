@@ -322,7 +322,15 @@ fn a_full_standard_output_is_an_error() {
         &["atmosphere"],
         &["examples"],
         &["flap", "0.2"],
-        &["sweep", "--example", "twist_feedback", "--param", "k=0..1", "--steps", "3"],
+        &[
+            "sweep",
+            "--example",
+            "twist_feedback",
+            "--param",
+            "k=0..1",
+            "--steps",
+            "3",
+        ],
     ] {
         let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
@@ -344,8 +352,20 @@ fn flags_that_name_nothing_or_look_negative() {
     // --angle-of must name a free symbol (analyze) or the swept one (sweep).
     let o = aeropoly(&["analyze", "--example", "twist_feedback", "--angle-of", "z"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("`z` is not a free symbol of the model (free: k)"), "{}", stderr(&o));
-    let o = aeropoly(&["sweep", "--example", "twist_feedback", "--param", "k=0..1", "--angle-of", "z"]);
+    assert!(
+        stderr(&o).contains("`z` is not a free symbol of the model (free: k)"),
+        "{}",
+        stderr(&o)
+    );
+    let o = aeropoly(&[
+        "sweep",
+        "--example",
+        "twist_feedback",
+        "--param",
+        "k=0..1",
+        "--angle-of",
+        "z",
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--angle-of z"), "{}", stderr(&o));
     // Negative numbers are values, as the help documents (κ < 0 softening).
@@ -372,4 +392,54 @@ fn flap_numbers_keep_their_digits() {
     let o = aeropoly(&["flap-design", "--d-over-c", "1e-13"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!stderr(&o).contains("strictly between"), "{}", stderr(&o));
+}
+
+#[test]
+fn numbers_beyond_the_f64_range_print_finite_and_right() {
+    // Issue 19: `1e400 - qbar` printed qbar_D = NaN and intervals -∞..+∞.
+    let dir = std::env::temp_dir().join(format!("aeropoly-range-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, entry: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, format!("dofs = [\"x\"]\nstiffness = [[\"{entry}\"]]\n")).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    for (entry, shown) in [
+        ("1e400 - qbar", "1.000000000e400"),
+        ("1e-400 - qbar", "1.000000000e-400"),
+    ] {
+        let path = write("m.toml", entry);
+        let o = aeropoly(&["analyze", &path]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let text = stdout(&o);
+        assert!(!text.contains("NaN"), "{text}");
+        assert!(text.contains(&format!("-∞ < qbar < {shown}: index 0")), "{text}");
+        assert!(text.contains(&format!("{shown} < qbar < +∞: index 1")), "{text}");
+        // JSON: no float that is wrong (0 for 1e-400), the exact bracket carries it.
+        let o = aeropoly(&["analyze", &path, "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert!(v["real_roots"][0]["value"].is_null(), "{}", v["real_roots"][0]);
+        assert!(v["real_roots"][0]["exact"].is_string());
+    }
+    // A plot of Δ·1e400 is drawn scaled, with no NaN coordinate.
+    let path = write("p.toml", "1e400*(1 - qbar)");
+    let svg = dir.join("p.svg");
+    let o = aeropoly(&["plot", &path, "-o", svg.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(!drawn.contains("NaN"));
+    assert!(drawn.contains("10^-400"));
+    // Curves that cannot be drawn are refused rather than written as NaN.
+    let eq = dir.join("eq.svg");
+    let o = aeropoly(&[
+        "equilibria",
+        "--qbar",
+        "1",
+        "--kappa",
+        "1e400",
+        "--plot",
+        eq.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -358,7 +358,11 @@ fn model_files_over_the_size_limit_are_refused() {
     }
     let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("<stdin>: the model is larger than 16 MiB"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("<stdin>: the model is larger than 16 MiB"),
+        "{}",
+        stderr(&o)
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

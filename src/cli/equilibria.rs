@@ -75,7 +75,14 @@ fn equilibria_report(args: EquilibriaArgs) -> Result<String, InputError> {
         if !values.contains(&args.qbar) {
             values.push(args.qbar.clone());
         }
-        let svg = chart(&law, &values, args.theta_max).to_svg();
+        let drawn = chart(&law, &values, args.theta_max);
+        if !drawn.all_finite() {
+            return Err(InputError(format!(
+                "--plot {}: the curves P̄(θ) have values beyond the f64 range (NaN or ∞ coordinates): choose smaller coefficients or --theta-max",
+                path.display()
+            )));
+        }
+        let svg = drawn.to_svg();
         std::fs::write(path, svg).map_err(|e| InputError(format!("{}: cannot write the plot: {e}", path.display())))?;
     }
     Ok(match args.format {

@@ -82,7 +82,11 @@ fn read_limited(r: impl std::io::Read, origin: &str, what: &str) -> Result<Strin
             MAX_MODEL_BYTES >> 20
         )));
     }
-    String::from_utf8(bytes).map_err(|_| InputError(format!("{origin}: cannot read {what}: stream did not contain valid UTF-8")))
+    String::from_utf8(bytes).map_err(|_| {
+        InputError(format!(
+            "{origin}: cannot read {what}: stream did not contain valid UTF-8"
+        ))
+    })
 }
 
 /// The text of a model file (`-`: standard input) or built-in example, and how to name it in messages.

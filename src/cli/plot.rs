@@ -160,6 +160,12 @@ fn draw(args: PlotArgs) -> Result<String, InputError> {
             .map_err(plot_error)?
         }
     };
+    if !chart.all_finite() {
+        return Err(InputError(
+            "the plot has values beyond the f64 range (NaN or ∞ coordinates): choose another --range or scale the model"
+                .into(),
+        ));
+    }
     let svg = chart.to_svg();
     match &args.output {
         Some(path) => {

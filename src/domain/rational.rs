@@ -153,7 +153,15 @@ mod tests {
 
     #[test]
     fn cross_multiplied_comparison_agrees_with_ord() {
-        let xs = [rat(-7, 3), rat(-1, 1), rat(0, 1), rat(1, 3), rat(2, 6), rat(22, 7), rat(355, 113)];
+        let xs = [
+            rat(-7, 3),
+            rat(-1, 1),
+            rat(0, 1),
+            rat(1, 3),
+            rat(2, 6),
+            rat(22, 7),
+            rat(355, 113),
+        ];
         for a in &xs {
             for b in &xs {
                 assert_eq!(cmp_q(a, b), a.cmp(b), "{a} vs {b}");

@@ -80,6 +80,33 @@ pub fn class_style(c: RootClass) -> (Shape, &'static str, &'static str) {
     }
 }
 
+/// A power of ten 10^s that brings the numeric coefficients of `p` into the
+/// `f64` range, with s = 0 when they are already well inside it: s is the
+/// largest decimal exponent among them (from their digit counts, exact).
+fn decimal_scale(p: &ParamPoly) -> i64 {
+    let exps: Vec<i64> = p
+        .coeffs()
+        .iter()
+        .filter_map(|c| c.as_constant())
+        .filter(|q| !num_traits::Zero::is_zero(q))
+        .map(|q| q.numer().magnitude().to_string().len() as i64 - q.denom().to_string().len() as i64)
+        .collect();
+    let (Some(&lo), Some(&hi)) = (exps.iter().min(), exps.iter().max()) else {
+        return 0;
+    };
+    if lo >= -250 && hi <= 250 { 0 } else { hi }
+}
+
+/// `p` divided by 10^s, exactly.
+fn scaled(p: &ParamPoly, s: i64) -> ParamPoly {
+    if s == 0 {
+        return p.clone();
+    }
+    let ten = crate::domain::Q::from_integer(num_bigint::BigInt::from(10).pow(s.unsigned_abs() as u32));
+    let factor = if s > 0 { num_traits::Inv::inv(ten) } else { ten };
+    ParamPoly::new(p.coeffs().iter().map(|c| c.scale(&factor)).collect())
+}
+
 /// Evaluates a polynomial with numeric coefficients at `x` (Horner, `f64`).
 fn eval(p: &ParamPoly, x: f64) -> f64 {
     p.coeffs().iter().rev().fold(0.0, |acc, c| {
@@ -160,7 +187,10 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
     check_range(range)?;
     let r = numeric_roots(model, a)?;
     let v = var_symbol(model);
-    let points: Vec<(f64, f64)> = grid(range).map(|x| (x, eval(&a.characteristic, x))).collect();
+    // Δ with coefficients beyond the f64 range is drawn as Δ/10^s (exact).
+    let s = decimal_scale(&a.characteristic);
+    let shown = scaled(&a.characteristic, s);
+    let points: Vec<(f64, f64)> = grid(range).map(|x| (x, eval(&shown, x))).collect();
     let mut chart = Chart {
         title: format!("Characteristic polynomial: {}", model.title),
         subtitle: format!("Δ({v}) = {}", {
@@ -168,7 +198,11 @@ pub fn determinant_chart(model: &Model, a: &Analysis, range: (f64, f64)) -> Resu
             pretty(&delta.to_text(&v, syms))
         }),
         x_label: var_label(model),
-        y_label: format!("Δ({v}) = det K({v})"),
+        y_label: if s == 0 {
+            format!("Δ({v}) = det K({v})")
+        } else {
+            format!("Δ({v}) · 10^{} (Δ = det K({v}))", -s)
+        },
         x_range: range,
         y_range: robust_range(&root_window(&points, &r.real, range), &[0.0], f64::INFINITY),
         hlines: vec![(0.0, Stroke::solid("black", 1.0))],

@@ -230,6 +230,18 @@ fn marker(o: &mut String, shape: Shape, x: f64, y: f64, r: f64, color: &str) {
 }
 
 impl Chart {
+    /// Whether every point of every curve and marker is a finite number (a
+    /// chart with NaN or ∞ coordinates must not be written).
+    pub fn all_finite(&self) -> bool {
+        let ok = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
+        self.series.iter().all(|s| s.pieces.iter().flatten().all(ok))
+            && self.markers.iter().all(|m| m.points.iter().all(ok))
+            && self.x_range.0.is_finite()
+            && self.x_range.1.is_finite()
+            && self.y_range.0.is_finite()
+            && self.y_range.1.is_finite()
+    }
+
     /// The chart as an SVG document.
     pub fn to_svg(&self) -> String {
         let (x0, x1) = self.x_range;

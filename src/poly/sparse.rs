@@ -233,7 +233,13 @@ impl MPoly {
         // `Q::new` reduces by a gcd, and num-bigint's binary gcd of a large
         // integer with 1 takes time quadratic in its size: skip it when the
         // denominator is 1.
-        let over = |c: BigInt| if den.is_one() { Q::from_integer(c) } else { Q::new(c, den.clone()) };
+        let over = |c: BigInt| {
+            if den.is_one() {
+                Q::from_integer(c)
+            } else {
+                Q::new(c, den.clone())
+            }
+        };
         MPoly {
             terms: acc
                 .into_iter()

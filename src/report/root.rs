@@ -38,8 +38,12 @@ pub struct RootReport {
 impl RootReport {
     /// The report of a certified root.
     pub fn new(r: &CertifiedRoot) -> Self {
+        // Null beyond the f64 range, and for a non-zero root that would
+        // round to 0 or a subnormal: the bracket is the number then.
+        let zero = r.exact.as_ref().is_some_and(|x| num_traits::Zero::is_zero(x));
+        let representable = r.value.is_finite() && (r.value.abs() >= f64::MIN_POSITIVE || zero);
         RootReport {
-            value: finite(r.value),
+            value: representable.then_some(r.value),
             bracket: bracket(&r.lo, &r.hi),
             exact: r.exact.as_ref().map(format_rational),
             multiplicity: r.multiplicity,

@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use super::format::{fmt_f, interval_text, root_text};
+use super::format::{fmt_f, interval_text, root_text, root_value};
 use super::primitive;
 use super::root::{RootReport, certified_from};
 use super::types::{AnalysisReport, CharacteristicRootReport};
@@ -48,8 +48,8 @@ fn matrix_lines(m: &Matrix<MPoly>, syms: &Symbols, indent: &str) -> String {
 
 fn value(r: &CertifiedRoot) -> String {
     match &r.exact {
-        Some(x) if !x.is_integer() => format!("{} (= {})", fmt_f(r.value), format_rational(x)),
-        _ => fmt_f(r.value),
+        Some(x) if !x.is_integer() => format!("{} (= {})", root_value(r), format_rational(x)),
+        _ => root_value(r),
     }
 }
 
@@ -270,11 +270,26 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
         }
     }
     let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
-    for iv in &stability.intervals {
+    // The intervals lie between consecutive real roots: their ends are those
+    // roots, printed from their exact brackets (finite beyond the f64 range).
+    let ends: Vec<String> = real.iter().filter_map(root_of).map(|x| root_value(&x)).collect();
+    let between = ends.len() == real.len() && stability.intervals.len() == ends.len() + 1;
+    for (i, iv) in stability.intervals.iter().enumerate() {
+        let shown = if between {
+            let from = if i == 0 {
+                "-∞".to_string()
+            } else {
+                ends[i - 1].clone()
+            };
+            let to = ends.get(i).cloned().unwrap_or_else(|| "+∞".to_string());
+            format!("{from} < {var} < {to}")
+        } else {
+            interval_text(iv.from, iv.to, var)
+        };
         let _ = writeln!(
             o,
             "  {}: index {}{}",
-            interval_text(iv.from, iv.to, var),
+            shown,
             iv.index,
             match (iv.undecidable, iv.index) {
                 (true, _) => " (undecidable by statics: complex eigenvalues with negative real part)",

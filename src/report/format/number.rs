@@ -3,7 +3,9 @@
 //! multiplicity) in text and LaTeX, and small widths in scientific LaTeX.
 
 use crate::analysis::CertifiedRoot;
-use crate::domain::format_rational;
+use num_traits::{One, Zero};
+
+use crate::domain::{Q, format_rational};
 use crate::numeric::q_to_f64;
 use crate::poly::latex_rational;
 
@@ -34,6 +36,75 @@ pub fn fmt_f(x: f64) -> String {
         if s == "-0" { "0".into() } else { s }
     } else {
         format!("{x:.9e}")
+    }
+}
+
+/// An exact rational as [`fmt_f`] shows a float, computed from the rational
+/// itself, so that it stays finite and right beyond the `f64` range:
+/// `fmt_q(10⁴⁰⁰) = "1.000000000e400"`, `fmt_q(10⁻⁴⁰⁰) = "1.000000000e-400"`.
+/// Within the normal `f64` range it is `fmt_f` of the nearest double.
+///
+/// ```
+/// use aeropoly::domain::{Q, rat};
+/// use aeropoly::report::format::fmt_q;
+/// assert_eq!(fmt_q(&rat(1, 3)), "0.3333333333");
+/// let big = Q::from_integer(num_bigint::BigInt::from(10).pow(400u32));
+/// assert_eq!(fmt_q(&big), "1.000000000e400");
+/// assert_eq!(fmt_q(&(Q::from_integer(2.into()) / big)), "2.000000000e-400");
+/// ```
+pub fn fmt_q(q: &Q) -> String {
+    let f = q_to_f64(q);
+    if q.is_zero() || (f.is_finite() && f.abs() >= f64::MIN_POSITIVE) {
+        return fmt_f(f);
+    }
+    big_decimal(q)
+}
+
+/// Ten significant digits and a decimal exponent, from exact integers: the
+/// exponent e with 10^e ≤ |q| < 10^(e+1), then |q|·10^(9−e) rounded half up.
+fn big_decimal(q: &Q) -> String {
+    use num_bigint::BigInt;
+    use num_traits::{Signed, pow};
+    let a = q.abs();
+    let ten = BigInt::from(10);
+    // A first guess from the digit counts, corrected by exact comparisons.
+    let mut e = a.numer().to_string().len() as i64 - a.denom().to_string().len() as i64;
+    let scaled = |e: i64| -> Q {
+        if e >= 0 {
+            &a / Q::from_integer(pow(ten.clone(), e as usize))
+        } else {
+            &a * Q::from_integer(pow(ten.clone(), (-e) as usize))
+        }
+    };
+    while scaled(e) < Q::one() {
+        e -= 1;
+    }
+    while scaled(e) >= Q::from_integer(ten.clone()) {
+        e += 1;
+    }
+    let digits = |e: i64| (scaled(e) * Q::from_integer(pow(ten.clone(), 9)) + Q::new(1.into(), 2.into())).floor();
+    let mut m = digits(e).to_integer();
+    if m >= pow(ten.clone(), 10) {
+        e += 1;
+        m = digits(e).to_integer();
+    }
+    let m = m.to_string();
+    let sign = if q.is_negative() { "-" } else { "" };
+    format!("{sign}{}.{}e{e}", &m[..1], &m[1..])
+}
+
+/// The value a report prints for a certified root: the float when it is a
+/// normal double, else the exact value (or the bracket's midpoint) through
+/// [`fmt_q`], so that a root at 10⁴⁰⁰ or 10⁻⁴⁰⁰ is neither NaN nor 0.
+pub fn root_value(r: &CertifiedRoot) -> String {
+    let normal =
+        r.value.is_finite() && (r.value.abs() >= f64::MIN_POSITIVE || r.exact.as_ref().is_some_and(|x| x.is_zero()));
+    if normal {
+        return fmt_f(r.value);
+    }
+    match &r.exact {
+        Some(x) => fmt_q(x),
+        None => fmt_q(&((&r.lo + &r.hi) / Q::from_integer(2.into()))),
     }
 }
 
@@ -76,9 +147,9 @@ pub fn root_text(r: &CertifiedRoot) -> String {
     }
     notes.extend(multiplicity_word(r.multiplicity));
     if notes.is_empty() {
-        fmt_f(r.value)
+        root_value(r)
     } else {
-        format!("{} ({})", fmt_f(r.value), notes.join(", "))
+        format!("{} ({})", root_value(r), notes.join(", "))
     }
 }
 
@@ -86,8 +157,8 @@ pub fn root_text(r: &CertifiedRoot) -> String {
 pub fn latex_root(r: &CertifiedRoot) -> String {
     match &r.exact {
         Some(x) if x.is_integer() => latex_rational(x),
-        Some(x) => format!("{} \\approx {}", latex_rational(x), fmt_f(r.value)),
-        None => format!("\\approx {}", fmt_f(r.value)),
+        Some(x) => format!("{} \\approx {}", latex_rational(x), root_value(r)),
+        None => format!("\\approx {}", root_value(r)),
     }
 }
 
