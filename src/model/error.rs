@@ -157,16 +157,9 @@ pub enum ModelErrorKind {
         /// The closest parameter or free symbol.
         suggestion: Option<String>,
     },
-    /// `--set` naming the same symbol twice.
-    #[error("`{name}` is set twice (to {first} and to {second}): give one value")]
-    RepeatedOverride {
-        /// The name.
-        name: String,
-        /// The first value.
-        first: String,
-        /// The second value.
-        second: String,
-    },
+    /// `--set` naming the same symbol twice: the name, the first and the second value.
+    #[error("`{}` is set twice (to {} and to {}): give one value", .0[0], .0[1], .0[2])]
+    RepeatedOverride(Box<[String; 3]>),
     /// A symbol declared free and also given a value.
     #[error("`{0}` is declared free and also given a value in [parameters]")]
     FreeAndBound(String),

@@ -62,11 +62,11 @@ pub(crate) fn parameters(
     for (i, (name, value)) in overrides.iter().enumerate() {
         if let Some((_, first)) = overrides[..i].iter().find(|(k, _)| k == name) {
             return Err(ModelError {
-                kind: ModelErrorKind::RepeatedOverride {
-                    name: name.clone(),
-                    first: crate::domain::format_rational(first),
-                    second: crate::domain::format_rational(value),
-                },
+                kind: ModelErrorKind::RepeatedOverride(Box::new([
+                    name.clone(),
+                    crate::domain::format_rational(first),
+                    crate::domain::format_rational(value),
+                ])),
                 entry: format!("--set {name}"),
                 location: None,
             });

@@ -40,7 +40,7 @@ impl RootReport {
     pub fn new(r: &CertifiedRoot) -> Self {
         // Null beyond the f64 range, and for a non-zero root that would
         // round to 0 or a subnormal: the bracket is the number then.
-        let zero = r.exact.as_ref().is_some_and(|x| num_traits::Zero::is_zero(x));
+        let zero = r.exact.as_ref().is_some_and(num_traits::Zero::is_zero);
         let representable = r.value.is_finite() && (r.value.abs() >= f64::MIN_POSITIVE || zero);
         RootReport {
             value: representable.then_some(r.value),
