@@ -343,7 +343,7 @@ fn roots_section(o: &mut String, r: &AnalysisReport) {
     let _ = writeln!(o, "Stability index (0 = stable; criterion under `method`):");
     // The intervals lie between consecutive real roots: their ends are those
     // roots, printed from their exact brackets (finite beyond the f64 range).
-    let ends: Vec<String> = real.iter().filter_map(root_of).map(|x| root_value(&x)).collect();
+    let ends: Vec<String> = real.iter().map(root_of).map(|x| root_value(&x)).collect();
     let between = ends.len() == real.len() && stability.intervals.len() == ends.len() + 1;
     for (i, iv) in stability.intervals.iter().enumerate() {
         let shown = if between {
