@@ -106,3 +106,52 @@ fn unicode_names_validate() {
     aeropoly::model::parse_model(text, &Default::default()).expect("the loader takes θ1");
     assert_eq!(errors_of(text), Vec::<String>::new());
 }
+
+/// The key tables of docs/model-format.md are the ones generated from the
+/// loader's sections. `AEROPOLY_BLESS=1 cargo test --test model_schema`
+/// rewrites them.
+#[test]
+fn the_key_tables_of_the_model_format_doc_are_generated() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/model-format.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    const BEGIN: &str = "<!-- generated: keys ";
+    const END: &str = "<!-- end generated -->";
+    let mut out = String::new();
+    let mut rest = text.as_str();
+    let mut blocks = 0;
+    while let Some(at) = rest.find(BEGIN) {
+        let line_end = at + rest[at..].find('\n').expect("a marker line");
+        let names: Vec<&str> = rest[at + BEGIN.len()..line_end]
+            .split_whitespace()
+            .next()
+            .expect("section names")
+            .split(',')
+            .collect();
+        for n in &names {
+            assert!(aeropoly::model::schema::section(n).is_some(), "no section `{n}`");
+        }
+        let end = line_end + rest[line_end..].find(END).expect("an end marker");
+        out.push_str(&rest[..=line_end]);
+        out.push_str(&aeropoly::model::schema::keys_markdown(&names));
+        rest = &rest[end..];
+        blocks += 1;
+    }
+    out.push_str(rest);
+    assert_eq!(blocks, 2, "docs/model-format.md has its two generated key blocks");
+    // Every section is in one of the blocks.
+    for s in aeropoly::model::schema::SECTIONS {
+        assert!(
+            out.contains(&aeropoly::model::schema::keys_table(s)),
+            "{} not listed",
+            s.name
+        );
+    }
+    if std::env::var_os("AEROPOLY_BLESS").is_some() {
+        std::fs::write(&path, &out).unwrap();
+    } else {
+        assert!(
+            text == out,
+            "docs/model-format.md's key tables are stale: run `AEROPOLY_BLESS=1 cargo test --release --test model_schema`"
+        );
+    }
+}

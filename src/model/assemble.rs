@@ -9,6 +9,7 @@ use toml_edit::{Item, Table, TableLike};
 use super::error::{ModelError, ModelErrorKind};
 use super::expr::{Scope, closest};
 use super::fraction::{Frac, lcm};
+use super::keys::{Section, Ty, key, required};
 use super::model::Input;
 use super::read::Reader;
 use crate::matrix::Matrix;
@@ -17,8 +18,20 @@ use crate::poly::{MPoly, Monomial, Symbols};
 /// The ways of giving a matrix, in the order of [`Sums::given`].
 const MATRIX_KEYS: [&str; 3] = ["stiffness", "structural", "aerodynamic"];
 
-/// Keys of an `[[element]]`.
-pub(crate) const ELEMENT_KEYS: &[&str] = &["name", "description", "dofs", "stiffness", "structural", "aerodynamic"];
+/// An `[[element]]`.
+pub(crate) const ELEMENT: Section = Section {
+    name: "element",
+    written: "[[element]]",
+    doc: "A piece added into the global matrices at its dofs.",
+    keys: &[
+        key("name", Ty::Text, "Used in error messages."),
+        key("description", Ty::Text, "What the element is."),
+        required("dofs", Ty::Names, "The model dofs it acts on, in its matrices' order."),
+        key("stiffness", Ty::Matrix, "Its part of K(q̄)."),
+        key("structural", Ty::Matrix, "Its part of K_S."),
+        key("aerodynamic", Ty::Matrix, "Its part of K_A."),
+    ],
+};
 
 /// The sums of explicit K, K_S and K_A over the top level and the elements,
 /// entries N/D until the rows are cleared; a form not given has no rows.
@@ -88,7 +101,7 @@ fn element(
         Some(name) => format!("element `{name}`"),
         None => format!("element {}", e + 1),
     };
-    r.check_keys(table, ELEMENT_KEYS, &format!("{label}: "))?;
+    r.check_keys(table, &ELEMENT, &format!("{label}: "))?;
     let dofs_item = table
         .get("dofs")
         .ok_or_else(|| r.err(ModelErrorKind::MissingKey("dofs"), &label, elements.span()))?;

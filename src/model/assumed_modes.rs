@@ -41,23 +41,53 @@ use toml_edit::{Item, Table, Value};
 use super::continuous::{RootCondition, TipCondition, end_conditions};
 use super::error::{Location, ModelError, ModelErrorKind};
 use super::expr::{Binding, Scope, parse_expression};
+use super::keys::{Section, Ty, key, required};
 use super::read::{err, invalid, number, section};
 use crate::domain::{Q, format_rational, int};
 use crate::poly::{MPoly, UPoly};
 
-/// Keys of `[assumed_modes]`.
-pub const ASSUMED_MODES_KEYS: &[&str] = &[
-    "description",
-    "shapes",
-    "stiffness",
-    "lift",
-    "root",
-    "beta",
-    "stiffness_ratio",
-    "tip",
-    "tip_beta",
-    "tip_stiffness_ratio",
-];
+/// The `[assumed_modes]` table.
+pub(crate) const ASSUMED_MODES: Section = Section {
+    name: "assumed_modes",
+    written: "[assumed_modes]",
+    doc: "A Rayleigh–Ritz model of a wing in torsion from polynomial shapes in u = x/L (replaces dofs and matrices).",
+    keys: &[
+        key("description", Ty::Text, "What the model is."),
+        required(
+            "shapes",
+            Ty::Constants,
+            "The assumed shapes fᵢ(u), polynomials in u on 0 ≤ u ≤ 1.",
+        ),
+        key("stiffness", Ty::Scalar, "GJ(u)/GJ₀, a polynomial in u (default 1)."),
+        key(
+            "lift",
+            Ty::Scalar,
+            "c e c_lα(u) relative to its reference, a polynomial in u (default 1).",
+        ),
+        key(
+            "root",
+            Ty::OneOf(&["clamped", "spring"]),
+            "How the root is held (default clamped).",
+        ),
+        key("beta", Ty::Constant, "β = GJ₀/(K_T L) > 0, for root = \"spring\"."),
+        key(
+            "stiffness_ratio",
+            Ty::Constant,
+            "K_T L/GJ₀ > 0 (the inverse of beta), for root = \"spring\".",
+        ),
+        key(
+            "tip",
+            Ty::OneOf(&["free", "clamped", "spring"]),
+            "The tip condition (default free).",
+        ),
+        key("tip_beta", Ty::Constant, "β = GJ₀/(K_tip L) > 0, for tip = \"spring\"."),
+        key(
+            "tip_stiffness_ratio",
+            Ty::Constant,
+            "K_tip L/GJ₀ > 0 (the inverse of tip_beta), for tip = \"spring\".",
+        ),
+    ],
+};
 
 /// Most shapes a section may give.
 pub const MAX_SHAPES: usize = 32;
@@ -236,7 +266,7 @@ fn rank(mut m: Vec<Vec<Q>>) -> usize {
 
 /// Reads `[assumed_modes]` from the top table, if present.
 pub fn read(top: &Table, src: &str) -> Result<Option<AssumedModes>, ModelError> {
-    let Some((item, table)) = section(top, src, "assumed_modes", ASSUMED_MODES_KEYS)? else {
+    let Some((item, table)) = section(top, src, &ASSUMED_MODES)? else {
         return Ok(None);
     };
     let shapes_item = table

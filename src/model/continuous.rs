@@ -26,25 +26,55 @@
 use toml_edit::{Item, Table, Value};
 
 use super::error::{ModelError, ModelErrorKind};
+use super::keys::{Section, Ty, key};
 use super::read::{err, invalid, number, section};
 use crate::domain::{Q, format_rational, int};
 
-/// Keys of `[continuous]`.
-pub const CONTINUOUS_KEYS: &[&str] = &[
-    "description",
-    "elements",
-    "root",
-    "beta",
-    "stiffness_ratio",
-    "tip",
-    "tip_beta",
-    "tip_stiffness_ratio",
-    "length",
-    "GJ",
-    "chord",
-    "e",
-    "lift_slope",
-];
+/// The `[continuous]` table.
+pub(crate) const CONTINUOUS: Section = Section {
+    name: "continuous",
+    written: "[continuous]",
+    doc: "A uniform wing in torsion, expanded into a chain model (replaces dofs and matrices).",
+    keys: &[
+        key("description", Ty::Text, "What the wing is."),
+        key("elements", Ty::Count, "Segments of the chain model (1 to 64)."),
+        key(
+            "root",
+            Ty::OneOf(&["clamped", "spring"]),
+            "How the root is held (default clamped).",
+        ),
+        key("beta", Ty::Constant, "β = GJ/(K_T L) > 0, for root = \"spring\"."),
+        key(
+            "stiffness_ratio",
+            Ty::Constant,
+            "K_T L/GJ > 0 (the inverse of beta), for root = \"spring\".",
+        ),
+        key(
+            "tip",
+            Ty::OneOf(&["free", "clamped", "spring"]),
+            "The tip condition (default free).",
+        ),
+        key("tip_beta", Ty::Constant, "β = GJ/(K_tip L) > 0, for tip = \"spring\"."),
+        key(
+            "tip_stiffness_ratio",
+            Ty::Constant,
+            "K_tip L/GJ > 0 (the inverse of tip_beta), for tip = \"spring\".",
+        ),
+        key(
+            "length",
+            Ty::Constant,
+            "Span L (give all five physical values or none).",
+        ),
+        key("GJ", Ty::Constant, "Torsional stiffness GJ."),
+        key("chord", Ty::Constant, "Chord c."),
+        key(
+            "e",
+            Ty::Constant,
+            "Distance from the aerodynamic centre to the elastic axis.",
+        ),
+        key("lift_slope", Ty::Constant, "Lift-curve slope c_lα."),
+    ],
+};
 
 /// Largest chain a model file may ask for: `analyze` works on the dense
 /// matrix (N = 32 takes ~20 s today); `aeropoly continuous` goes to
@@ -241,7 +271,7 @@ pub(crate) fn flexibility(
 /// Reads `[continuous]` if present and, if so, returns a copy of the top
 /// table with the chain's `dofs`, `structural` and `aerodynamic` added.
 pub fn expand(top: &Table, src: &str) -> Result<Option<(Table, ContinuousSpec)>, ModelError> {
-    let Some((item, table)) = section(top, src, "continuous", CONTINUOUS_KEYS)? else {
+    let Some((item, table)) = section(top, src, &CONTINUOUS)? else {
         return Ok(None);
     };
     for key in ["dofs", "stiffness", "structural", "aerodynamic", "element"] {

@@ -6,15 +6,34 @@ use toml_edit::{Item, Value};
 
 use super::error::{ModelError, ModelErrorKind};
 use super::expr::{Scope, closest};
+use super::keys::{Section, Ty, key};
 use super::model::{Expected, ExpectedOutput, PrintedNumber};
 use super::read::{Reader, type_name};
 use crate::domain::parse_rational;
 use crate::poly::MPoly;
 
-/// Keys of `[expected]`.
-pub(crate) const EXPECTED_KEYS: &[&str] = &["characteristic", "real_roots", "divergence", "outputs"];
-/// Keys of `[expected.outputs.NAME]`.
-pub(crate) const EXPECTED_OUTPUT_KEYS: &[&str] = &["numerator", "reversal"];
+/// The `[expected]` table.
+pub(crate) const EXPECTED: Section = Section {
+    name: "expected",
+    written: "[expected]",
+    doc: "Printed reference results to check against.",
+    keys: &[
+        key("characteristic", Ty::Text, "Δ as printed: an expression."),
+        key("real_roots", Ty::Constants, "The real roots as printed, ascending."),
+        key("divergence", Ty::Constant, "The divergence value as printed."),
+        key("outputs", Ty::Named("expected_output"), "Per output, printed results."),
+    ],
+};
+/// An `[expected.outputs.NAME]` table.
+pub(crate) const EXPECTED_OUTPUT: Section = Section {
+    name: "expected_output",
+    written: "[expected.outputs.NAME]",
+    doc: "Printed results for one output.",
+    keys: &[
+        key("numerator", Ty::Text, "The numerator as printed: an expression."),
+        key("reversal", Ty::Constant, "The reversal value as printed."),
+    ],
+};
 
 /// A printed number given as any TOML item: a table or array is a located error.
 fn printed_item(r: &Reader, item: &Item, entry: &str) -> Result<PrintedNumber, ModelError> {
@@ -69,7 +88,7 @@ pub(crate) fn read_expected(
     outputs: &[String],
 ) -> Result<Expected, ModelError> {
     let table = r.table(item, "expected")?;
-    r.check_keys(table, EXPECTED_KEYS, "expected.")?;
+    r.check_keys(table, &EXPECTED, "expected.")?;
     let mut e = Expected::default();
     if let Some(c) = table.get("characteristic") {
         e.characteristic = Some(printed_poly(r, c, "expected.characteristic", scope)?);
@@ -110,7 +129,7 @@ pub(crate) fn read_expected(
                 ));
             }
             let st = r.table(spec, &entry)?;
-            r.check_keys(st, EXPECTED_OUTPUT_KEYS, &format!("{entry}."))?;
+            r.check_keys(st, &EXPECTED_OUTPUT, &format!("{entry}."))?;
             let numerator = st
                 .get("numerator")
                 .map(|x| printed_poly(r, x, &format!("{entry}.numerator"), scope))

@@ -14,6 +14,7 @@ use super::error::{ModelError, ModelErrorKind};
 use super::expected::read_expected;
 use super::expr::{PI_DIGITS, PI_SYMBOL, pi};
 use super::io::{read_crossovers, read_inputs, read_outputs};
+use super::keys::{Section, Ty, key};
 use super::model::{Model, PiForm};
 use super::names::{ModelScope, NameTable, dofs, free, header, scopes};
 use super::options::{LoadOptions, MAX_DOFS, Origin, Source};
@@ -23,31 +24,77 @@ use crate::domain::Q;
 use crate::matrix::Matrix;
 use crate::poly::MPoly;
 
-// The key tables of the unknown-key check; `schema.rs` builds the JSON Schema from them.
-pub(crate) const TOP_KEYS: &[&str] = &[
-    "title",
-    "description",
-    "variable",
-    "dofs",
-    "stiffness",
-    "structural",
-    "aerodynamic",
-    "element",
-    "free",
-    "parameters",
-    "inputs",
-    "outputs",
-    "crossover",
-    "expected",
-    // Physics extensions (src/model/continuous.rs, reference.rs; mass below).
-    "mass",
-    "reference",
-    "continuous",
-    "flap",
-    "assumed_modes",
-    // Equations that are constraints (src/analysis/constraints.rs).
-    "constraints",
-];
+/// The top level of a model file (the loader's unknown-key check, the JSON
+/// Schema and docs/model-format.md are generated from this table).
+pub(crate) const TOP: Section = Section {
+    name: "top",
+    written: "the top level",
+    doc: "An aeropoly model file: K(q̄) = K_S − q̄·K_A as exact polynomials.",
+    keys: &[
+        key("title", Ty::Text, "One-line title of the reports and plots."),
+        key("description", Ty::Text, "A paragraph shown under the title."),
+        key("variable", Ty::Name, "The model variable, default `qbar` (q̄)."),
+        key(
+            "dofs",
+            Ty::Names,
+            "The deformation coordinates θ, in matrix order (required unless [continuous]).",
+        ),
+        key(
+            "stiffness",
+            Ty::Matrix,
+            "K(q̄) itself: polynomials in the variable and the symbols.",
+        ),
+        key("structural", Ty::Matrix, "K_S, with K = K_S − q̄·K_A."),
+        key("aerodynamic", Ty::Matrix, "K_A, with K = K_S − q̄·K_A."),
+        key("element", Ty::Array("element"), "Pieces assembled into K_S / K_A / K."),
+        key("free", Ty::Names, "Symbols kept symbolic (e.g. t = tan Λ, a gain k)."),
+        key(
+            "parameters",
+            Ty::Parameters,
+            "Symbols with exact values, in order; a value may use the ones before it.",
+        ),
+        key("inputs", Ty::Named("input"), "Load cases by name."),
+        key(
+            "outputs",
+            Ty::Named("output"),
+            "Outputs (lift, rolling moment …) by name.",
+        ),
+        key("crossover", Ty::Array("crossover"), "Pairs of outputs to compare."),
+        key(
+            "expected",
+            Ty::Table("expected"),
+            "Printed reference results to check against.",
+        ),
+        // Physics extensions (continuous.rs, reference.rs, flap.rs, assumed_modes.rs; mass in assemble.rs).
+        key("mass", Ty::Matrix, "Constant mass matrix M, for natural frequencies."),
+        key(
+            "reference",
+            Ty::Table("reference"),
+            "What q̄ means physically; where the wing flies.",
+        ),
+        key(
+            "continuous",
+            Ty::Table("continuous"),
+            "A uniform continuous wing in torsion.",
+        ),
+        key(
+            "flap",
+            Ty::Table("flap"),
+            "Flap coefficients from thin-aerofoil theory.",
+        ),
+        key(
+            "assumed_modes",
+            Ty::Table("assumed_modes"),
+            "A Rayleigh–Ritz wing from assumed polynomial shapes.",
+        ),
+        // Equations that are constraints (src/analysis/constraints.rs).
+        key(
+            "constraints",
+            Ty::Names,
+            "Dofs whose equation is a constraint (no structural stiffness), eliminated before stability is judged.",
+        ),
+    ],
+};
 /// Reads a model from TOML text.
 ///
 /// ```
@@ -153,7 +200,7 @@ fn load(top: &Table, src: &str, options: &LoadOptions, keep_pi: bool) -> Result<
     } else {
         options.max_dofs
     };
-    r.check_keys(top, TOP_KEYS, "")?;
+    r.check_keys(top, &TOP, "")?;
     let header = header(&r, top)?;
     let variable = header.variable.clone();
     let mut names = NameTable::new(&r, &variable);

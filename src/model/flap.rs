@@ -16,12 +16,25 @@
 use toml_edit::{Item, Table, Value};
 
 use super::error::{ModelError, ModelErrorKind};
+use super::keys::{Section, Ty, key, required};
 use super::read::{err, invalid, number, section};
 use crate::domain::{Q, format_rational, int, parse_rational};
 use crate::numeric::q_to_f64;
 
-/// Keys of `[flap]`.
-pub const FLAP_KEYS: &[&str] = &["E", "digits"];
+/// The `[flap]` table.
+pub(crate) const FLAP: Section = Section {
+    name: "flap",
+    written: "[flap]",
+    doc: "Thin-aerofoil flap coefficients as the parameters cl_delta, cm_delta.",
+    keys: &[
+        required("E", Ty::Constant, "Flap-to-chord ratio, 0 < E ≤ 1."),
+        key(
+            "digits",
+            Ty::Count,
+            "Significant digits of the coefficients (1 to 15, default 6).",
+        ),
+    ],
+};
 
 /// The parameter names `[flap]` defines.
 pub const FLAP_PARAMETERS: [&str; 2] = ["cl_delta", "cm_delta"];
@@ -50,7 +63,7 @@ pub fn rounded_decimal(x: f64, digits: usize) -> Option<Q> {
 /// Reads `[flap]` if present and, if so, returns a copy of `top` with the
 /// flap parameters put first in `[parameters]`.
 pub fn expand_flap(top: &Table, src: &str) -> Result<Option<Table>, ModelError> {
-    let Some((item, table)) = section(top, src, "flap", FLAP_KEYS)? else {
+    let Some((item, table)) = section(top, src, &FLAP)? else {
         return Ok(None);
     };
     let e_item = table

@@ -9,17 +9,48 @@ use toml_edit::{Item, Table};
 use super::error::{ModelError, ModelErrorKind};
 use super::expr::{Binding, Scope, closest};
 use super::fraction::Frac;
+use super::keys::{Section, Ty, key, required};
 use super::model::{Crossover, Input, Output};
 use super::names::ModelScope;
 use super::read::Reader;
 use crate::poly::{MPoly, Symbols};
 
-/// Keys of an `[inputs.NAME]` table.
-pub(crate) const INPUT_KEYS: &[&str] = &["description", "rhs"];
-/// Keys of an `[outputs.NAME]` table.
-pub(crate) const OUTPUT_KEYS: &[&str] = &["description", "input", "expr"];
-/// Keys of a `[[crossover]]`.
-pub(crate) const CROSSOVER_KEYS: &[&str] = &["name", "description", "outputs"];
+/// An `[inputs.NAME]` table.
+pub(crate) const INPUT: Section = Section {
+    name: "input",
+    written: "[inputs.NAME]",
+    doc: "A load case: K(q̄) θ = rhs per unit input.",
+    keys: &[
+        key("description", Ty::Text, "What the load case is."),
+        required("rhs", Ty::Vector, "The right-hand side, one entry per dof."),
+    ],
+};
+/// An `[outputs.NAME]` table.
+pub(crate) const OUTPUT: Section = Section {
+    name: "output",
+    written: "[outputs.NAME]",
+    doc: "An output linear in the dofs; its dof-free part is the rigid value.",
+    keys: &[
+        key("description", Ty::Text, "What the output is."),
+        key("input", Ty::Name, "The load case (may be left out when there is one)."),
+        required(
+            "expr",
+            Ty::Scalar,
+            "Linear in the dofs; the dof-free part is the rigid value.",
+        ),
+    ],
+};
+/// A `[[crossover]]`.
+pub(crate) const CROSSOVER: Section = Section {
+    name: "crossover",
+    written: "[[crossover]]",
+    doc: "Two outputs to compare: the roots of N₁ − N₂.",
+    keys: &[
+        key("name", Ty::Text, "A name for the pair."),
+        key("description", Ty::Text, "What is compared."),
+        required("outputs", Ty::Names, "Exactly two outputs."),
+    ],
+};
 
 /// The load cases, each rhs a fraction per dof (cleared with K's rows later).
 pub(crate) fn read_inputs(
@@ -35,7 +66,7 @@ pub(crate) fn read_inputs(
             let entry = format!("inputs.{name}");
             r.name(name, &entry, table.key(name).and_then(|k| k.span()))?;
             let case_table = r.table(case, &entry)?;
-            r.check_keys(case_table, INPUT_KEYS, &format!("{entry}."))?;
+            r.check_keys(case_table, &INPUT, &format!("{entry}."))?;
             let rhs_item = case_table
                 .get("rhs")
                 .ok_or_else(|| r.err(ModelErrorKind::MissingKey("rhs"), &entry, case.span()))?;
@@ -72,7 +103,7 @@ pub(crate) fn read_outputs(
             let entry = format!("outputs.{name}");
             r.name(name, &entry, table.key(name).and_then(|k| k.span()))?;
             let spec_table = r.table(spec, &entry)?;
-            r.check_keys(spec_table, OUTPUT_KEYS, &format!("{entry}."))?;
+            r.check_keys(spec_table, &OUTPUT, &format!("{entry}."))?;
             let input = match spec_table.get("input") {
                 Some(it) => {
                     let iname = r.string(it, &format!("{entry}.input"))?;
@@ -160,7 +191,7 @@ pub(crate) fn read_crossovers(r: &Reader, top: &Table, output_names: &[String]) 
     if let Some(item) = top.get("crossover") {
         for (c, table) in r.tables(item, "crossover")?.into_iter().enumerate() {
             let entry = format!("crossover {}", c + 1);
-            r.check_keys(table, CROSSOVER_KEYS, &format!("{entry}: "))?;
+            r.check_keys(table, &CROSSOVER, &format!("{entry}: "))?;
             let outs_item = table
                 .get("outputs")
                 .ok_or_else(|| r.err(ModelErrorKind::MissingKey("outputs"), &entry, item.span()))?;

@@ -18,6 +18,7 @@ mod file;
 mod flap;
 mod fraction;
 mod io;
+mod keys;
 #[allow(clippy::module_inception)]
 mod model;
 mod names;
@@ -27,16 +28,12 @@ mod read;
 mod reference;
 pub mod schema;
 
-pub use assumed_modes::{
-    ASSUMED_MODES_KEYS, AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes,
-};
+pub use assumed_modes::{AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes};
 pub use build::{ModelBuildError, ModelBuilder};
-pub use continuous::{
-    CONTINUOUS_KEYS, ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries,
-};
+pub use continuous::{ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries};
 pub use error::{Location, ModelError, ModelErrorKind};
 pub use file::{MAX_PI_DOFS, parse_model};
-pub use flap::{FLAP_KEYS, FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
+pub use flap::{FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PiForm, PrintedNumber};
 pub use options::{LoadOptions, MAX_DOFS};
-pub use reference::{REFERENCE_KEYS, Reference, Units};
+pub use reference::{Reference, Units};

@@ -14,6 +14,7 @@ use toml_edit::{Item, Table, TableLike, Value};
 use super::error::{ModelError, ModelErrorKind};
 use super::expr::{Binding, Scope, closest, parse_expression, parse_ratio, uses_pi};
 use super::fraction::Frac;
+use super::keys::Section;
 use crate::domain::{Q, int, parse_rational};
 use crate::matrix::Matrix;
 use crate::poly::MPoly;
@@ -80,13 +81,13 @@ impl<'s> Reader<'s> {
         self.err(ModelErrorKind::InvalidValue(msg), entry, item.span())
     }
 
-    /// Every key of `table` is in `allowed` (else the closest is suggested);
+    /// Every key of `table` is one of `allowed`'s (else the closest is suggested);
     /// `prefix` starts the entry names.
-    pub fn check_keys(&self, table: &dyn TableLike, allowed: &[&str], prefix: &str) -> Result<(), ModelError> {
+    pub fn check_keys(&self, table: &dyn TableLike, allowed: &Section, prefix: &str) -> Result<(), ModelError> {
         for (key, _) in table.iter() {
-            if !allowed.contains(&key) {
+            if allowed.get(key).is_none() {
                 let span = table.key(key).and_then(|k| k.span());
-                let known: Vec<String> = allowed.iter().map(|s| s.to_string()).collect();
+                let known = allowed.names();
                 return Err(self.err(
                     ModelErrorKind::UnknownKey {
                         key: key.to_string(),
@@ -384,14 +385,14 @@ impl<'s> Reader<'s> {
         }
     }
 
-    /// The table `[name]` of `top`, if present, with its keys checked against
-    /// `keys` (an unknown key is an error naming the closest valid one).
+    /// The table `[keys.name]` of `top`, if present, with its keys checked
+    /// against `keys` (an unknown key is an error naming the closest valid one).
     pub fn section<'t>(
         &self,
         top: &'t Table,
-        name: &str,
-        keys: &[&str],
+        keys: &Section,
     ) -> Result<Option<(&'t Item, &'t dyn TableLike)>, ModelError> {
+        let name = keys.name;
         let Some(item) = top.get(name) else {
             return Ok(None);
         };
@@ -429,8 +430,7 @@ pub(crate) fn number(src: &str, item: &Item, entry: &str) -> Result<Q, ModelErro
 pub(crate) fn section<'t>(
     top: &'t Table,
     src: &str,
-    name: &str,
-    keys: &[&str],
+    keys: &Section,
 ) -> Result<Option<(&'t Item, &'t dyn TableLike)>, ModelError> {
-    Reader::new(src).section(top, name, keys)
+    Reader::new(src).section(top, keys)
 }

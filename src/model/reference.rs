@@ -13,11 +13,31 @@
 use toml_edit::{Item, Table};
 
 use super::error::{ModelError, ModelErrorKind};
+use super::keys::{Section, Ty, key, required};
 use super::read::{err, invalid, number, section};
 use crate::domain::{Q, int};
 
-/// Keys of `[reference]`.
-pub const REFERENCE_KEYS: &[&str] = &["qbar_to_q", "units", "altitude", "density", "speed_of_sound"];
+/// The `[reference]` table.
+pub(crate) const REFERENCE: Section = Section {
+    name: "reference",
+    written: "[reference]",
+    doc: "What q̄ means physically and where the wing flies.",
+    keys: &[
+        required("qbar_to_q", Ty::Constant, "Dynamic pressure q per unit q̄."),
+        key("units", Ty::OneOf(&["psf", "Pa"]), "Unit system (default Pa)."),
+        key(
+            "altitude",
+            Ty::Constant,
+            "Altitude for the standard atmosphere (ft or m).",
+        ),
+        key("density", Ty::Constant, "Air density, instead of the atmosphere's."),
+        key(
+            "speed_of_sound",
+            Ty::Constant,
+            "Speed of sound, instead of the atmosphere's.",
+        ),
+    ],
+};
 
 /// Unit systems for dimensional results.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -76,7 +96,7 @@ pub struct Reference {
 
 /// Reads `[reference]` from the top table, if present.
 pub fn parse_reference(top: &Table, src: &str) -> Result<Option<Reference>, ModelError> {
-    let Some((item, table)) = section(top, src, "reference", REFERENCE_KEYS)? else {
+    let Some((item, table)) = section(top, src, &REFERENCE)? else {
         return Ok(None);
     };
     let positive = |key: &str, i: &Item| -> Result<Q, ModelError> {
