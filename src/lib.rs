@@ -74,7 +74,11 @@ pub mod builtin;
 pub mod domain;
 pub mod matrix;
 pub mod model;
+// Floating candidates and the physics behind the CLI's physics subcommands: their
+// results reach users as the typed reports of `report::physics`; not an API.
+#[doc(hidden)]
 pub mod numeric;
+#[doc(hidden)]
 pub mod physics;
 pub mod plot;
 pub mod poly;

@@ -32,19 +32,33 @@ pub mod sweep;
 mod types;
 mod warning;
 
-pub use closed_form::{
-    ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form, factor, unit_and_primitive,
-};
-pub use constraints::{ConstraintError, Reduced, eliminate_constraints};
+/// A complex root of Δ, as [`RootAnalysis::complex`] holds it.
+pub use crate::numeric::ComplexRoot;
+pub use closed_form::{ClosedForm, ClosedRoot, Factor, Factorization, RootExpr, closed_form};
+pub use constraints::ConstraintError;
 pub use equivalence::{Difference, equivalence};
 pub use merged::{Merged, MergedRoot};
-pub use modes::{Mode, Normalization, strain_energy};
-pub use param_poly::{ParamPoly, to_param, to_rational};
-pub use pipeline::{analyze, certified_roots};
-pub use stability::{IndexMethod, StabilityIndices, index_method, negative_eigenvalues, stability_indices};
+pub use modes::{Mode, Normalization};
+pub use param_poly::ParamPoly;
+pub use pipeline::analyze;
+pub use stability::{IndexMethod, StabilityIndices};
 pub use types::{
     Analysis, AnalysisOptions, CertifiedRoot, CharacteristicRoot, Check, CheckStatus, Critical, CriticalKind,
     CriticalValue, CrossoverAnalysis, Interval, NoDivergence, OutputAnalysis, PiCharacteristic, RootAnalysis,
     RootClass, SymbolicAnalysis, Timings,
 };
 pub use warning::{Dependence, Warning};
+
+// The steps of the pipeline, for the reports, the physics layer, the CLI and the tests: not an API.
+#[doc(hidden)]
+pub use closed_form::{factor, unit_and_primitive};
+#[doc(hidden)]
+pub use constraints::{Reduced, eliminate_constraints};
+#[doc(hidden)]
+pub use modes::strain_energy;
+#[doc(hidden)]
+pub use param_poly::{to_param, to_rational};
+#[doc(hidden)]
+pub use pipeline::certified_roots;
+#[doc(hidden)]
+pub use stability::{index_method, negative_eigenvalues, stability_indices};

@@ -13,6 +13,8 @@ mod build;
 mod continuous;
 mod error;
 mod expected;
+// The expression language's internals (the loader's, and the fuzz target's): not an API.
+#[doc(hidden)]
 pub mod expr;
 mod file;
 mod flap;
@@ -28,12 +30,21 @@ mod read;
 mod reference;
 pub mod schema;
 
-pub use assumed_modes::{AssumedModes, MAX_SHAPES, NaturalConditions, integrate, read_assumed_modes};
+pub use assumed_modes::{AssumedModes, NaturalConditions};
 pub use build::{ModelBuildError, ModelBuilder};
-pub use continuous::{ContinuousSpec, MAX_CHAIN, MAX_ELEMENTS, RootCondition, TipCondition, chain_entries};
+pub use continuous::{ContinuousSpec, RootCondition, TipCondition};
 pub use error::{Location, ModelError, ModelErrorKind};
-pub use file::{MAX_PI_DOFS, parse_model};
-pub use flap::{FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};
+pub use file::parse_model;
 pub use model::{Crossover, Expected, ExpectedOutput, Input, Model, Output, PiForm, PrintedNumber};
 pub use options::{LoadOptions, MAX_DOFS};
 pub use reference::{Reference, Units};
+
+// The section expanders and their limits, for the physics layer and the CLI: not an API.
+#[doc(hidden)]
+pub use assumed_modes::{MAX_SHAPES, integrate, read_assumed_modes};
+#[doc(hidden)]
+pub use continuous::{MAX_CHAIN, MAX_ELEMENTS, chain_entries};
+#[doc(hidden)]
+pub use file::MAX_PI_DOFS;
+#[doc(hidden)]
+pub use flap::{FLAP_PARAMETERS, expand_flap, flap_coefficients, rounded_decimal};

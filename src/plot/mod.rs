@@ -71,6 +71,7 @@ const TOUCH: &str = "#7f7f7f";
 const CURVES: &[&str] = &["#1f77b4", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"];
 
 /// The marker style of a root class.
+#[doc(hidden)]
 pub fn class_style(c: RootClass) -> (Shape, &'static str, &'static str) {
     match c {
         RootClass::Entry => (Shape::Up, ENTRY, "entry (stable → unstable)"),
@@ -90,6 +91,7 @@ fn eval(p: &ParamPoly, x: f64) -> f64 {
 /// A range a chart can be drawn over: finite, ordered, ends at most 1e15 in
 /// size and a span that `f64` ticks and samples can resolve (so 0..5e-324,
 /// whose tick step underflows, is refused).
+#[doc(hidden)]
 pub fn check_range(r: (f64, f64)) -> Result<(), PlotError> {
     let scale = r.0.abs().max(r.1.abs()).max(1e-88);
     let drawable =
@@ -106,6 +108,7 @@ pub fn check_range(r: (f64, f64)) -> Result<(), PlotError> {
 /// the highest. `points` are the roots that matter for the chart: every real
 /// root of Δ for the determinant, the divergence and the reversals for
 /// effectiveness. With none, 0..8.
+#[doc(hidden)]
 pub fn default_range(points: &[f64]) -> (f64, f64) {
     let finite: Vec<f64> = points.iter().copied().filter(|x| x.is_finite()).collect();
     if finite.is_empty() {
@@ -120,6 +123,7 @@ pub fn default_range(points: &[f64]) -> (f64, f64) {
 
 /// The roots that matter for a chart of `what`: every real root of Δ
 /// (`determinant`), or the divergence and the positive output reversals.
+#[doc(hidden)]
 pub fn relevant_roots(a: &Analysis, determinant: bool) -> Vec<f64> {
     let Some(r) = &a.roots else { return Vec::new() };
     if determinant {
@@ -247,6 +251,7 @@ fn push_root_markers(chart: &mut Chart, roots: impl Iterator<Item = (f64, f64, R
 }
 
 /// Plain polynomial text with superscript powers and `·`: `q̄² − 7·q̄ + 6`.
+#[doc(hidden)]
 pub fn pretty(text: &str) -> String {
     const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     let mut out = String::new();

@@ -4,8 +4,13 @@
 //! [`physics`]), whose JSON Schema is generated from the same types
 //! ([`schema`]). Reports build values and strings; only the CLI writes them.
 
+// The builders behind the renderers: not an API (build values through
+// `AnalysisReport::new`, render through `json`, `text`, `markdown`, `latex`).
+#[doc(hidden)]
 pub mod build;
+#[doc(hidden)]
 pub mod derivation;
+#[doc(hidden)]
 pub mod format;
 pub mod json;
 pub mod latex;
@@ -13,6 +18,7 @@ pub mod markdown;
 pub mod physics;
 pub mod root;
 pub mod schema;
+#[doc(hidden)]
 pub mod symbolic;
 pub mod text;
 pub mod types;
@@ -28,6 +34,7 @@ use crate::poly::Symbols;
 
 /// Each coefficient of a polynomial in q̄ as an exact string, ascending:
 /// `"-7"`, `"9/10"`, or with free symbols `"10*t - 3"`.
+#[doc(hidden)]
 pub fn coefficient_strings(p: &ParamPoly, symbols: &Symbols) -> Vec<String> {
     p.coeffs()
         .iter()
@@ -41,6 +48,7 @@ pub fn coefficient_strings(p: &ParamPoly, symbols: &Symbols) -> Vec<String> {
 /// The rational content `c` and primitive part `P` with `p = c·P`: `P` has
 /// coprime integer coefficients (over every term of every coefficient) and a
 /// positive leading numeric coefficient.
+#[doc(hidden)]
 pub fn primitive(p: &ParamPoly) -> (Q, ParamPoly) {
     if p.is_zero() {
         return (Q::zero(), ParamPoly::zero());
