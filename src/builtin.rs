@@ -1,4 +1,4 @@
-//! The built-in example models: the primer's reference table as model files
+//! The built-in example models: the reference results (docs/textbook.md) as model files
 //! (the same files as `examples/*.toml`, compiled in).
 
 /// A built-in model.
@@ -25,7 +25,7 @@ macro_rules! example {
     };
 }
 
-/// All built-in models, in the order of the primer's table.
+/// All built-in models, in the order of the reference table.
 pub const EXAMPLES: &[Example] = &[
     example!(
         "two_segment",

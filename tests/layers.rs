@@ -673,3 +673,25 @@ fn comments_and_strings_are_not_code() {
     let text: Vec<String> = paths.iter().map(|p| p.join("::")).collect();
     assert_eq!(text, ["crate::a::b", "crate::a::c::d", "crate::a::c", "crate::a::f"]);
 }
+
+/// ARCHITECTURE.md: no file in `src/` is over 600 lines.
+#[test]
+fn no_source_file_is_over_600_lines() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut long = Vec::new();
+    fn walk(dir: &Path, long: &mut Vec<String>) {
+        for entry in fs::read_dir(dir).unwrap() {
+            let p = entry.unwrap().path();
+            if p.is_dir() {
+                walk(&p, long);
+            } else if p.extension().is_some_and(|e| e == "rs") {
+                let lines = fs::read_to_string(&p).unwrap().lines().count();
+                if lines > 600 {
+                    long.push(format!("{} has {lines} lines", p.display()));
+                }
+            }
+        }
+    }
+    walk(&root, &mut long);
+    assert!(long.is_empty(), "over 600 lines: {long:#?}");
+}

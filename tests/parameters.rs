@@ -1,5 +1,5 @@
 //! Free parameters: closed forms, critical parameter values, sweeps and
-//! two-parameter maps, checked against the primer's results.
+//! two-parameter maps, checked against the reference results (docs/textbook.md).
 
 mod common;
 use common::{aeropoly, load_example, stdout};

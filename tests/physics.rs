@@ -1,4 +1,4 @@
-//! Physics beyond the matrix (primer §3): the standard atmosphere, the
+//! Physics beyond the matrix (docs/physics.md): the standard atmosphere, the
 //! compressibility match point, the continuous wing (transcendental and
 //! chain models), flap theory, natural frequencies and nonlinear equilibria.
 
@@ -61,7 +61,7 @@ fn isa_us_table_values_and_limits() {
     assert!(sig(sl.pressure_psf(), 2116.0, 4));
     assert!(sig(sl.speed_of_sound_ft_s(), 1116.0, 4));
     assert!(sig(sl.temperature_rankine(), 518.7, 4));
-    // 35 000 ft, the primer's values: ρ = 7.365e-4 slug/ft³, a = 973 ft/s.
+    // 35 000 ft, the reference values: ρ = 7.365e-4 slug/ft³, a = 973 ft/s.
     let h = isa_ft(35_000.0).unwrap();
     assert!(sig(h.density_slug_ft3(), 7.365e-4, 4), "{}", h.density_slug_ft3());
     assert!(sig(h.speed_of_sound_ft_s(), 972.9, 4), "{}", h.speed_of_sound_ft_s());

@@ -1,6 +1,6 @@
-//! The primer's reference results, run through one checker: every built-in
+//! The reference results (docs/textbook.md), run through one checker: every built-in
 //! example states its printed results in `[expected]`, and the analysis must
-//! agree with each of them. Specific values from the primer are then checked
+//! agree with each of them. Specific printed values are then checked
 //! one by one.
 
 mod common;

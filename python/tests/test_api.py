@@ -1,5 +1,5 @@
 """The Python API: every public function, the textbook values, errors, exact
-numbers in and out. The values are the primer's reference results."""
+numbers in and out. The values are the reference results of docs/textbook.md."""
 
 import json
 import math

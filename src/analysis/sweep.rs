@@ -4,8 +4,10 @@
 //!
 //! Δ and the output numerators are computed once, symbolically. At each
 //! point a **fast path** evaluates their coefficients in `f64` and, when
-//! the degree in q̄ is at most 2, solves by the cancellation-free quadratic
-//! formula (Press et al., *Numerical Recipes*, §5.6). For a model linear in
+//! the degree in q̄ is at most 4, solves: degree ≤ 2 by the cancellation-free
+//! quadratic formula (Press et al., *Numerical Recipes*, §5.6), degree 3 and 4
+//! by the `roots` crate's closed forms, polished by Newton steps and confirmed
+//! by counting the sign changes between the critical points. For a model linear in
 //! q̄ the stability index is, by its definition (module `stability`), the
 //! number of roots of Δ between 0 and q̄, so the classes follow from the
 //! roots alone; other models go to the exact path. The f64 eigenvalue
@@ -19,7 +21,7 @@
 //! `nalgebra` beyond); the two must agree. Whenever the answer is
 //! not clear-cut — a leading coefficient or discriminant near zero (roots
 //! close together or escaping), a root near q̄ = 0, an eigenvalue near zero
-//! or near the real/complex boundary, a parity mismatch, degree > 2 — the
+//! or near the real/complex boundary, a parity mismatch, degree > 4 — the
 //! point falls back to the **exact path**: the values are substituted
 //! exactly and [`analyze`] gives certified roots and classes.
 

@@ -22,7 +22,7 @@ pub enum DetMethod {
     Auto,
     /// Fraction-free elimination over ℚ\[x\] ([`determinant`]).
     Bareiss,
-    /// The three-term recurrence (falls back to `Auto` if not tridiagonal).
+    /// The three-term recurrence (falls back to `Modular` if not tridiagonal).
     Tridiagonal,
     /// Multimodular, Hessenberg per prime for linear pencils.
     Modular,

@@ -40,7 +40,7 @@ pub(crate) const FLAP: Section = Section {
 pub const FLAP_PARAMETERS: [&str; 2] = ["cl_delta", "cm_delta"];
 
 /// (c_lδ/c_lα, c_mδ/c_lα) = ((acos(1 − 2E) + 2√(E(1 − E)))/π, −(1 − E)√(E(1 − E))/π),
-/// thin-aerofoil theory for a plain flap of chord ratio E (the primer's §3).
+/// thin-aerofoil theory for a plain flap of chord ratio E (docs/physics.md).
 ///
 /// ```
 /// let (cl, cm) = aeropoly::model::flap_coefficients(0.2);

@@ -1,7 +1,7 @@
 //! Thin-aerofoil flap (aileron) theory for a flap-to-chord ratio E.
 //!
 //! For a plain flap hinged at (1 − E)c, thin-aerofoil theory gives per unit
-//! lift slope (Glauert; the primer's §3):
+//! lift slope (Glauert's thin-aerofoil theory; docs/physics.md):
 //!
 //! ```text
 //! c_lδ/c_lα = (acos(1 − 2E) + 2√(E(1 − E)))/π,

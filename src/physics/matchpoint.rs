@@ -4,7 +4,7 @@
 //! pressure proportional to 1/C_Lα becomes q_D(M) = q_D0 √(1 − M²). In flight
 //! at an altitude with density ρ and speed of sound a, q = ½ρa²M². Equating
 //! the two with r = q_D0/(½ρa²) gives r²(1 − M²) = M⁴, whose positive root is
-//! the closed form of the primer:
+//! the closed form (docs/physics.md):
 //!
 //! ```text
 //! M_D² = (−r² + √(r⁴ + 4r²)) / 2.

@@ -1,4 +1,4 @@
-//! Physics beyond the matrix (primer §3): the standard atmosphere, dimensional
+//! Physics beyond the matrix (docs/physics.md): the standard atmosphere, dimensional
 //! results and the compressibility match point, the continuous wing and its
 //! chain models, flap theory, natural frequencies, nonlinear equilibria.
 //!

@@ -5,7 +5,7 @@
 //! ```
 //!
 //! with σ = 16/3 for the aerodynamic softening lift C_Lα(θ − 16/3 θ³) of the
-//! primer ((1 − q̄)θ + 16/3 q̄θ³ = P̄), and κ = K_T1/K_T for a structural spring
+//! reference problem ((1 − q̄)θ + 16/3 q̄θ³ = P̄), and κ = K_T1/K_T for a structural spring
 //! K_Tθ + K_T1θ³ (κ > 0 hardening, κ < 0 softening).
 //!
 //! For rational q̄, P̄, κ, σ the equilibria are the real roots of the exact
@@ -31,12 +31,12 @@ use crate::poly::UPoly;
 pub struct CubicLaw {
     /// κ = K_T1/K_T, the structural cubic coefficient.
     pub kappa: Q,
-    /// σ, the aerodynamic cubic coefficient (16/3 for the primer's lift law).
+    /// σ, the aerodynamic cubic coefficient (16/3 for the reference lift law).
     pub sigma: Q,
 }
 
 impl CubicLaw {
-    /// The primer's aerodynamic softening law, (1 − q̄)θ + 16/3 q̄θ³.
+    /// The reference aerodynamic softening law, (1 − q̄)θ + 16/3 q̄θ³.
     pub fn aerodynamic_softening() -> Self {
         CubicLaw {
             kappa: int(0),
