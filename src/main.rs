@@ -54,8 +54,6 @@ enum Command {
     Sweep(SweepArgs),
     /// Divergence on a grid of two free parameters, as CSV.
     Map(MapArgs),
-    /// Time the benchmark workloads (chain, dense, textbook suite) against the reference figures.
-    Bench(cli::bench::BenchArgs),
     /// Plot Δ(q̄), output effectiveness or the root locus as SVG.
     Plot(PlotArgs),
     /// Do two models have the same characteristic polynomial up to a constant factor?
@@ -89,7 +87,6 @@ fn run(cli: Cli) -> Result<(String, u8), InputError> {
         Some(Command::FlapDesign(a)) => cli::flap_design::run(a),
         Some(Command::Sweep(args)) => cli::sweep::run(args),
         Some(Command::Map(args)) => cli::sweep::run_map(args),
-        Some(Command::Bench(args)) => cli::bench::run(args),
         Some(Command::Plot(args)) => cli::plot::run(args),
         Some(Command::Completions(args)) => cli::generate::completions(Cli::command(), args),
         Some(Command::Man) => cli::generate::man(Cli::command()),

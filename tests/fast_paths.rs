@@ -167,36 +167,3 @@ fn approximations_are_certified_or_refused() {
     let c = UPoly::from_ints(&[1, 0, 1]);
     assert!(real_roots_from_approximations(&c, &[int(-1), int(1)], 60).is_none());
 }
-
-#[test]
-fn bench_command_runs_small_sizes_without_peers() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_aeropoly"))
-        .args([
-            "bench",
-            "--chain",
-            "20",
-            "--dense",
-            "10",
-            "--general",
-            "5",
-            "--quadratic",
-            "4",
-            "--cluster",
-            "16",
-            "--no-families",
-            "--no-peers",
-        ])
-        .output()
-        .expect("runs");
-    assert!(out.status.success());
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        text.contains("chain N=20") && text.contains("20/20 real roots"),
-        "{text}"
-    );
-    assert!(text.contains("dense n=10") && text.contains("textbook suite"));
-    assert!(
-        text.contains("n=5, K_A sym. indefinite") && text.contains("cluster n=16") && text.contains("classification")
-    );
-    assert!(text.contains("peers not run"));
-}

@@ -15,7 +15,7 @@
 use aeropoly::{analysis, domain, matrix, model, poly};
 
 #[allow(dead_code)]
-#[path = "../src/testing.rs"]
+#[path = "../crates/aeropoly/src/testing.rs"]
 mod testing;
 
 use std::cmp::Ordering;

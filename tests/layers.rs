@@ -1,4 +1,4 @@
-//! The architecture kept true: every import in `src/` points down the layer
+//! The architecture kept true: every import in the library (`crates/aeropoly/src/`) and the CLI (`src/`) points down the layer
 //! table of ARCHITECTURE.md (the `## Layers` table, rows `| layer | modules |`
 //! from the bottom up), and no files import each other, directly or in a loop.
 //!
@@ -126,6 +126,8 @@ fn is_ident(c: Option<&char>) -> bool {
     c.is_some_and(|c| c.is_alphanumeric() || *c == '_')
 }
 
+/// The library's sources (`crates/aeropoly/src`) and the CLI's (`src/main.rs`,
+/// `src/cli/`), each by its path below its `src/`.
 fn read_files() -> Vec<File> {
     fn walk(dir: &Path, out: &mut Vec<String>) {
         for entry in fs::read_dir(dir).unwrap() {
@@ -137,13 +139,16 @@ fn read_files() -> Vec<File> {
             }
         }
     }
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut paths = Vec::new();
-    walk(&root, &mut paths);
-    paths.sort();
-    paths
-        .into_iter()
-        .map(|p| {
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for (root, bin) in [
+        (workspace.join("crates/aeropoly/src"), false),
+        (workspace.join("src"), true),
+    ] {
+        let mut paths = Vec::new();
+        walk(&root, &mut paths);
+        paths.sort();
+        files.extend(paths.into_iter().map(|p| {
             let rel = Path::new(&p)
                 .strip_prefix(&root)
                 .unwrap()
@@ -154,13 +159,14 @@ fn read_files() -> Vec<File> {
                 module.pop();
             }
             File {
-                bin: rel == "main.rs" || rel.starts_with("cli/"),
+                bin,
                 code: strip(&fs::read_to_string(&p).unwrap()),
                 path: rel,
                 module,
             }
-        })
-        .collect()
+        }));
+    }
+    files
 }
 
 /// The paths named by a `use` tree, e.g. `a::{b, c::{d as e}}` → `a::b`, `a::c::d`.
@@ -674,10 +680,11 @@ fn comments_and_strings_are_not_code() {
     assert_eq!(text, ["crate::a::b", "crate::a::c::d", "crate::a::c", "crate::a::f"]);
 }
 
-/// ARCHITECTURE.md: no file in `src/` is over 600 lines.
+/// ARCHITECTURE.md: no source file of the workspace's crates (library, CLI,
+/// benchmark driver) is over 600 lines.
 #[test]
 fn no_source_file_is_over_600_lines() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut long = Vec::new();
     fn walk(dir: &Path, long: &mut Vec<String>) {
         for entry in fs::read_dir(dir).unwrap() {
@@ -692,6 +699,48 @@ fn no_source_file_is_over_600_lines() {
             }
         }
     }
-    walk(&root, &mut long);
+    for dir in ["crates/aeropoly/src", "src", "crates/aeropoly-bench/src", "python/src"] {
+        walk(&workspace.join(dir), &mut long);
+    }
     assert!(long.is_empty(), "over 600 lines: {long:#?}");
+}
+
+/// ARCHITECTURE.md: the algebra core (`domain`, `poly`, `algo`, `matrix`) does
+/// no I/O and has no floating point (comments and strings aside).
+#[test]
+fn the_algebra_core_has_no_floats_and_no_io() {
+    let mut found = Vec::new();
+    for f in read_files().iter().filter(|f| !f.bin) {
+        let core = ["domain", "poly", "algo", "matrix"];
+        if !f.module.first().is_some_and(|m| core.contains(&m.as_str())) {
+            continue;
+        }
+        for word in ["f64", "f32", "std::fs", "std::io", "println!", "eprintln!", "print!"] {
+            let mut at = 0;
+            while let Some(i) = f.code[at..].find(word) {
+                let (a, b) = (at + i, at + i + word.len());
+                let before = f.code[..a].chars().next_back();
+                let after = f.code[b..].chars().next();
+                if !is_ident(before.as_ref()) && !is_ident(after.as_ref()) {
+                    found.push(format!("src/{}: `{word}`", f.path));
+                }
+                at = b;
+            }
+        }
+    }
+    assert!(found.is_empty(), "{found:#?}");
+}
+
+/// ARCHITECTURE.md: only the CLI knows the command line: the library's manifest
+/// names no command-line crate (`.ci/run` checks the whole tree with `cargo tree`).
+#[test]
+fn the_library_has_no_command_line_dependency() {
+    let manifest =
+        fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/aeropoly/Cargo.toml")).unwrap();
+    let doc: toml_edit::DocumentMut = manifest.parse().unwrap();
+    let deps = doc["dependencies"].as_table().expect("[dependencies]");
+    for cli in ["clap", "clap_complete", "clap_mangen", "indicatif", "ctrlc"] {
+        assert!(!deps.contains_key(cli), "the library depends on `{cli}`");
+    }
+    assert!(deps.contains_key("toml_edit"), "the check reads the right table");
 }

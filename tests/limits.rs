@@ -310,25 +310,6 @@ fn every_long_running_physics_subcommand_takes_a_timeout() {
     }
 }
 
-/// `bench` stops at its `--timeout` like every other long-running subcommand.
-#[test]
-fn bench_stops_at_its_timeout() {
-    let out = aeropoly(&[
-        "bench",
-        "--chain",
-        "1000",
-        "--dense",
-        "80",
-        "--no-peers",
-        "--timeout",
-        "0.05",
-    ]);
-    let e = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "{e}");
-    assert!(e.contains("did not finish within 0.05 s"), "{e}");
-    refused(&["bench", "--no-peers", "--timeout=-1"], "--timeout");
-}
-
 #[test]
 fn model_files_over_the_size_limit_are_refused() {
     // Issue 19: a 600 MB model aborted with an allocation failure (exit 134).

@@ -14,7 +14,7 @@ use std::path::Path;
 /// The documented items, per file.
 const DOCUMENTED: &[(&str, &[&str])] = &[
     (
-        "src/lib.rs",
+        "crates/aeropoly/src/lib.rs",
         &[
             // The layers a user may reach into.
             "domain",
@@ -43,7 +43,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/domain/mod.rs",
+        "crates/aeropoly/src/domain/mod.rs",
         &[
             "Q",
             "RationalError",
@@ -55,7 +55,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/poly/mod.rs",
+        "crates/aeropoly/src/poly/mod.rs",
         &[
             "UPoly",
             "content_and_primitive",
@@ -72,7 +72,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/algo/mod.rs",
+        "crates/aeropoly/src/algo/mod.rs",
         &[
             "nonzero_root_lower_bound_log2",
             "root_bound_log2",
@@ -101,7 +101,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/matrix/mod.rs",
+        "crates/aeropoly/src/matrix/mod.rs",
         &[
             "determinant_tridiagonal",
             "is_tridiagonal",
@@ -124,7 +124,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/model/mod.rs",
+        "crates/aeropoly/src/model/mod.rs",
         &[
             "schema",
             "AssumedModes",
@@ -153,7 +153,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/analysis/mod.rs",
+        "crates/aeropoly/src/analysis/mod.rs",
         &[
             "sweep",
             "ClosedForm",
@@ -197,7 +197,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/report/mod.rs",
+        "crates/aeropoly/src/report/mod.rs",
         &[
             "json",
             "latex",
@@ -212,7 +212,7 @@ const DOCUMENTED: &[(&str, &[&str])] = &[
         ],
     ),
     (
-        "src/plot/mod.rs",
+        "crates/aeropoly/src/plot/mod.rs",
         &[
             "svg",
             "PlotError",
@@ -310,7 +310,8 @@ fn every_public_item_is_documented_on_purpose_or_hidden() {
 
 #[test]
 fn the_hidden_layers_are_hidden() {
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lib.rs")).unwrap();
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/aeropoly/src/lib.rs")).unwrap();
     let items = public_items(&text);
     for name in ["numeric", "physics", "workloads", "builtin"] {
         assert!(

@@ -4,7 +4,6 @@
 pub mod analyze;
 pub mod assumed_modes;
 pub mod atmosphere;
-pub mod bench;
 pub mod check_equivalent;
 pub mod continuous;
 pub mod equilibria;

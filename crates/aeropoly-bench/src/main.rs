@@ -1,4 +1,4 @@
-//! `aeropoly bench`: the workloads (chain, dense determinant, general dense
+//! `aeropoly-bench` (developer tooling, `cargo run --release -p aeropoly-bench`): the workloads (chain, dense determinant, general dense
 //! models of three kinds, quadratic-in-q̄ models, single polynomials of the
 //! classic families, the close-cluster family, textbook suite) timed in one
 //! run next to the reference figures, and next to FLINT (python-flint) and
@@ -20,10 +20,9 @@ use aeropoly::poly::UPoly;
 use aeropoly::report;
 use aeropoly::workloads::{self, DenseKind};
 
-use super::InputError;
-
-/// Arguments of `bench`.
-#[derive(clap::Args)]
+/// Times the benchmark workloads next to FLINT and SymPy (docs/benchmarks.md).
+#[derive(clap::Parser)]
+#[command(name = "aeropoly-bench", version, about, long_about = None)]
 pub struct BenchArgs {
     /// Chain sizes to run (of 50, 100, 200, 400, 1000).
     #[arg(long, value_delimiter = ',', num_args = 0.., default_values_t = vec![50, 100, 200, 400, 1000])]
@@ -56,9 +55,34 @@ pub struct BenchArgs {
     /// Give up on a peer after this many seconds (its column then shows —).
     #[arg(long, default_value_t = 300)]
     pub peer_timeout: u64,
-    /// Time limit for the whole run (peers have their own `--peer-timeout`).
-    #[command(flatten)]
-    pub timeout: super::guard::Timeout,
+    /// Time limit for the whole run in seconds (peers have their own `--peer-timeout`).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub timeout: Option<f64>,
+}
+
+/// A failed run: the message printed after `error: ` (exit status 2).
+pub struct InputError(pub String);
+
+/// Parses `--timeout SECONDS` (a positive finite number).
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 => Ok(x),
+        _ => Err(format!("`{s}` is not a positive number of seconds")),
+    }
+}
+
+fn main() -> std::process::ExitCode {
+    use clap::Parser;
+    match run(BenchArgs::parse()) {
+        Ok(table) => {
+            print!("{table}");
+            std::process::ExitCode::SUCCESS
+        }
+        Err(InputError(e)) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::from(2)
+        }
+    }
 }
 
 /// The reference figures quoted in the issue (seconds, same 2-core machine class).
@@ -77,72 +101,8 @@ fn reference(workload: &str, stage: &str, n: usize) -> Option<f64> {
     }
 }
 
-const PEER_SCRIPT: &str = r#"
-import json, sys, time
-job = json.load(sys.stdin)
-try:
-    import flint
-except ImportError:
-    flint = None
-try:
-    import sympy
-except ImportError:
-    sympy = None
-def best(f, reps):
-    t = float("inf")
-    for _ in range(reps):
-        s = time.perf_counter(); f(); t = min(t, time.perf_counter() - s)
-    return t
-out = {}
-ks, ka, n = job["ks"], job["ka"], job["n"]
-reps = 3 if n <= 200 else 1
-if job["kind"] == "chain":
-    if flint:
-        m = flint.fmpz_mat(ks)
-        out["flint charpoly"] = best(lambda: m.charpoly(), reps)
-        if n <= 200:
-            p = m.charpoly()
-            out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
-    if sympy and n <= 50:
-        x = sympy.Symbol("x")
-        p = sympy.Poly(sympy.Matrix(ks).charpoly(x).as_expr(), x)
-        out["sympy real_roots"] = best(lambda: p.real_roots(), 1)
-elif job["kind"] == "dense":
-    if flint:
-        a, s = flint.fmpq_mat(ka), flint.fmpq_mat(ks)
-        out["flint inv*charpoly"] = best(lambda: (a.inv() * s).charpoly(), reps)
-elif job["kind"] == "pencil":
-    # det(K_S - q K_A) = det K_S * reverse(charpoly(K_S^-1 K_A)): K_S is definite,
-    # so this works for a singular K_A too.
-    if flint:
-        a, s = flint.fmpq_mat(ka), flint.fmpq_mat(ks)
-        out["flint det"] = best(lambda: (s.det(), (s.inv() * a).charpoly()), 1)
-        p = flint.fmpz_poly(job["delta"])
-        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
-elif job["kind"] == "quadratic":
-    # No polynomial matrices in python-flint: det at 2n + 1 integer points
-    # (interpolation not counted).
-    if flint:
-        k0, k1, k2 = job["k0"], job["k1"], job["k2"]
-        def dets():
-            for x in range(2 * n + 1):
-                flint.fmpz_mat([[k0[i][j] + x * k1[i][j] + x * x * k2[i][j] for j in range(n)] for i in range(n)]).det()
-        out["flint det"] = best(dets, 1)
-        p = flint.fmpz_poly(job["delta"])
-        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
-elif job["kind"] == "poly":
-    c = job["delta"]
-    want = job.get("peer")
-    if flint and want in (None, "flint"):
-        p = flint.fmpz_poly(c)
-        out["flint complex_roots"] = best(lambda: p.complex_roots(), 1)
-    if sympy and want in (None, "sympy"):
-        x = sympy.Symbol("x")
-        q = sympy.Poly(list(reversed(c)), x)
-        out["sympy intervals"] = best(lambda: q.intervals(), 1)
-out["missing"] = [name for name, mod in (("python-flint", flint), ("sympy", sympy)) if mod is None]
-print(json.dumps(out))
-"#;
+/// The peers (FLINT, SymPy) on a job read as JSON from standard input: `peer.py`.
+const PEER_SCRIPT: &str = include_str!("peer.py");
 
 fn int_rows(m: &Matrix<Q>) -> Vec<Vec<String>> {
     (0..m.rows())
@@ -255,8 +215,24 @@ fn peer_of(cfg: &PeerConfig, job: &str, missing: &mut Vec<String>) -> serde_json
 
 /// Runs `bench`, returning the table.
 pub fn run(args: BenchArgs) -> Result<String, InputError> {
-    let timeout = args.timeout.clone();
-    timeout.run(move || run_all(args))
+    let Some(secs) = args.timeout else {
+        return run_all(args);
+    };
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(run_all(args));
+    });
+    // A timeout too long for a `Duration` is no limit at all.
+    let Ok(limit) = Duration::try_from_secs_f64(secs) else {
+        return rx.recv().expect("the benchmark worker panicked");
+    };
+    match rx.recv_timeout(limit) {
+        Ok(r) => r,
+        Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(InputError(format!(
+            "the computation did not finish within {secs} s (--timeout {secs}); stopped"
+        ))),
+        Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => panic!("the benchmark worker panicked"),
+    }
 }
 
 /// Every requested workload, with the peers' figures beside ours.
