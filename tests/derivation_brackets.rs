@@ -146,13 +146,16 @@ fn listed(a: &Analysis) -> (Vec<RootList>, usize) {
     }
     for o in &a.outputs {
         if let (Some(rs), Some(p)) = (&o.real_roots, to_rational(&o.numerator)) {
-            count += irrational(rs) + o.reversal.iter().filter(|r| r.exact.is_none()).count();
+            // A root of g = gcd(N, Δ) is printed once more where it cancels.
+            let cancelled: Vec<CertifiedRoot> = o.cancelled.iter().map(|c| c.root.clone()).collect();
+            count += irrational(rs) + o.reversal.iter().filter(|r| r.exact.is_none()).count() + irrational(&cancelled);
             lists.push((format!("output {}", o.name), p, rs.clone()));
         }
     }
     for c in &a.crossovers {
         if let (Some(rs), Some(p)) = (&c.real_roots, to_rational(&c.poly)) {
-            count += irrational(rs);
+            let cancelled: Vec<CertifiedRoot> = c.cancelled.iter().map(|c| c.root.clone()).collect();
+            count += irrational(rs) + irrational(&cancelled);
             lists.push((format!("crossover {:?}", c.outputs), p, rs.clone()));
         }
     }

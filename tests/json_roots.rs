@@ -116,6 +116,16 @@ fn walk(v: &Value, run: &str) -> usize {
                 );
                 n += 1;
             }
+            // The roots of g = gcd(N, Δ): roots of N too, where y has no zero.
+            for (k, c) in o["cancelled"].as_array().into_iter().flatten().enumerate() {
+                confirm(
+                    &c["root"],
+                    &numerator,
+                    false,
+                    &format!("{run} outputs.{name}.cancelled[{k}]"),
+                );
+                n += 1;
+            }
         }
         for (i, c) in v["crossovers"].as_array().expect("crossovers").iter().enumerate() {
             n += confirm_all(
@@ -123,6 +133,20 @@ fn walk(v: &Value, run: &str) -> usize {
                 &poly(&c["coefficients"]),
                 &format!("{run} crossovers[{i}]"),
             );
+            let difference = poly(&c["coefficients"]);
+            for (k, r) in c["cancelled"].as_array().into_iter().flatten().enumerate() {
+                confirm(
+                    &r["root"],
+                    &difference,
+                    false,
+                    &format!("{run} crossovers[{i}].cancelled[{k}]"),
+                );
+                n += 1;
+            }
+            for (k, r) in c["crossings"].as_array().into_iter().flatten().enumerate() {
+                confirm(r, &difference, false, &format!("{run} crossovers[{i}].crossings[{k}]"));
+                n += 1;
+            }
         }
     } else {
         for key in ["real_roots", "divergence"] {

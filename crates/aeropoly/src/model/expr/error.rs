@@ -129,7 +129,7 @@ pub enum ExprErrorKind {
     /// Products with too many terms ([`MAX_TERM_PRODUCT`]).
     #[error("the products in this expression are too large (more than {MAX_TERM_PRODUCT} term products)")]
     TooManyTerms,
-    /// Coefficient products too costly ([`MAX_WORD_PRODUCTS`]).
+    /// Coefficient products too costly (`MAX_WORD_PRODUCTS` 64-bit word multiplications).
     #[error(
         "the products in this expression are too costly (their coefficients need more than {MAX_WORD_PRODUCTS} word multiplications)"
     )]

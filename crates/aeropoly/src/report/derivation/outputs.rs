@@ -172,7 +172,7 @@ fn cancelled_blocks(
             p.push(t(" is removable, "));
             p.push(m(match (&c.limit, c.limit_value) {
                 (Some(l), _) => format!("{y} \\to {}", latex_rational(l)),
-                (None, Some(v)) => format!("{y} \\to \\approx {}", fmt_f(v)),
+                (None, Some(v)) => format!("{y} \\to {} \\text{{ (rounded; not a root)}}", fmt_f(v)),
                 (None, None) => format!("{y} \\text{{ finite}}"),
             }));
             p.push(t(", not a zero"));
