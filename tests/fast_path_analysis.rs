@@ -310,9 +310,10 @@ proptest! {
         let a = run(&k2);
         if a.roots.is_some() && a.roots.as_ref().unwrap().index_method == IndexMethod::Energy {
             prop_assert!(
-                a.warnings.iter().any(|w| {
-                    let w = w.to_string();
-                    w.contains(&format!("the equations of x{n}")) || w.starts_with("K(0) = 0: there is no structural stiffness")
+                a.warnings.iter().any(|w| match w {
+                    // The block may hold other unoriented dofs of `k` too.
+                    aeropoly::analysis::Warning::IndexUnorientedBlock { dofs, .. } => dofs.contains(&format!("x{n}")),
+                    w => w.to_string().starts_with("K(0) = 0: there is no structural stiffness"),
                 }),
                 "{:?}", a.warnings
             );

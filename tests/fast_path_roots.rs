@@ -344,8 +344,10 @@ fn assert_same_roots(p: &UPoly<Q>, lib: &[RealRoot], what: &str) -> Vec<PlainRoo
         plain.len(),
         "{what}: root count of {p:?}: {lib:?} vs {plain:?}"
     );
+    // Open brackets may share an end (where the square-free part is non-zero,
+    // checked below): adjacent refined brackets of two close roots do.
     for w in lib.windows(2) {
-        assert!(w[0].hi < w[1].lo, "{what}: brackets not disjoint ascending: {lib:?}");
+        assert!(w[0].hi <= w[1].lo, "{what}: brackets not disjoint ascending: {lib:?}");
     }
     for (r, q) in lib.iter().zip(&plain) {
         assert_eq!(
